@@ -46,7 +46,7 @@ void run_apply(const GlobalOptions& options, const ApplyArgs& args) {
   calib::ApplySummary summary;
   image::RadianceImage img = calib::apply_radiometric_calibration(
       calibration,
-      {.mosaic = &decoded.mosaic, .saturated = &decoded.saturated, .nominal_exposure_s = decoded.metadata.exposure_s,
+      {.mosaic = &decoded.mosaic, .saturated = nullptr, .nominal_exposure_s = decoded.metadata.exposure_s,
        .flat_field = flat ? &*flat : nullptr, .name = args.raw},
       &summary);
   img.metadata()["calibration"] = args.calib;

@@ -101,8 +101,7 @@ SeriesInput read_series(const fs::path& dir) {
     auto& first = pending[kind];
     if (first && std::abs(first->metadata.exposure_s - t) <= 1e-9 * t) {
       calib::PairRecord record{.exposure_s = t, .photons_per_pixel = std::nullopt,
-                               .stats = calib::pair_statistics(first->mosaic, decoded.mosaic, first->saturated,
-                                                               decoded.saturated)};
+                               .stats = calib::pair_statistics(first->mosaic, decoded.mosaic)};
       (is_dark ? in.dark : in.bright).push_back(record);
       first.reset();
     } else {

@@ -8,6 +8,7 @@
 // ("file,setting" rows, the file's name without folder). The fit: calib/radiometric, model
 // and uncertainties in docs/reference/radiometric-calibration.md.
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_support.hpp"
@@ -31,6 +33,7 @@
 #include "rv/core/parse.hpp"
 #include "rv/image/exr_io.hpp"
 #include "rv/raw/isolated_decode.hpp"
+#include "rv/report/stopwatch.hpp"
 
 namespace rv::cli {
 namespace {
@@ -84,9 +87,16 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
   for (const auto& entry : fs::directory_iterator(raw_dir))
     if (entry.is_regular_file() && entry.path().filename().string().front() != '.') files.push_back(entry.path());
   std::sort(files.begin(), files.end());
+  // Two decoding processes at once (this machine class has two cores): the 50-exposure
+  // benchmark's decode time halves (docs/benchmarks.md).
+  const unsigned processes = std::clamp(std::thread::hardware_concurrency(), 1U, 2U);
+  report::Stopwatch decode_clock;
+  std::vector<raw::DecodedRaw> decoded_files = raw::decode_raw_files_isolated(files, processes);
+  spdlog::info("decoded {} raw files in {:.2f} s ({} processes)", files.size(), decode_clock.elapsed_s(), processes);
   std::vector<calib::SphereFrame> frames;
-  for (const fs::path& file : files) {
-    raw::DecodedRaw decoded = raw::decode_raw_file_isolated(file);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const fs::path& file = files[i];
+    raw::DecodedRaw decoded = std::move(decoded_files[i]);
     calib::SphereFrame frame;
     frame.name = file.string();
     const std::string name = file.filename().string();
@@ -104,11 +114,11 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
     }
     frame.nominal_exposure_s = decoded.metadata.exposure_s;
     frame.mosaic = std::move(decoded.mosaic);
-    frame.saturated = std::move(decoded.saturated);
     frames.push_back(std::move(frame));
   }
   calib::SphereFitOptions fit;
   fit.block_px = args.block_px;
+  fit.threads = static_cast<int>(processes);
   fit.loss = args.loss == "cauchy" ? calib::SphereFitOptions::Loss::cauchy
            : args.loss == "none"   ? calib::SphereFitOptions::Loss::squared
                                    : calib::SphereFitOptions::Loss::huber;

@@ -123,17 +123,22 @@ SphereFitResult fit_sphere(const std::vector<SphereFrame>& frames,
   if (gauge == speeds.size())
     throw Error({.field = "--series", .expected = "lit frames with unsaturated blocks"},
                 "no usable lit block in the sphere series (every lit block saturated, or no lit frame)");
-  std::size_t lit_speeds = 0, dark_speeds = 0;
-  for (std::size_t k = 0; k < speeds.size(); ++k) {
-    lit_speeds += speed_lit[k] ? 1U : 0U;
-    dark_speeds += speed_dark[k] ? 1U : 0U;
+  std::size_t dark_speeds = 0;
+  for (std::size_t k = 0; k < speeds.size(); ++k) dark_speeds += speed_dark[k] ? 1U : 0U;
+  // The non-linearity is identified by the certificate's ratio between settings seen at
+  // the same exposure time. Within one setting every speed's free actual time absorbs any
+  // dependence of DN on signal (only the vignetting's spread of signal would separate them,
+  // so σ would balloon instead of saying so): with no speed seen at two settings, it is held
+  // at 0 (linear) and named unidentifiable.
+  std::vector<std::vector<int>> settings_at_speed(speeds.size());
+  for (const BlockMean& b : table.blocks) {
+    const int setting = frames[b.frame].setting;
+    auto& seen = settings_at_speed[frame_speed[b.frame]];
+    if (setting >= 0 && std::find(seen.begin(), seen.end(), setting) == seen.end()) seen.push_back(setting);
   }
-  std::vector<int> lit_settings;
-  for (const SphereFrame& f : frames)
-    if (f.setting >= 0 && std::find(lit_settings.begin(), lit_settings.end(), f.setting) == lit_settings.end())
-      lit_settings.push_back(f.setting);
   const bool fit_dark = dark_speeds >= 2;
-  const bool fit_nonlinearity = lit_speeds * lit_settings.size() >= 2;
+  const bool fit_nonlinearity = std::any_of(settings_at_speed.begin(), settings_at_speed.end(),
+                                            [](const std::vector<int>& seen) { return seen.size() >= 2; });
   if (speeds.size() == 1)
     result.unidentifiable.push_back("shutter table: the series has one exposure time only");
   if (!fit_dark)
@@ -141,7 +146,9 @@ SphereFitResult fit_sphere(const std::vector<SphereFrame>& frames,
         ? "dark current: no dark frames (the black level absorbs the dark signal)"
         : "dark current: dark frames at one exposure time only (not separable from the black level)");
   if (!fit_nonlinearity)
-    result.unidentifiable.push_back("non-linearity: one signal level only (one setting at one exposure time)");
+    result.unidentifiable.push_back(
+        "non-linearity: no exposure time seen at two source settings (the shutter table absorbs it); "
+        "held at 0 (linear)");
   for (std::size_t k = gauge + 1; k < speeds.size(); ++k)
     result.unidentifiable.push_back("shutter speed " + std::to_string(speeds[k]) +
                                     " s: no unsaturated lit block (longer than the gauge speed)");

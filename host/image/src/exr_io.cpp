@@ -8,11 +8,14 @@
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 #include <ImfTestFile.h>
+#include <ImfThreading.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <exception>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "rv/core/atomic_file.hpp"
@@ -216,6 +219,16 @@ std::uint8_t mask_value(std::uint32_t value, std::string_view channel, std::size
   return static_cast<std::uint8_t>(value);
 }
 
+// OpenEXR compresses and decompresses blocks of scan lines on its own thread pool, sized
+// once to the machine's cores.
+void use_exr_threads() {
+  static const bool once = [] {
+    Imf::setGlobalThreadCount(static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
+    return true;
+  }();
+  (void)once;
+}
+
 }  // namespace
 
 void write_exr(const fs::path& path, const RadianceImage& image) {
@@ -228,6 +241,11 @@ void write_exr(const fs::path& path, const RadianceImage& image) {
     const int height = static_cast<int>(image.height());
     Imf::Header header(width, height);
     header.compression() = Imf::ZIP_COMPRESSION;
+    // zlib level 1 rather than OpenEXR's default 6: the planes are sensor noise in float
+    // and barely compress either way, and level 1 writes several times faster
+    // (tools/bench/decode_bench.sh, docs/benchmarks.md). Still lossless.
+    header.zipCompressionLevel() = 1;
+    use_exr_threads();
     nlohmann::json bands = nlohmann::json::array();
     for (const auto& band : image.bands()) bands.push_back(band_to_json(band));
     header.insert(std::string(kFormatVersionAttribute), Imf::IntAttribute(kExrFormatVersion));

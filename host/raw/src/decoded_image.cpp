@@ -92,7 +92,7 @@ image::RadianceImage binned(const DecodedRaw& raw, const std::array<Position, 4>
     for (std::size_t x = 0; x < w; ++x) {
       std::uint8_t any = 0;
       for (std::size_t k = 0; k < 4; ++k) {
-        const std::uint8_t s = raw.saturated[m.index(2 * x + pos[k].x, 2 * y + pos[k].y)];
+        const auto s = static_cast<std::uint8_t>(raw.saturated(m.index(2 * x + pos[k].x, 2 * y + pos[k].y)));
         any = static_cast<std::uint8_t>(any | s);
         if (masks[k] != nullptr) (*masks[k])[y * w + x] = static_cast<float>(s);
       }
@@ -131,7 +131,7 @@ image::RadianceImage demosaiced(const DecodedRaw& raw) {
           const auto c = static_cast<std::size_t>(colour);
           sum[c] += static_cast<float>(m.dn[i]) - black[(yy % 2) * 2 + xx % 2];
           ++count[c];
-          saturated = static_cast<std::uint8_t>(saturated | raw.saturated[i]);
+          saturated = static_cast<std::uint8_t>(saturated | static_cast<std::uint8_t>(raw.saturated(i)));
         }
       }
       const std::size_t out = y * w + x;
@@ -191,7 +191,7 @@ std::vector<CfaChannelStatistics> cfa_channel_statistics(const DecodedRaw& raw) 
       for (std::size_t x = p.x; x < m.width; x += 2) {
         const std::size_t i = m.index(x, y);
         ++s.photosites;
-        if (raw.saturated[i] != 0) {
+        if (raw.saturated(i)) {
           ++s.saturated;
         } else {
           sum += static_cast<double>(m.dn[i]) - static_cast<double>(p.black);

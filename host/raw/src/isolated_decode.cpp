@@ -1,6 +1,8 @@
 #include "rv/raw/isolated_decode.hpp"
 
 #include <poll.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,9 +11,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
+#include "huge_pages.hpp"
 #include "rv/core/error.hpp"
 
 namespace rv::raw {
@@ -32,15 +36,18 @@ void put_string(std::string& out, const std::string& text) {
 
 class Reader {
  public:
-  Reader(const std::string& data, std::string_view file) : data_(data), file_(file) {}
-  void bytes(void* out, std::size_t size) {
+  Reader(std::string_view data, std::string_view file) : data_(data), file_(file) {}
+  // The next `size` bytes, in place.
+  const char* take(std::size_t size) {
     if (data_.size() - pos_ < size) {
       throw Error({.file = std::string(file_)}, "decode failed: the decoding process sent an "
                                                 "incomplete result");
     }
-    std::memcpy(out, data_.data() + pos_, size);
+    const char* at = data_.data() + pos_;
     pos_ += size;
+    return at;
   }
+  void bytes(void* out, std::size_t size) { std::memcpy(out, take(size), size); }
   std::uint64_t size() {
     std::uint64_t value = 0;
     bytes(&value, sizeof value);
@@ -59,12 +66,13 @@ class Reader {
   }
 
  private:
-  const std::string& data_;
+  std::string_view data_;
   std::string_view file_;
   std::size_t pos_ = 0;
 };
 
-std::string serialize(const DecodedRaw& raw) {
+// Everything but the DNs, which follow it: dn count 16-bit values.
+std::string serialize_header(const DecodedRaw& raw) {
   std::string out(1, kResultOk);
   put_string(out, raw_metadata_to_json(raw.metadata).dump());
   put_size(out, raw.mosaic.width);
@@ -75,9 +83,6 @@ std::string serialize(const DecodedRaw& raw) {
   put_size(out, static_cast<std::uint64_t>(raw.mosaic.bits_per_sample));
   put_size(out, raw.data_error_count);
   put_size(out, raw.mosaic.dn.size());
-  put_bytes(out, raw.mosaic.dn.data(), raw.mosaic.dn.size() * sizeof(std::uint16_t));
-  put_size(out, raw.saturated.size());
-  put_bytes(out, raw.saturated.data(), raw.saturated.size());
   return out;
 }
 
@@ -107,7 +112,7 @@ RawMetadata metadata_from_json(const nlohmann::json& j) {
   return m;
 }
 
-DecodedRaw deserialize(const std::string& data, std::string_view file) {
+DecodedRaw deserialize(std::string_view data, std::string_view file) {
   Reader in(data, file);
   const char tag = in.tag();
   if (tag == kResultError) {
@@ -135,35 +140,41 @@ DecodedRaw deserialize(const std::string& data, std::string_view file) {
     throw Error({.file = std::string(file)}, "decode failed: inconsistent result from the "
                                              "decoding process");
   }
-  raw.mosaic.dn.resize(dn_count);
-  in.bytes(raw.mosaic.dn.data(), dn_count * sizeof(std::uint16_t));
-  const auto saturated_count = in.size();
-  if (saturated_count != dn_count) {
-    throw Error({.file = std::string(file)}, "decode failed: inconsistent result from the "
-                                             "decoding process");
-  }
-  raw.saturated.resize(saturated_count);
-  in.bytes(raw.saturated.data(), saturated_count);
+  // One pass from the shared result into the mosaic (no zero fill first).
+  const auto* dn = reinterpret_cast<const std::uint16_t*>(in.take(dn_count * sizeof(std::uint16_t)));  // NOLINT
+  raw.mosaic.dn.reserve(dn_count);
+  detail::advise_huge_pages(raw.mosaic.dn.data(), dn_count * sizeof(std::uint16_t));
+  raw.mosaic.dn.insert(raw.mosaic.dn.end(), dn, dn + dn_count);
   return raw;
 }
 
-void write_all(int fd, const std::string& data) {
+void write_all(int fd, const void* data, std::size_t size) {
+  const auto* bytes = static_cast<const char*>(data);
   std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+  while (done < size) {
+    const ssize_t n = ::write(fd, bytes + done, size - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) ::_exit(3);
     done += static_cast<std::size_t>(n);
   }
 }
 
-[[noreturn]] void child_main(int fd, const std::function<DecodedRaw()>& work) {
+// The child writes its result into `result_fd` (a memfd the parent maps afterwards: the
+// 12 MB of a 12-MP mosaic are not pushed through a pipe and re-assembled) and ends by
+// closing `done_fd`, whose end of file tells the parent it has finished or died.
+[[noreturn]] void child_main(int result_fd, int done_fd, const std::function<DecodedRaw()>& work) {
   // A crash must kill the child, whatever handlers the parent installed (a test framework's,
   // a sanitizer's): the parent reports the signal.
   for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
   std::string message;
   try {
-    message = serialize(work());
+    const DecodedRaw raw = work();
+    message = serialize_header(raw);
+    write_all(result_fd, message.data(), message.size());
+    write_all(result_fd, raw.mosaic.dn.data(), raw.mosaic.dn.size() * sizeof(std::uint16_t));
+    ::close(result_fd);
+    ::close(done_fd);
+    ::_exit(0);
   } catch (const Error& error) {
     message.assign(1, kResultError);
     put_string(message, error.context().field);
@@ -175,8 +186,9 @@ void write_all(int fd, const std::string& data) {
     for (int i = 0; i < 3; ++i) put_string(message, "");
     put_string(message, std::string("decode failed: ") + error.what());
   }
-  write_all(fd, message);
-  ::close(fd);
+  write_all(result_fd, message.data(), message.size());
+  ::close(result_fd);
+  ::close(done_fd);
   ::_exit(0);  // no atexit handlers, no destructors of the parent's objects
 }
 
@@ -187,57 +199,97 @@ std::string signal_text(int signal) {
          ": " + (what != nullptr ? what : "unknown signal") + ")";
 }
 
-}  // namespace
+// One decoding child: its pipe, its deadline and what it has sent so far.
+struct Child {
+  std::string name{};
+  pid_t pid = -1;
+  int fd = -1;         // the pipe's read end: end of file when the child is done
+  int result_fd = -1;  // the memfd holding the child's result
+  std::chrono::steady_clock::time_point deadline{};
+  double timeout_s = 0.0;
+  bool timed_out = false;
+};
 
-DecodedRaw run_decode_isolated(std::string_view file, const std::function<DecodedRaw()>& work,
-                               double timeout_s) {
-  const std::string name(file);
+void check_timeout(double timeout_s) {
   if (!std::isfinite(timeout_s) || timeout_s <= 0.0) {
     throw Error({.field = "timeout_s", .expected = "a finite number of seconds > 0",
                  .got = std::to_string(timeout_s)},
                 "bad decode time limit");
   }
+}
+
+Child start_child(std::string name, const std::function<DecodedRaw()>& work, double timeout_s) {
+  const int result_fd = ::memfd_create("rv-decode", MFD_CLOEXEC);
+  if (result_fd < 0) throw_system_error(errno, "cannot create the result buffer for decoding " + name);
   int fds[2];
-  if (::pipe(fds) != 0) throw_system_error(errno, "cannot create a pipe for decoding " + name);
+  if (::pipe(fds) != 0) {
+    const int saved = errno;
+    ::close(result_fd);
+    throw_system_error(saved, "cannot create a pipe for decoding " + name);
+  }
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int saved = errno;
     ::close(fds[0]);
     ::close(fds[1]);
+    ::close(result_fd);
     throw_system_error(saved, "cannot start a process to decode " + name);
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child_main(fds[1], work);
+    child_main(result_fd, fds[1], work);
   }
   ::close(fds[1]);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  std::string data;
-  std::vector<char> chunk(1 << 20);
-  bool timed_out = false;
+  return {.name = std::move(name), .pid = pid, .fd = fds[0], .result_fd = result_fd,
+          .deadline = std::chrono::steady_clock::now() +
+                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(timeout_s)),
+          .timeout_s = timeout_s};
+}
+
+// Reads what the children have sent until one of them closes its pipe or runs out of time;
+// returns that child's index in `children`.
+std::size_t wait_for_one(std::vector<Child>& children, std::vector<char>& chunk) {
   while (true) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      break;
+    const auto now = std::chrono::steady_clock::now();
+    long long wait_ms = 1000;
+    std::vector<pollfd> fds;
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      const long long left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(children[i].deadline - now).count();
+      if (left <= 0) {
+        children[i].timed_out = true;
+        return i;
+      }
+      wait_ms = std::min(wait_ms, left);
+      fds.push_back({.fd = children[i].fd, .events = POLLIN, .revents = 0});
     }
-    pollfd p{.fd = fds[0], .events = POLLIN, .revents = 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;
-    const ssize_t n = ::read(fds[0], chunk.data(), chunk.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // end of file: the child closed its end or died
-    data.append(chunk.data(), static_cast<std::size_t>(n));
+    const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(wait_ms));
+    if (ready <= 0) continue;  // EINTR or a deadline to check
+    for (std::size_t i = 0; i < fds.size(); ++i) {
+      if (fds[i].revents == 0) continue;
+      const ssize_t n = ::read(fds[i].fd, chunk.data(), chunk.size());
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return i;  // end of file: the child closed its end or died
+      // The child writes nothing here; anything read is ignored until end of file.
+    }
   }
-  ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
+}
+
+// Reaps a child whose pipe closed or whose time ran out, and turns its end into the result.
+DecodedRaw finish_child(Child& child) {
+  ::close(child.fd);
+  struct CloseResult {
+    int fd;
+    ~CloseResult() { ::close(fd); }
+  } close_result{child.result_fd};
+  if (child.timed_out) ::kill(child.pid, SIGKILL);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (::waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (timed_out) {
-    throw Error({.file = name}, "decode timed out after " + std::to_string(timeout_s) +
+  const std::string& name = child.name;
+  if (child.timed_out) {
+    throw Error({.file = name}, "decode timed out after " + std::to_string(child.timeout_s) +
                                     " s: the decoding process was killed");
   }
   if (WIFSIGNALED(status)) {
@@ -248,7 +300,74 @@ DecodedRaw run_decode_isolated(std::string_view file, const std::function<Decode
     throw Error({.file = name}, "decode failed: the decoding process exited with status " +
                                     std::to_string(WEXITSTATUS(status)));
   }
-  return deserialize(data, name);
+  struct stat info {};
+  if (::fstat(child.result_fd, &info) != 0) throw_system_error(errno, "cannot read the decoded result of " + name);
+  const auto size = static_cast<std::size_t>(info.st_size);
+  if (size == 0) throw Error({.file = name}, "decode failed: the decoding process sent no result");
+  // MAP_POPULATE: the pages are mapped in one call, not faulted in one by one.
+  void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, child.result_fd, 0);
+  if (mapped == MAP_FAILED) throw_system_error(errno, "cannot map the decoded result of " + name);
+  struct Unmap {
+    void* at;
+    std::size_t size;
+    ~Unmap() { ::munmap(at, size); }
+  } unmap{mapped, size};
+  return deserialize(std::string_view(static_cast<const char*>(mapped), size), name);
+}
+
+}  // namespace
+
+DecodedRaw run_decode_isolated(std::string_view file, const std::function<DecodedRaw()>& work,
+                               double timeout_s) {
+  check_timeout(timeout_s);
+  std::vector<Child> children;
+  children.push_back(start_child(std::string(file), work, timeout_s));
+  std::vector<char> chunk(256);
+  wait_for_one(children, chunk);
+  return finish_child(children.front());
+}
+
+std::vector<DecodedRaw> decode_raw_files_isolated(const std::vector<std::filesystem::path>& paths,
+                                                  unsigned processes, const DecodeLimits& limits,
+                                                  double timeout_s) {
+  check_timeout(timeout_s);
+  if (processes == 0) throw Error({.field = "processes", .expected = ">= 1"}, "bad number of decoding processes");
+  std::vector<DecodedRaw> results(paths.size());
+  std::vector<std::exception_ptr> errors(paths.size());
+  std::vector<Child> running;
+  std::vector<std::size_t> running_index;
+  std::vector<char> chunk(256);
+  std::size_t next = 0;
+  bool failed = false;
+  // After the first failure no new child starts; the running ones finish, so every file
+  // before the failing one has been decoded and the error reported is the first in order.
+  while (next < paths.size() || !running.empty()) {
+    while (!failed && next < paths.size() && running.size() < processes) {
+      const std::filesystem::path& path = paths[next];
+      try {
+        running.push_back(start_child(path.string(), [&] { return decode_raw_file(path, limits); }, timeout_s));
+        running_index.push_back(next);
+      } catch (...) {
+        errors[next] = std::current_exception();
+        failed = true;
+      }
+      ++next;
+    }
+    if (running.empty()) break;
+    const std::size_t done = wait_for_one(running, chunk);
+    const std::size_t index = running_index[done];
+    try {
+      results[index] = finish_child(running[done]);
+    } catch (...) {
+      errors[index] = std::current_exception();
+      failed = true;
+    }
+    running.erase(running.begin() + static_cast<std::ptrdiff_t>(done));
+    running_index.erase(running_index.begin() + static_cast<std::ptrdiff_t>(done));
+  }
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+  return results;
 }
 
 DecodedRaw decode_raw_file_isolated(const std::filesystem::path& path, const DecodeLimits& limits,

@@ -3,7 +3,6 @@
 #include "rv/raw/raw_decoder.hpp"
 
 #include <libraw/libraw.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <system_error>
 
 #include "rv/core/error.hpp"
+#include "huge_pages.hpp"
 #include "libraw_checks.hpp"
 
 namespace rv::raw {
@@ -57,20 +57,6 @@ std::optional<std::string> camera_clock(std::time_t timestamp) {
   char text[32];
   if (std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &local) == 0) return std::nullopt;
   return std::string(text);
-}
-
-// Asks Linux for transparent huge pages on a fresh, untouched buffer (THP "madvise" mode):
-// first touches of a 24 MB mosaic otherwise cost ~6000 page faults, which on a virtual
-// machine take longer than the copy itself (tools/bench/decode_bench.sh). Advice only:
-// failure changes nothing.
-void advise_huge_pages(const void* data, std::size_t bytes) {
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto begin = reinterpret_cast<std::uintptr_t>(data);  // NOLINT(performance-no-int-to-ptr)
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(kHuge - 1);
-  if (last > first) {
-    (void)::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // NOLINT
-  }
 }
 
 double setting(float value, std::string_view name, std::string_view field) {
@@ -132,22 +118,15 @@ DecodedRaw unpack_and_check(LibRaw& processor, detail::DataErrorCounter& errors,
   // Rows are appended rather than written into a zero-filled vector: at 12 MP the zero fill
   // and its page faults cost as much as the copy (tools/bench/decode_bench.sh).
   mosaic.dn.reserve(mosaic.width * mosaic.height);
-  advise_huge_pages(mosaic.dn.data(), mosaic.dn.capacity() * sizeof(std::uint16_t));
-  out.saturated.reserve(mosaic.width * mosaic.height);
-  advise_huge_pages(out.saturated.data(), out.saturated.capacity());
-  out.saturated.resize(mosaic.width * mosaic.height);
+  detail::advise_huge_pages(mosaic.dn.data(), mosaic.dn.capacity() * sizeof(std::uint16_t));
   const std::size_t stride = d.sizes.raw_pitch / 2;
   const std::uint16_t white = m.white_level_dn;
   std::uint16_t largest = 0;
   for (std::size_t y = 0; y < mosaic.height; ++y) {
     const std::uint16_t* row = d.rawdata.raw_image + (y + m.top_margin) * stride + m.left_margin;
     mosaic.dn.insert(mosaic.dn.end(), row, row + mosaic.width);
-    // The row is still in cache: mask and maximum in one vectorisable pass over it.
-    std::uint8_t* sat = out.saturated.data() + y * mosaic.width;
-    for (std::size_t x = 0; x < mosaic.width; ++x) {
-      sat[x] = static_cast<std::uint8_t>(row[x] >= white);
-      largest = std::max(largest, row[x]);
-    }
+    // The row is still in cache: its maximum in one vectorisable pass.
+    for (std::size_t x = 0; x < mosaic.width; ++x) largest = std::max(largest, row[x]);
   }
   const std::uint32_t needed = std::max<std::uint32_t>(largest, white);
   int bits = 1;

@@ -112,3 +112,44 @@ TEST_CASE("bad series input is refused with a clear error") {
   bad[0][1] = 0.0;
   CHECK_THROWS_AS(rv::calib::fit_sphere(sim.frames, bad), rv::Error);
 }
+
+TEST_CASE("one source setting at many speeds: the non-linearity is reported unidentifiable, the shutter table is not") {
+  // Within one setting every speed's actual time absorbs a signal-dependent response, so the
+  // non-linearity must be held at 0 and named, not fitted with a ballooning σ.
+  rv::test::SphereSimSetup setup;
+  setup.settings = 1;
+  setup.first_level_fraction = 0.6;  // nothing near saturation: the sim is linear there
+  const auto sim = rv::test::simulate_sphere_series(setup, rv::test::test_sensor(5));
+  const auto r = rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
+  REQUIRE(r.unidentifiable.size() == 1);  // the non-linearity and nothing else
+  CHECK(mentions(r.unidentifiable, "non-linearity"));
+  for (const auto& c : r.channels) CHECK_FALSE(c.nonlinearity.value);
+  double gauge = 0.0;
+  for (const auto& s : r.shutter)
+    if (s.ratio.note.rfind("gauge", 0) == 0) gauge = s.nominal_s;
+  const double g = rv::test::gauge_ratio(sim, gauge);
+  REQUIRE(r.shutter.size() == setup.exposures_s.size());
+  for (std::size_t k = 0; k < r.shutter.size(); ++k) {
+    REQUIRE(r.shutter[k].ratio.value);
+    INFO("speed " << r.shutter[k].nominal_s);
+    // Target (issue 6): shutter ratios within 0.1 %, and within 4σ. σ is not inflated by a
+    // degenerate non-linearity: below 0.1 % wherever the signal is 1/60 of the span or more
+    // (at 1/1000 s it is ~10 DN, so shot and read noise alone give ~0.2 %).
+    const double truth = sim.actual_over_nominal[k] / g;
+    CHECK(std::abs(*r.shutter[k].ratio.value / truth - 1.0) < 1e-3);
+    CHECK(std::abs(*r.shutter[k].ratio.value - truth) <= 4.0 * r.shutter[k].ratio.sigma);  // gauge: 0 <= 0
+    if (r.shutter[k].nominal_s >= 1.0 / 250) CHECK(r.shutter[k].ratio.sigma < 1e-3);
+  }
+}
+
+TEST_CASE("two source settings at one speed: the non-linearity is fitted") {
+  rv::test::SphereSimSetup setup;
+  setup.settings = 2;
+  setup.exposures_s = {1.0 / 60};
+  setup.level_step = 0.5;
+  setup.first_level_fraction = 0.8;
+  const auto sim = rv::test::simulate_sphere_series(setup, rv::test::test_sensor(6));
+  const auto r = rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
+  CHECK_FALSE(mentions(r.unidentifiable, "non-linearity"));
+  for (const auto& c : r.channels) CHECK(c.nonlinearity.value);
+}

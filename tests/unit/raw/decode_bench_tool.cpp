@@ -4,6 +4,8 @@
 //                                     (adjust_maximum_thr = 0), one decode in this process
 //   rv_raw_decode_bench rv FILE       seconds for rv::raw::decode_raw_file (the same LibRaw
 //                                     calls plus every check and the copy of the visible area)
+//   rv_raw_decode_bench isolated FILE the same in a child process (decode_raw_file_isolated,
+//                                     as every rview command decodes)
 #include <libraw/libraw.h>
 
 #include <algorithm>
@@ -17,6 +19,7 @@
 
 #include "rv/core/error.hpp"
 #include "rv/raw/dng_writer.hpp"
+#include "rv/raw/isolated_decode.hpp"
 #include "rv/raw/raw_decoder.hpp"
 
 namespace {
@@ -54,6 +57,9 @@ int time_mode(const std::string& which, const std::string& file) {
       std::cerr << file << ": LibRaw cannot decode it\n";
       return 1;
     }
+  } else if (which == "isolated") {
+    const auto decoded = rv::raw::decode_raw_file_isolated(file);
+    if (decoded.mosaic.dn.empty()) return 1;
   } else {
     const auto decoded = rv::raw::decode_raw_file(file);
     if (decoded.mosaic.dn.empty()) return 1;
@@ -70,10 +76,10 @@ int main(int argc, char** argv) {
     if (args.size() == 4 && args[0] == "write") {
       return write_mode(args[1], std::stoul(args[2]), std::stoul(args[3]));
     }
-    if (args.size() == 2 && (args[0] == "libraw" || args[0] == "rv")) {
+    if (args.size() == 2 && (args[0] == "libraw" || args[0] == "rv" || args[0] == "isolated")) {
       return time_mode(args[0], args[1]);
     }
-    std::cerr << "usage: rv_raw_decode_bench write OUT.dng WIDTH HEIGHT | libraw FILE | rv FILE\n";
+    std::cerr << "usage: rv_raw_decode_bench write OUT.dng WIDTH HEIGHT | libraw FILE | rv FILE | isolated FILE\n";
     return 2;
   } catch (const std::exception& error) {
     std::cerr << "rv_raw_decode_bench: " << error.what() << '\n';

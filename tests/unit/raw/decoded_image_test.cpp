@@ -21,13 +21,11 @@ DecodedRaw synthetic(CfaPattern cfa, std::size_t w, std::size_t h,
   raw.metadata.cfa = cfa;
   raw.metadata.black_level_dn = blacks;
   raw.metadata.white_level_dn = white;
-  raw.saturated.assign(w * h, 0);
   return raw;
 }
 
 void set_dn(DecodedRaw& raw, std::size_t x, std::size_t y, std::uint16_t value) {
   raw.mosaic.dn[raw.mosaic.index(x, y)] = value;
-  raw.saturated[raw.mosaic.index(x, y)] = value >= raw.metadata.white_level_dn ? 1 : 0;
 }
 
 TEST_CASE("planes: R, G1 (red rows), G2 (blue rows), B, each minus its own black level") {

@@ -6,7 +6,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "raw_test_support.hpp"
 #include "rv/core/error.hpp"
@@ -31,7 +34,7 @@ std::string isolated_error(const std::string& file, const std::function<DecodedR
   return {};
 }
 
-TEST_CASE("an isolated decode returns the same mosaic, mask and metadata as a direct one") {
+TEST_CASE("an isolated decode returns the same mosaic and metadata as a direct one") {
   const TempDir dir("raw-isolated");
   const auto mosaic = make_test_mosaic(40, 30, CfaPattern::grbg);
   write_dng(dir / "rig.dng", mosaic, make_test_metadata());
@@ -42,7 +45,7 @@ TEST_CASE("an isolated decode returns the same mosaic, mask and metadata as a di
   CHECK(isolated.mosaic.black_level_dn == direct.mosaic.black_level_dn);
   CHECK(isolated.mosaic.white_level_dn == direct.mosaic.white_level_dn);
   CHECK(isolated.mosaic.bits_per_sample == direct.mosaic.bits_per_sample);
-  CHECK(isolated.saturated == direct.saturated);
+  CHECK(isolated.metadata.white_level_dn == direct.metadata.white_level_dn);  // so saturated(i) agrees
   CHECK(raw_metadata_to_json(isolated.metadata) == raw_metadata_to_json(direct.metadata));
 }
 
@@ -111,6 +114,31 @@ TEST_CASE("the time limit must be a finite positive number") {
         (void)run_decode_isolated("x", [] { return DecodedRaw{}; }, bad),
         doctest::Contains("field 'timeout_s'"), Error);
   }
+}
+
+TEST_CASE("a batch decodes in several processes, keeps the order, and reports the first bad file") {
+  const TempDir dir("raw-isolated-batch");
+  std::vector<std::filesystem::path> paths;
+  std::vector<RawMosaic> written;
+  for (int i = 0; i < 5; ++i) {
+    written.push_back(make_test_mosaic(24 + 2 * static_cast<std::size_t>(i), 24, CfaPattern::rggb));
+    paths.push_back(dir / ("f" + std::to_string(i) + ".dng"));
+    write_dng(paths.back(), written.back(), make_test_metadata());
+  }
+  for (const unsigned processes : {1U, 2U, 3U}) {
+    const auto decoded = decode_raw_files_isolated(paths, processes);
+    REQUIRE(decoded.size() == paths.size());
+    for (std::size_t i = 0; i < paths.size(); ++i) CHECK(decoded[i].mosaic.dn == written[i].dn);
+  }
+  // Two bad files: whatever finishes first, the error names the first one in order.
+  {
+    std::ofstream(dir / "f1.dng", std::ios::trunc) << "not a raw file";
+    std::ofstream(dir / "f3.dng", std::ios::trunc) << "not one either";
+  }
+  for (const unsigned processes : {1U, 2U, 4U}) {
+    CHECK_THROWS_WITH_AS((void)decode_raw_files_isolated(paths, processes), doctest::Contains("f1.dng"), Error);
+  }
+  CHECK_THROWS_WITH_AS((void)decode_raw_files_isolated(paths, 0), doctest::Contains("processes"), Error);
 }
 
 }  // namespace

@@ -28,11 +28,10 @@ void check_rig_roundtrip(const RawMosaic& written, const DecodedRaw& decoded) {
   CHECK(decoded.mosaic.white_level_dn == written.white_level_dn);
   for (const auto black : decoded.metadata.black_level_dn) CHECK(black == written.black_level_dn);
   CHECK(decoded.metadata.white_level_dn == written.white_level_dn);
-  REQUIRE(decoded.saturated.size() == written.dn.size());
   std::size_t mismatched = 0;
   for (std::size_t i = 0; i < written.dn.size(); ++i) {
-    const std::uint8_t expected = written.dn[i] >= written.white_level_dn ? 1 : 0;
-    if (decoded.saturated[i] != expected) ++mismatched;
+    const bool expected = written.dn[i] >= written.white_level_dn;
+    if (decoded.saturated(i) != expected) ++mismatched;
   }
   CHECK(mismatched == 0);
   CHECK(decoded.data_error_count == 0);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <string_view>
+#include <vector>
 
 #include "rv/raw/raw_decoder.hpp"
 
@@ -19,6 +20,14 @@ inline constexpr double kDefaultDecodeTimeout_s = 60.0;
 DecodedRaw decode_raw_file_isolated(const std::filesystem::path& path,
                                     const DecodeLimits& limits = {},
                                     double timeout_s = kDefaultDecodeTimeout_s);
+
+// Several files, each decoded as decode_raw_file_isolated does, with up to `processes`
+// children at once (from this thread: no fork from a multi-threaded section). Results are
+// in the order of `paths`. If any file fails, no further child starts, the running ones
+// finish, and the error of the first failing file in `paths` order is thrown.
+std::vector<DecodedRaw> decode_raw_files_isolated(const std::vector<std::filesystem::path>& paths,
+                                                  unsigned processes, const DecodeLimits& limits = {},
+                                                  double timeout_s = kDefaultDecodeTimeout_s);
 
 // The mechanism, for any decode: runs `work` in a child and returns its result. `file` is
 // what errors name; `timeout_s` must be finite and > 0 (rv::Error otherwise).

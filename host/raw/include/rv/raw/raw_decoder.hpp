@@ -62,9 +62,11 @@ struct DecodedRaw {
   // bits_per_sample are the metadata's.
   RawMosaic mosaic{};
   RawMetadata metadata{};
-  // One byte per mosaic photosite: 1 where DN >= metadata.white_level_dn.
-  std::vector<std::uint8_t> saturated{};
   std::size_t data_error_count = 0;  // LibRaw data errors (always 0: any error is refused)
+  // A photosite is saturated where its DN reaches the file's true white level. No mask is
+  // stored: it would be a second 12 MB buffer per 12-MP frame, derived from the DNs alone
+  // (tools/bench/decode_bench.sh), and every consumer tests DN >= white_level_dn itself.
+  bool saturated(std::size_t index) const noexcept { return mosaic.dn[index] >= metadata.white_level_dn; }
 };
 
 // Decodes a file. rv::Error naming the file when it is missing, too large, not a raw file,
