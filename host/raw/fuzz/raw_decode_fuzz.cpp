@@ -20,13 +20,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const rv::Error&) {
     return 0;  // a refusal is the expected outcome for almost every input
   }
-  // What the decoder accepts must be a valid mosaic with one mask byte per photosite.
+  // What the decoder accepts must be a valid mosaic whose white level is above every black
+  // level (so saturated(i) is meaningful).
   try {
     raw->mosaic.validate();
   } catch (const rv::Error&) {
     std::abort();
   }
-  if (raw->saturated.size() != raw->mosaic.dn.size()) std::abort();
+  for (const auto black : raw->metadata.black_level_dn)
+    if (black >= raw->metadata.white_level_dn) std::abort();
   (void)rv::raw::cfa_channel_statistics(*raw);
   return 0;
 }
