@@ -10,6 +10,7 @@
 #   - runs the rig daemon on the simulated rig (rigd --sim: simulated GPIO, cameras serving
 #     that capture's raws, GNSS receiver and weather station on pseudo-terminals), fires a
 #     capture with rigctl, lists it, stops rigd and exports the session's GNSS/met history
+#   - checks the session's downloads against their recorded SHA-256 (rview ingest)
 #   - decodes the daemon's sky-mirror raw with LibRaw into calibrated-ready CFA planes (EXR)
 #   - photon transfer (EMVA 1288) on a small simulated flat-field series
 # Results go to out/demo/.
@@ -65,6 +66,9 @@ wait "$rigd_pid"
 trap - EXIT
 session=$(ls -d "$run"/sessions/sim-*)
 "$bin/firmware/apps/rigctl" export "$session" --out "$run/sensor-export"
+
+echo "=== ingest: the session's downloads re-hashed against what rigd recorded (read-only) ==="
+"$bin/host/cli/rview" ingest "$session" -o "$run/ingest.json"
 
 echo "=== RAW decoding (LibRaw): the daemon's sky-mirror raw ==="
 sky_raw=$(ls "$session"/captures/1/sky-*)

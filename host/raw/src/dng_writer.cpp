@@ -90,6 +90,8 @@ void set_text_tag(TIFF* tif, const TiffMessages& messages, std::uint32_t tag,
   if (!text.empty()) set_tag(tif, messages, tag, name, text.c_str());
 }
 
+constexpr ttag_t kImageNumberTag = 0x9211;
+
 // The EXIF IFD. libtiff writes it as a custom directory and returns its offset, which IFD0
 // then points to (TIFFTAG_EXIFIFD); writing it first keeps IFD0 written exactly once.
 std::uint64_t write_exif_directory(TIFF* tif, const TiffMessages& messages,
@@ -104,6 +106,14 @@ std::uint64_t write_exif_directory(TIFF* tif, const TiffMessages& messages,
           metadata.datetime_original.c_str());
   set_tag(tif, messages, EXIFTAG_FOCALLENGTH, "FocalLength", metadata.focal_length_mm);
   set_text_tag(tif, messages, EXIFTAG_BODYSERIALNUMBER, "BodySerialNumber", metadata.serial);
+  if (metadata.image_number) {
+    // ImageNumber (TIFF/EP 0x9211, also read from the EXIF IFD by LibRaw's EXIF parser): the
+    // camera's frame counter. libtiff's EXIF field set lacks it, so it is declared here.
+    static const TIFFFieldInfo kImageNumber[] = {
+        {kImageNumberTag, 1, 1, TIFF_LONG, FIELD_CUSTOM, 1, 0, const_cast<char*>("ImageNumber")}};  // NOLINT
+    if (TIFFMergeFieldInfo(tif, kImageNumber, 1) != 0) messages.fail("cannot declare the ImageNumber tag");
+    set_tag(tif, messages, kImageNumberTag, "ImageNumber", *metadata.image_number);
+  }
   std::uint64_t offset = 0;
   if (TIFFWriteCustomDirectory(tif, &offset) != 1) {
     messages.fail("cannot write the EXIF directory");

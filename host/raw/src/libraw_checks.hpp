@@ -7,7 +7,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <ctime>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -23,6 +25,13 @@ struct DataErrorCounter {
 };
 
 [[noreturn]] void refuse(std::string_view file, std::string what);
+
+// "not a raw file LibRaw can decode (... LibRaw open: <libraw_strerror>, code N)" for a
+// failed LibRaw step; a JPEG is named as such.
+std::string libraw_failure(const char* step, int code, bool looks_like_jpeg);
+
+// The camera clock as "YYYY-MM-DDTHH:MM:SS" from LibRaw's timestamp; none when unrecorded.
+std::optional<std::string> camera_clock(std::time_t timestamp);
 
 // Printable ASCII of a C string from the file (anything else becomes '?'), trailing blanks
 // removed: LibRaw copies maker strings byte for byte.

@@ -18,45 +18,14 @@
 namespace rv::raw {
 namespace {
 
+using detail::camera_clock;
+using detail::libraw_failure;
 using detail::refuse;
 
 void on_data_error(void* data, const char* /*file*/, const int offset) {
   auto* counter = static_cast<detail::DataErrorCounter*>(data);
   if (counter->count == 0) counter->first_offset = offset;
   ++counter->count;
-}
-
-std::string libraw_failure(const char* step, int code, bool looks_like_jpeg) {
-  std::string reason;
-  switch (code) {
-    case LIBRAW_FILE_UNSUPPORTED:
-      reason = looks_like_jpeg
-                   ? "is a JPEG image (it starts with the JPEG marker FF D8), not a raw file: it "
-                     "holds no raw sensor data"
-                   : "not a raw file LibRaw can decode (unsupported format, or no raw sensor "
-                     "data in it)";
-      break;
-    case LIBRAW_IO_ERROR: reason = "read error: the file is cut short or unreadable"; break;
-    case LIBRAW_DATA_ERROR: reason = "damaged raw data"; break;
-    case LIBRAW_UNSUFFICIENT_MEMORY:
-    case LIBRAW_TOO_BIG:
-    case LIBRAW_MEMPOOL_OVERFLOW: reason = "raw image too large for LibRaw's memory limit"; break;
-    case LIBRAW_REQUEST_FOR_NONEXISTENT_IMAGE: reason = "holds no raw image"; break;
-    default: reason = "LibRaw cannot decode it"; break;
-  }
-  return reason + " (LibRaw " + step + ": " + libraw_strerror(code) + ", code " +
-         std::to_string(code) + ")";
-}
-
-// The camera clock as "YYYY-MM-DDTHH:MM:SS". LibRaw turns the recorded local time into a
-// time_t with mktime (docs/formats/dng.md); localtime_r turns it back.
-std::optional<std::string> camera_clock(std::time_t timestamp) {
-  if (timestamp <= 0) return std::nullopt;
-  std::tm local{};
-  if (localtime_r(&timestamp, &local) == nullptr) return std::nullopt;
-  char text[32];
-  if (std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &local) == 0) return std::nullopt;
-  return std::string(text);
 }
 
 double setting(float value, std::string_view name, std::string_view field) {

@@ -5,6 +5,7 @@
 // the simulator's ground truth goes in a separate JSON. Tags and values: docs/formats/dng.md.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "rv/raw/raw_mosaic.hpp"
@@ -29,6 +30,7 @@ struct DngMetadata {
   double focal_length_mm = 50;        // EXIF FocalLength
   std::string datetime_original{};    // "YYYY:MM:DD HH:MM:SS" (EXIF form); required
   std::string software{};             // IFD0 Software; empty: left out
+  std::optional<std::uint32_t> image_number{};  // EXIF ImageNumber (frame counter); none: left out
   // XYZ -> camera native (DNG ColorMatrix1, row-major 3x3) under CalibrationIlluminant1
   // (D65), scaled so that the D65 white maps to a largest channel of 1.
   std::array<double, 9> color_matrix1 = kXyzToLinearSrgb;
