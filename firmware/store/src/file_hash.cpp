@@ -1,11 +1,11 @@
-#include "file_hash.hpp"
+#include "rv/firmware/file_hash.hpp"
 
 #include <fstream>
 #include <vector>
 
 #include "rv/firmware/sha256.hpp"
 
-namespace rv::firmware::detail {
+namespace rv::firmware {
 
 std::optional<StoredFile> hash_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -26,4 +26,4 @@ std::optional<StoredFile> hash_file(const std::filesystem::path& path) {
       .file_name = path.filename().string(), .sha256 = to_hex(hash.finish()), .size_bytes = size};
 }
 
-}  // namespace rv::firmware::detail
+}  // namespace rv::firmware

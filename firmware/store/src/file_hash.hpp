@@ -1,14 +1,9 @@
 #pragma once
-// The SHA-256 and size of a file already on disk (private to the store): used by recovery and
-// by check_capture to compare what is there with what the database recorded.
-#include <filesystem>
-#include <optional>
-
-#include "rv/firmware/capture_record.hpp"
+// The store's own code calls it as detail::hash_file (rv/firmware/file_hash.hpp).
+#include "rv/firmware/file_hash.hpp"
 
 namespace rv::firmware::detail {
 
-// nullopt when the file cannot be opened or read.
-std::optional<StoredFile> hash_file(const std::filesystem::path& path);
+using rv::firmware::hash_file;
 
 }  // namespace rv::firmware::detail

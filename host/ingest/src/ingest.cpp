@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <ctime>
-#include <fstream>
 #include <map>
 #include <set>
 
 #include "rv/core/error.hpp"
-#include "rv/firmware/sha256.hpp"
+#include "rv/firmware/file_hash.hpp"
 #include "rv/ingest/card_matching.hpp"
 #include "rv/raw/raw_identity.hpp"
 
@@ -17,23 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// SHA-256 and size of a file, streamed.
-std::pair<std::string, std::uintmax_t> hash_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error({.file = path.string()}, "cannot read the file");
-  firmware::Sha256 sha;
-  std::vector<char> buffer(1 << 20);
-  std::uintmax_t size = 0;
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto got = static_cast<std::size_t>(in.gcount());
-    sha.update(buffer.data(), got);
-    size += got;
-  }
-  if (in.bad()) throw Error({.file = path.string()}, "read error");
-  return {firmware::to_hex(sha.finish()), size};
-}
 
 json verify_stored(const SessionCatalogue& s, const CatalogueCapture& c, const CatalogueCamera& cam,
                    IngestSummary& summary, bool verify) {
@@ -45,15 +27,14 @@ json verify_stored(const SessionCatalogue& s, const CatalogueCapture& c, const C
   } else if (!fs::is_regular_file(path)) {
     problem = "missing from the session directory";
   } else if (verify) {
-    try {
-      const auto [hash, size] = hash_file(path);
-      if (size != static_cast<std::uintmax_t>(*cam.size_bytes))
-        problem = "size " + std::to_string(size) + " B, the session recorded " + std::to_string(*cam.size_bytes) + " B";
-      else if (hash != *cam.sha256)
-        problem = "SHA-256 " + hash + " differs from the recorded " + *cam.sha256;
-    } catch (const Error& e) {
-      problem = e.what();
-    }
+    const std::optional<firmware::StoredFile> found = firmware::hash_file(path);
+    if (!found)
+      problem = "cannot be read";
+    else if (found->size_bytes != static_cast<std::uint64_t>(*cam.size_bytes))
+      problem = "size " + std::to_string(found->size_bytes) + " B, the session recorded " +
+                std::to_string(*cam.size_bytes) + " B";
+    else if (found->sha256 != *cam.sha256)
+      problem = "SHA-256 " + found->sha256 + " differs from the recorded " + *cam.sha256;
   }
   j["status"] = problem.empty() ? (verify ? "verified" : "present") : "bad";
   if (!problem.empty()) j["problem"] = problem;
