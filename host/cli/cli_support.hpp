@@ -32,5 +32,6 @@ void add_calib_sphere_command(CLI::App& calib, const GlobalOptions& options);
 // `rview apply-calib` (host/cli/apply_calib_command.cpp).
 void add_apply_calib_commands(CLI::App& app, const GlobalOptions& options);
 void add_ingest_commands(CLI::App& app, const GlobalOptions& options);
+void add_lwir_commands(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace rv::cli

@@ -4,7 +4,8 @@
 add_library(rv_lwir
   src/lwir_frame.cpp
   src/clear_sky_angular.cpp
-  src/panorama.cpp)
+  src/panorama.cpp
+  src/frame_list.cpp)
 target_include_directories(rv_lwir PUBLIC include)
 target_link_libraries(rv_lwir PUBLIC rv_core rv_image rv_sphere)
 rv_set_warnings(rv_lwir)
