@@ -4,3 +4,4 @@ install(DIRECTORY data/ DESTINATION share/renderview)
 
 add_subdirectory(ptc)
 add_subdirectory(radiometric)
+add_subdirectory(mirror)

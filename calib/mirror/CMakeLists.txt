@@ -1,0 +1,25 @@
+# rv_calib_mirror: the mirror-camera models and their calibration (issue 8). The unified
+# (Geyer–Daniilidis / Mei) projection with its analytic inverse, the exact model of a
+# perspective camera looking into a paraboloid (ray–paraboloid intersection, reflection,
+# Newton on the reflection law for the forward projection), chessboard corners through the
+# mirror (OpenCV), the rim circle, the Ceres bundle adjustment with covariance, the result
+# file (docs/formats/mirror-calibration.md) and the run report. Equations:
+# docs/reference/mirror-model.md. It never reuses the virtual rig's optics (rv_sim_optics):
+# the simulator is the independent truth it is tested against (DESIGN.md, "Honest validation").
+find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+add_library(rv_calib_mirror STATIC
+  src/unified_model.cpp
+  src/exact_mirror_model.cpp
+  src/unified_fit.cpp
+  src/chessboard_corners.cpp
+  src/rim_circle.cpp
+  src/mirror_initialisation.cpp
+  src/mirror_calibration.cpp
+  src/mirror_calibration_json.cpp
+  )
+target_include_directories(rv_calib_mirror PUBLIC include PRIVATE src)
+target_link_libraries(rv_calib_mirror
+  PUBLIC rv_core nlohmann_json::nlohmann_json
+  PRIVATE rv_report Ceres::ceres opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+rv_set_warnings(rv_calib_mirror)
