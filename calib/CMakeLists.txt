@@ -4,4 +4,5 @@ install(DIRECTORY data/ DESTINATION share/renderview)
 
 add_subdirectory(ptc)
 add_subdirectory(radiometric)
+add_subdirectory(color)
 add_subdirectory(mirror)

@@ -31,6 +31,10 @@ void add_calib_commands(CLI::App& app, const GlobalOptions& options);
 void add_calib_sphere_command(CLI::App& calib, const GlobalOptions& options);
 // `rview calib mirror` on the calib group (host/cli/calib_mirror_command.cpp).
 void add_calib_mirror_command(CLI::App& calib, const GlobalOptions& options);
+// `rview calib checker` on the calib group (host/cli/calib_checker_command.cpp).
+void add_calib_checker_command(CLI::App& calib, const GlobalOptions& options);
+// `rview validate …` (host/cli/validate_commands.cpp).
+void add_validate_commands(CLI::App& app, const GlobalOptions& options);
 // `rview apply-calib` (host/cli/apply_calib_command.cpp).
 void add_apply_calib_commands(CLI::App& app, const GlobalOptions& options);
 void add_ingest_commands(CLI::App& app, const GlobalOptions& options);
