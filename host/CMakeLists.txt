@@ -4,7 +4,12 @@
 #   image     radiance images (planes per band + masks) and their EXR / PNG / TIFF / JSON I/O
 #   report    run reports: JSON + CSV + PNG plots of error against run time
 #   sun       solar position (NREL SPA)
-#   raw       raw files: DNG writing (libtiff)
+#   atmosphere clear-sky solar spectrum (SPECTRL2), air mass, precipitable water
+#   thermal   Planck radiance (spectral, band, response-weighted), brightness temperature
+#   raw       raw files: DNG writing (libtiff), decoding (LibRaw), raw identity
+#   ingest    rview ingest: session downloads verified, camera-card files matched
+#   sphere    the latitude-longitude sphere of radiance (provenance, uncertainty)
+#   lwir      tripod LWIR frames stitched into a sphere map, zenith filled
 #   sim       the virtual rig (see sim/CMakeLists.txt)
 #   cli       the rview executable and its subcommands
 find_package(Threads REQUIRED)
@@ -16,6 +21,8 @@ add_subdirectory(color)
 add_subdirectory(image)
 add_subdirectory(report)
 add_subdirectory(sun)
+add_subdirectory(atmosphere)
+add_subdirectory(thermal)
 add_subdirectory(raw)
 add_subdirectory(ingest)
 add_subdirectory(sphere)

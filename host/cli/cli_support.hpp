@@ -39,5 +39,9 @@ void add_validate_commands(CLI::App& app, const GlobalOptions& options);
 void add_apply_calib_commands(CLI::App& app, const GlobalOptions& options);
 void add_ingest_commands(CLI::App& app, const GlobalOptions& options);
 void add_lwir_commands(CLI::App& app, const GlobalOptions& options);
+// `rview clear-sky` (host/cli/clear_sky_commands.cpp) and `rview thermal`
+// (host/cli/thermal_commands.cpp).
+void add_clear_sky_commands(CLI::App& app, const GlobalOptions& options);
+void add_thermal_commands(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace rv::cli

@@ -86,10 +86,12 @@ rv_cli_test(simulate_bad_exposure 2 "--exposures"
   COMMAND ${RVIEW} simulate sphere --rig ${RV_SIM_RIG} --out ${RV_CLI_OUT}/sim-exp --exposures 60)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sun_cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/clear_sky_cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/thermal_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/decode_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/calib_ptc_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/calib_sphere_cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/calib_checker_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ingest_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/lwir_cli.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/calib_checker_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/calib_mirror_cli.cmake)
