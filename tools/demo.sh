@@ -13,6 +13,9 @@
 #   - checks the session's downloads against their recorded SHA-256 (rview ingest)
 #   - decodes the daemon's sky-mirror raw with LibRaw into calibrated-ready CFA planes (EXR)
 #   - photon transfer (EMVA 1288) on a small simulated flat-field series
+#   - colour: a ColorChecker photographed by the simulated sensor, calibrated and rendered
+#     against the photograph (rview validate colorchecker, rview calib checker)
+#   - the clear-sky solar spectrum (SPECTRL2) and a band blackbody radiance
 # Results go to out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -82,5 +85,19 @@ rm -rf "$out/ptc-series" && mkdir -p "$out/ptc-report"
   > /dev/null
 "$bin/host/cli/rview" calib ptc --series "$out/ptc-series" --constant-irradiance \
   -o "$out/ptc.json" --report-dir "$out/ptc-report"
+
+echo "=== colour: a ColorChecker photographed by the simulated sensor, rendered vs photographed (the seed's Figure 5) ==="
+rm -rf "$out/colorchecker"
+"$bin/host/cli/rview" validate colorchecker --simulate "$out/colorchecker" \
+  -o "$out/colorchecker/validation.json" --side-by-side "$out/colorchecker/side-by-side.png"
+mkdir -p "$out/colorchecker/report"
+"$bin/host/cli/rview" calib checker "$out/colorchecker/chart.exr" \
+  --illuminant "$out/colorchecker/irradiance.csv" --reflectances colorchecker-ohta \
+  -o "$out/colorchecker/colour.json" --report-dir "$out/colorchecker/report"
+
+echo "=== sun and sky: clear-sky solar spectrum (SPECTRL2) and 8-12 um blackbody radiance ==="
+"$bin/host/cli/rview" clear-sky spectrum --zenith 40 --day-of-year 172 --ozone 0.3 --turbidity 0.1 \
+  --temperature 20 --humidity 50 -o "$out/clear-sky-spectrum.csv"
+"$bin/host/cli/rview" thermal radiance --band 8:12um --temperature 300K
 
 echo "demo outputs in $out/"
