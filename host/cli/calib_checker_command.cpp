@@ -12,9 +12,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +24,7 @@
 #include "rv/core/build_info.hpp"
 #include "rv/core/error.hpp"
 #include "rv/image/exr_io.hpp"
+#include "rv/image/sidecar.hpp"
 #include "rv/report/stopwatch.hpp"
 #include "rv/spectral/band.hpp"
 #include "rv/spectral/spectral_library.hpp"
@@ -47,19 +46,7 @@ struct CheckerArgs {
 
 // The camera response a radiometric calibration names (its inputs.camera_response).
 std::string calibration_camera_response(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw Error(
-        {.file = path, .field = "--calib", .expected = "a readable rv.calib.radiometric/1 JSON"},
-        "cannot open the calibration");
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error({.file = path, .expected = "JSON"}, std::string("malformed JSON: ") + e.what());
-  }
+  const nlohmann::json doc = image::read_json_file(path);  // names the file, and line:column
   if (!doc.is_object() || doc.value("schema", "") != "rv.calib.radiometric/1") {
     throw Error({.file = path, .field = "schema", .expected = "rv.calib.radiometric/1"},
                 "not a radiometric calibration");

@@ -10,6 +10,7 @@ add_test(NAME cli.validate_colorchecker_setup
 '$<TARGET_FILE:rview>' chart predict -o '${RV_CC_OUT}/tiny.exr' --patch-px 1 --gap-px 1 > /dev/null && \
 echo '{\"corners_px\": [[7.5,7.5],[287.5,7.5],[287.5,191.5],[7.5,191.5]]}' > '${RV_CC_OUT}/pred-corners.json' && \
 echo '{\"corners_px\": [[7.5,7.5],[287.5,191.5],[287.5,7.5],[7.5,191.5]]}' > '${RV_CC_OUT}/bowtie.json' && \
+echo '{\"corners_px\": [[7.5,7.5],' > '${RV_CC_OUT}/truncated.json' && \
 echo '{\"schema\": \"rv.calib.radiometric/1\", \"inputs\": {\"camera_response\": \"nikon-d200\"}}' > '${RV_CC_OUT}/radiometric.json'")
 set_tests_properties(cli.validate_colorchecker_setup PROPERTIES FIXTURES_SETUP rv_checker_inputs
                      ENVIRONMENT "RV_DATA_DIR=${RV_SOURCE_DATA_DIR}")
@@ -70,6 +71,11 @@ rv_cli_test(calib_checker_missing_image 1 "nope\\.exr"
 rv_cli_test(calib_checker_bad_calib 1 "pred-corners\\.json.*rv\\.calib\\.radiometric/1"
   NO_FILE ${RV_CC_OUT}/badcal.json
   COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/pred.exr --calib ${RV_CC_OUT}/pred-corners.json -o ${RV_CC_OUT}/badcal.json)
+# A corner file cut short: the file and the line and column of the end are named.
+rv_cli_test(calib_checker_truncated_corners 1 "truncated\\.json:[12]:[0-9]+"
+  NO_FILE ${RV_CC_OUT}/trunc.json
+  COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/pred.exr --corners ${RV_CC_OUT}/truncated.json -o ${RV_CC_OUT}/trunc.json)
 set_tests_properties(cli.validate_colorchecker_json cli.calib_checker_predicted_theory cli.calib_checker_calib_response cli.calib_checker_no_chart
                      cli.calib_checker_bad_corners cli.calib_checker_missing_image cli.calib_checker_bad_calib
+                     cli.calib_checker_truncated_corners
                      PROPERTIES FIXTURES_REQUIRED rv_checker_inputs)

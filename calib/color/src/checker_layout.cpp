@@ -1,13 +1,12 @@
 #include "rv/calib/checker_layout.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "rv/core/error.hpp"
+#include "rv/image/sidecar.hpp"
 
 namespace rv::calib {
 namespace {
@@ -83,22 +82,7 @@ std::vector<PatchRegion> patch_regions(const ChartCorners& corners, double inner
 }
 
 ChartCorners read_corners_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw Error({.file = path.string(),
-                 .field = "--corners",
-                 .expected = "a readable corner sidecar (JSON)"},
-                "cannot open the corner file");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error({.file = path.string(), .expected = "JSON"},
-                std::string("malformed JSON: ") + e.what());
-  }
+  const nlohmann::json doc = image::read_json_file(path);  // names the file, and line:column
   if (!doc.is_object()) {
     throw Error({.file = path.string(), .expected = "a JSON object"}, "malformed corner file");
   }
