@@ -48,7 +48,7 @@ RawIdentity read_raw_identity(const std::filesystem::path& path) {
   const int opened = processor->open_file(path.c_str());
   if (opened != LIBRAW_SUCCESS) detail::refuse(name, detail::libraw_failure("open", opened, jpeg));
   const auto& d = processor->imgdata;
-  if (d.idata.filters == 0 && d.rawdata.sizes.raw_width == 0)
+  if (d.sizes.raw_width == 0 || d.sizes.raw_height == 0)
     detail::refuse(name, "holds no raw image");
   RawIdentity id;
   id.make = detail::printable(d.idata.make);
