@@ -48,6 +48,8 @@ class Reader {
     return at;
   }
   void bytes(void* out, std::size_t size) { std::memcpy(out, take(size), size); }
+  // Skips the padding up to the next multiple of `n` bytes from the start.
+  void align(std::size_t n) { (void)take((n - pos_ % n) % n); }
   std::uint64_t size() {
     std::uint64_t value = 0;
     bytes(&value, sizeof value);
@@ -83,6 +85,9 @@ std::string serialize_header(const DecodedRaw& raw) {
   put_size(out, static_cast<std::uint64_t>(raw.mosaic.bits_per_sample));
   put_size(out, raw.data_error_count);
   put_size(out, raw.mosaic.dn.size());
+  // The DNs start at a multiple of 8 bytes: the mapping is page-aligned, so they are read
+  // in place as properly aligned 16-bit values (the metadata JSON has any length).
+  out.resize((out.size() + 7) / 8 * 8, '\0');
   return out;
 }
 
@@ -140,6 +145,7 @@ DecodedRaw deserialize(std::string_view data, std::string_view file) {
     throw Error({.file = std::string(file)}, "decode failed: inconsistent result from the "
                                              "decoding process");
   }
+  in.align(8);  // serialize_header pads to 8 bytes
   // One pass from the shared result into the mosaic (no zero fill first).
   const auto* dn = reinterpret_cast<const std::uint16_t*>(in.take(dn_count * sizeof(std::uint16_t)));  // NOLINT
   raw.mosaic.dn.reserve(dn_count);

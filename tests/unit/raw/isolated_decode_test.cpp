@@ -116,6 +116,20 @@ TEST_CASE("the time limit must be a finite positive number") {
   }
 }
 
+TEST_CASE("an isolated decode is whole whatever the length of the metadata before the DNs") {
+  // The metadata JSON has any length; the DNs after it must come back bit for bit and aligned.
+  const TempDir dir("raw-isolated-align");
+  const auto mosaic = make_test_mosaic(24, 24, CfaPattern::rggb);
+  for (const std::string serial : {"A", "AB", "ABC", "ABCD", "ABCDEFG"}) {
+    auto metadata = make_test_metadata();
+    metadata.serial = serial;
+    write_dng(dir / "s.dng", mosaic, metadata);
+    const auto isolated = decode_raw_file_isolated(dir / "s.dng", {}, 30.0);
+    CHECK(isolated.metadata.serial == serial);
+    CHECK(isolated.mosaic.dn == mosaic.dn);
+  }
+}
+
 TEST_CASE("a batch decodes in several processes, keeps the order, and reports the first bad file") {
   const TempDir dir("raw-isolated-batch");
   std::vector<std::filesystem::path> paths;
