@@ -25,13 +25,15 @@ add_executable(rview
   bundle_command.cpp
   render_command.cpp
   render_validation_commands.cpp
-  report_plot_command.cpp)
+  report_plot_command.cpp
+  report_html_command.cpp
+  batch_command.cpp)
 target_link_libraries(rview PRIVATE rv_core rv_spectral rv_color rv_image rv_report rv_sun rv_raw
                       rv_sim_world rv_sim_optics rv_sim_sensor rv_sim_captures rv_rig_config rv_calib_ptc rv_calib_radiometric rv_calib_mirror
                       rv_calib_color rv_sim_chart
                       rv_atmosphere rv_thermal
                       rv_ingest rv_lwir rv_sphere rv_skyfill rv_unwarp rv_bundle
-                      rv_brdf rv_geometry rv_render rv_render_scene rv_render_validation
+                      rv_brdf rv_geometry rv_render rv_render_scene rv_render_validation rv_composite rv_batch
                       CLI11::CLI11)
 rv_set_warnings(rview)
 install(TARGETS rview RUNTIME DESTINATION bin)

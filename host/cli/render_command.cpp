@@ -8,9 +8,12 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli_support.hpp"
+#include "render_scene.hpp"
+#include "rv/composite/composite_job.hpp"
 #include "rv/core/error.hpp"
 #include "rv/geometry/mesh_checks.hpp"
 #include "rv/geometry/mesh_io.hpp"
@@ -22,8 +25,8 @@
 #include "rv/report/stopwatch.hpp"
 
 namespace rv::cli {
-namespace {
 namespace fs = std::filesystem;
+namespace {
 
 struct RenderArgs {
   std::string scene, output, mode;
@@ -36,10 +39,8 @@ struct RenderArgs {
   std::int64_t seed = -1;
 };
 
-void run_render(const GlobalOptions& options, const RenderArgs& a) {
-  const report::Stopwatch clock;
-  render::SceneDescription d = render::read_scene_file(a.scene);
-  // Command-line settings override the scene file's [render] table.
+// Command-line settings override the scene file's [render] table.
+void apply_overrides(render::SceneDescription& d, const RenderArgs& a) {
   if (a.spp > 0) d.settings.max_spp = a.spp;
   if (a.time_s > 0) d.settings.time_limit_s = a.time_s;
   if (a.target_error > 0) {
@@ -52,43 +53,71 @@ void run_render(const GlobalOptions& options, const RenderArgs& a) {
   if (d.interreflection && d.settings.mode == render::RenderMode::reference)
     throw Error({.field = "--mode", .expected = "sampled when the scene turns interreflection on", .got = "reference"},
                 "the reference quadrature computes direct light only");
+}
+
+void print_render_summary(const nlohmann::json& out, const std::string& output) {
+  fmt::print("{}", out["plan_text"].get<std::string>());
+  const nlohmann::json& r = out["run"];
+  fmt::print("rendered {}×{} at {} spp in {:.1f} s ({}), {:.2f} Mrays/s\n", out["camera"]["width_px"].get<std::size_t>(),
+             out["camera"]["height_px"].get<std::size_t>(), r["spp"].get<std::size_t>(), r["elapsed_s"].get<double>(),
+             r["stop_reason"].get<std::string>(), r["rays_per_s"].get<double>() / 1e6);
+  for (const auto& [band, stats] : out["image"]["bands"].items())
+    fmt::print("  {:<5} mean on vehicle {:.6g} {}, relative RMS error {:.3g}\n", band,
+               stats["mean_radiance_on_vehicle"].get<double>(), stats["unit"].get<std::string>(),
+               stats["relative_rms_error"].get<double>());
+  if (out.contains("composite")) {
+    const nlohmann::json& c = out["composite"];
+    const nlohmann::json& m = c["metrics"];
+    fmt::print("composite: vehicle at {:.1f} m, azimuth {:.2f}°", c["placement"]["slant_range_m"].get<double>(),
+               c["placement"]["azimuth_deg"].get<double>());
+    if (m.contains("angular_size_deg"))
+      fmt::print(", {:.3f}° × {:.3f}°", m["angular_size_deg"]["width"].get<double>(), m["angular_size_deg"]["height"].get<double>());
+    fmt::print("\n");
+    if (m.contains("contrast"))
+      for (const auto& [band, v] : m["contrast"].items())
+        if (v["weber_contrast"].is_number())
+          fmt::print("  {:<5} contrast with the background {:+.3f}\n", band, v["weber_contrast"].get<double>());
+    fmt::print("wrote {}/composite/composite.png\n", output);
+  }
+  fmt::print("wrote {}\n", output);
+}
+
+void run_render(const GlobalOptions& options, const RenderArgs& a) {
+  render::SceneDescription d = render::read_scene_file(a.scene);
+  apply_overrides(d, a);
   if (a.plan) {
+    std::optional<composite::CompositeJob> job;
+    if (d.composite) {
+      job.emplace(composite::CompositeJob::prepare(d));
+      d = job->render_description();
+    }
     const auto planned = render::LoadedScene::load(d, true);
     nlohmann::json out{{"scene", a.scene}, {"plan", planned->plan().to_json()}, {"facts", planned->facts()}};
-    print_result(options, out, [&] { fmt::print("{}", planned->plan().to_text()); });
+    render::ScenePlan composite_plan;
+    if (job) {
+      composite_plan.entries = job->plan();
+      out["composite_plan"] = composite_plan.to_json();
+      out["placement"] = job->placement_json();
+    }
+    print_result(options, out, [&] {
+      fmt::print("{}", planned->plan().to_text());
+      if (job) fmt::print("compositing:\n{}", composite_plan.to_text());
+    });
     return;
   }
   if (a.output.empty()) throw Error({.field = "-o", .expected = "an output directory"}, "no output directory given");
-  render::check_output_dir(a.output);  // before the work: a full folder is refused at once
-  const auto loaded = render::LoadedScene::load(d, false);
-  const double load_s = clock.elapsed_s();
+  if (!a.save_field.empty() && d.composite)
+    throw Error({.field = "--save-field", .expected = "a scene without [composite]"}, "--save-field is for plain renders");
   if (!a.save_field.empty()) {
+    const auto loaded = render::LoadedScene::load(d, false);
     const render::EnvironmentLight* field = loaded->visible_field();
     if (field == nullptr) throw Error({.field = "--save-field", .expected = "visible bands in the scene"}, "no visible field");
     std::vector<image::BandInfo> bands;
     for (std::size_t i = 0; i < field->band_count(); ++i) bands.push_back({.name = loaded->plan().bands[i]});
     image::write_exr(a.save_field, field->to_image(bands), image::ExrLayout::plain);
   }
-  render::RenderSettings settings = d.settings;
-  settings.progress = !options.json && isatty(fileno(stderr)) != 0;
-  const render::RenderResult result = render::render(loaded->scene(), loaded->camera(), settings);
-  // Everything is written into a staging folder that is renamed into place at the end, so
-  // a failure leaves no partial set of files under the output name.
-  render::OutputFiles files = render::write_render_outputs_staged(a.output, *loaded, result);
-  nlohmann::json out = files.summary;
-  out["output"] = a.output;
-  out["timings_s"] = {{"load", load_s}, {"render", result.elapsed_s}, {"total", clock.elapsed_s()}};
-  print_result(options, out, [&] {
-    fmt::print("{}", loaded->plan().to_text());
-    fmt::print("rendered {}×{} at {} spp in {:.1f} s ({}), {:.2f} Mrays/s\n", d.camera.width_px, d.camera.height_px,
-               result.spp, result.elapsed_s, result.stop_reason,
-               result.elapsed_s > 0 ? double(result.rays_traced) / result.elapsed_s / 1e6 : 0.0);
-    for (const auto& [band, stats] : out["image"]["bands"].items())
-      fmt::print("  {:<5} mean on vehicle {:.6g} {}, relative RMS error {:.3g}\n", band,
-                 stats["mean_radiance_on_vehicle"].get<double>(), stats["unit"].get<std::string>(),
-                 stats["relative_rms_error"].get<double>());
-    fmt::print("wrote {}\n", a.output);
-  });
+  nlohmann::json out = render_scene(d, a.output, !options.json && isatty(fileno(stderr)) != 0);
+  print_result(options, out, [&] { print_render_summary(out, a.output); });
 }
 
 struct ModelArgs {
@@ -118,6 +147,44 @@ void run_model(const GlobalOptions& options, const ModelArgs& a) {
   });
 }
 }  // namespace
+
+nlohmann::json render_scene(render::SceneDescription d, const fs::path& output, bool progress) {
+  const report::Stopwatch clock;
+  // With [composite], the at-range camera and the placement decide the render's camera.
+  std::optional<composite::CompositeJob> job;
+  if (d.composite) {
+    job.emplace(composite::CompositeJob::prepare(d));
+    d = job->render_description();
+  }
+  render::check_output_dir(output);  // before the work: a full folder is refused at once
+  const auto loaded = render::LoadedScene::load(d, false);
+  const double load_s = clock.elapsed_s();
+  render::RenderSettings settings = d.settings;
+  settings.progress = progress;
+  const render::RenderResult result = render::render(loaded->scene(), loaded->camera(), settings);
+  // Everything is written into a staging folder that is renamed into place at the end, so
+  // a failure leaves no partial set of files under the output name.
+  double composite_s = 0;
+  render::ExtraOutputs extra;
+  if (job)
+    extra = [&](const fs::path& staging, nlohmann::json& summary) {
+      const report::Stopwatch composite_clock;
+      summary["composite"] = job->finish(*loaded, result, staging, d.settings.threads);
+      composite_s = composite_clock.elapsed_s();
+    };
+  render::OutputFiles files = render::write_render_outputs_staged(output, *loaded, result, extra);
+  nlohmann::json out = files.summary;
+  out["output"] = output.string();
+  out["timings_s"] = {{"load", load_s}, {"render", result.elapsed_s}, {"composite", composite_s}, {"total", clock.elapsed_s()}};
+  std::string text = loaded->plan().to_text();
+  if (job) {
+    render::ScenePlan composite_plan;
+    composite_plan.entries = job->plan();
+    text += "compositing:\n" + composite_plan.to_text();
+  }
+  out["plan_text"] = text;
+  return out;
+}
 
 void add_render_commands(CLI::App& app, const GlobalOptions& options) {
   auto a = std::make_shared<RenderArgs>();

@@ -1,6 +1,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -44,10 +45,36 @@ nlohmann::json file_reference(const fs::path& p) {
   return {{"file", p.string()}, {"sha256", hashed ? nlohmann::json(hashed->sha256) : nlohmann::json(nullptr)}};
 }
 
-image::RadianceImage radiance_of(const fs::path& raw, const fs::path& calib_file) {
+// The at-range camera's noise at its exposure (issue 11: the compositor adds the noise the
+// inserted pixels would have had): per band, the signal in DN per unit band radiance
+// (responsivity × shutter ratio × exposure) and the photon-transfer model var(DN) = read +
+// K·S + (prnu·S)² of the calibration (docs/formats/radiometric-calibration.md).
+nlohmann::json noise_model_json(const calib::SphereFitResult& calibration, double exposure_s, const fs::path& calib_file) {
+  double tau = 1.0;
+  for (const auto& s : calibration.shutter)
+    if (std::abs(s.nominal_s - exposure_s) <= 1e-4 * exposure_s && s.ratio.value) tau = *s.ratio.value;
+  nlohmann::json bands = nlohmann::json::object();
+  const std::array<std::pair<const char*, std::size_t>, 4> order{{{"R", 0}, {"G1", 1}, {"G2", 1}, {"B", 2}}};
+  for (const auto& [band, c] : order) {
+    const calib::ChannelCalibration& ch = calibration.channels[c];
+    if (!ch.responsivity.value) return nullptr;
+    bands[band] = {{"signal_dn_per_radiance", *ch.responsivity.value * tau * exposure_s},
+                   {"shot_dn_per_e", ch.noise.shot_dn_per_e},
+                   {"read_variance_dn2", ch.noise.read_variance_dn2},
+                   {"prnu_rel", ch.noise.prnu_rel}};
+  }
+  return {{"model", "var(DN) = read_variance_dn2 + shot_dn_per_e S + (prnu_rel S)^2, S = signal_dn_per_radiance L"},
+          {"exposure_s", exposure_s},
+          {"shutter_ratio", tau},
+          {"calibration", calib_file.string()},
+          {"bands", bands}};
+}
+
+image::RadianceImage radiance_of(const fs::path& raw, const fs::path& calib_file, nlohmann::json* noise = nullptr) {
   const calib::SphereFitResult calibration =
       calib::sphere_fit_from_json(image::read_json_file(calib_file), calib_file.string());
   const raw::DecodedRaw decoded = raw::decode_raw_file_isolated(raw);
+  if (noise != nullptr) *noise = noise_model_json(calibration, decoded.metadata.exposure_s, calib_file);
   image::RadianceImage img = calib::apply_radiometric_calibration(
       calibration, {.mosaic = &decoded.mosaic, .nominal_exposure_s = decoded.metadata.exposure_s, .name = raw.string()});
   img.metadata()["raw"] = raw::raw_metadata_to_json(decoded.metadata);
@@ -217,7 +244,8 @@ BundleResult build_bundle(const CaptureContext& capture, const CalibrationSet& c
   if (range_image_present && calibrations.range_radiometric) {
     t0 = Clock::now();
     const fs::path raw = capture.images_by_role.at("range");
-    range_image = radiance_of(raw, *calibrations.range_radiometric);
+    nlohmann::json noise;
+    range_image = radiance_of(raw, *calibrations.range_radiometric, &noise);
     const firmware::CameraConfig& cam = rig.camera(firmware::CameraRole::range);
     range_camera = {{"schema", "rv.camera/1"},
                     {"model", "pinhole (rig file optics; no at-range geometric calibration yet)"},
@@ -225,11 +253,19 @@ BundleResult build_bundle(const CaptureContext& capture, const CalibrationSet& c
                     {"image", file_reference(raw)},
                     {"width_px", range_image.width() * 2},
                     {"height_px", range_image.height() * 2},
-                    {"pixel_convention", "OpenCV: pixel centres at integers, full-resolution photosites"}};
+                    {"pixel_convention", "OpenCV: pixel centres at integers, full-resolution photosites"},
+                    {"noise", noise}};
     if (cam.optics) {
-      const double f_px = cam.optics->focal_length_mm / (cam.optics->pixel_pitch_um * 1e-3);
+      // The photosite pitch of this frame: the rig file's sensor width over the frame's width
+      // (a virtual-rig capture at a reduced scale keeps the field of view with fewer, larger
+      // photosites; a full-size frame gives the rig file's pitch).
+      const double frame_width = static_cast<double>(range_image.width() * 2);
+      const double pitch_um = cam.optics->width_px > 0
+                                  ? cam.optics->pixel_pitch_um * static_cast<double>(cam.optics->width_px) / frame_width
+                                  : cam.optics->pixel_pitch_um;
+      const double f_px = cam.optics->focal_length_mm / (pitch_um * 1e-3);
       range_camera["focal_length_mm"] = cam.optics->focal_length_mm;
-      range_camera["pixel_pitch_um"] = cam.optics->pixel_pitch_um;
+      range_camera["pixel_pitch_um"] = pitch_um;
       range_camera["fx_px"] = f_px;
       range_camera["fy_px"] = f_px;
       range_camera["cx_px"] = 0.5 * (static_cast<double>(range_image.width() * 2) - 1.0);

@@ -16,7 +16,6 @@
 #include "rv/report/line_plot.hpp"
 
 namespace rv::render {
-namespace {
 namespace fs = std::filesystem;
 
 // Linear sRGB through the colour calibration: XYZ = M · (R, G, B) / input_scale, with Y = 1
@@ -36,6 +35,8 @@ image::RadianceImage calibrated_srgb(const image::RadianceImage& render, const c
   }
   return out;
 }
+
+namespace {
 
 nlohmann::json band_statistics(const RenderResult& result) {
   nlohmann::json bands = nlohmann::json::object();
@@ -61,7 +62,8 @@ void check_output_dir(const fs::path& dir) {
                 "the output directory holds files (a previous render is never overwritten)");
 }
 
-OutputFiles write_render_outputs_staged(const fs::path& dir, const LoadedScene& scene, const RenderResult& result) {
+OutputFiles write_render_outputs_staged(const fs::path& dir, const LoadedScene& scene, const RenderResult& result,
+                                        const ExtraOutputs& extra) {
   check_output_dir(dir);
   const fs::path stage = dir.string() + ".partial-" + std::to_string(::getpid());
   std::error_code ec;
@@ -70,6 +72,10 @@ OutputFiles write_render_outputs_staged(const fs::path& dir, const LoadedScene& 
   if (ec) throw Error({.file = stage.string()}, "cannot create the staging folder: " + ec.message());
   try {
     OutputFiles files = write_render_outputs(stage, scene, result);
+    if (extra) {
+      extra(stage, files.summary);
+      write_file_atomically(stage / "render.json", files.summary.dump(2) + "\n");
+    }
     if (fs::exists(dir)) fs::remove(dir);  // empty (checked above)
     fs::rename(stage, dir);
     files.dir = dir;
@@ -122,6 +128,9 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
                  {"fov_deg", d.camera.fov_deg},
                  {"width_px", d.camera.width_px},
                  {"height_px", d.camera.height_px}};
+  if (d.camera.intrinsics)
+    j["camera"]["intrinsics_px"] = {{"fx", d.camera.intrinsics->fx_px}, {"fy", d.camera.intrinsics->fy_px},
+                                    {"cx", d.camera.intrinsics->cx_px}, {"cy", d.camera.intrinsics->cy_px}};
   j["run"] = {{"mode", d.settings.mode == RenderMode::reference ? "reference" : "sampled"},
               {"spp", result.spp},
               {"stop_reason", result.stop_reason},

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rv/core/toml_reader.hpp"
+#include "scene_file_composite.hpp"
 
 namespace rv::render {
 namespace {
@@ -126,18 +127,20 @@ RenderSettings read_settings(const TomlTable& t, bool& interreflection) {
     t.fail("interreflection", "the reference quadrature computes direct light only", "false with mode = \"reference\"");
   return s;
 }
-}  // namespace
 
-SceneDescription read_scene_file(const fs::path& path) {
-  const TomlTable root = TomlTable::parse_file(path);
-  const fs::path base = path.parent_path();
+SceneDescription read_scene(const TomlTable& root, const fs::path& path, const fs::path& base) {
   SceneDescription scene;
   scene.file = path;
   scene.bundle = resolve(base, root.required<std::string>("bundle"));
   if (const auto c = root.optional<std::string>("coatings")) scene.coatings = resolve(base, *c);
   if (const auto c = root.optional<std::string>("colour_calibration")) scene.colour_calibration = resolve(base, *c);
   scene.vehicle = read_vehicle(root.table("vehicle"), base);
-  scene.camera = read_camera(root.table("camera"));
+  if (const auto composite = root.optional_table("composite")) {
+    root.forbid("camera", "with [composite] the camera is the bundle's at-range camera");
+    scene.composite = read_composite(*composite, base);
+  } else {
+    scene.camera = read_camera(root.table("camera"));
+  }
   if (const auto bands = root.optional_table("bands")) {
     scene.visible_bands = bands->optional<std::vector<std::string>>("visible");
     if (const auto lwir = bands->optional_table("lwir")) scene.lwir = read_lwir(*lwir, base);
@@ -147,6 +150,15 @@ SceneDescription read_scene_file(const fs::path& path) {
     root.fail("bands", "nothing to render", "visible bands or [bands.lwir]");
   root.finish();
   return scene;
+}
+}  // namespace
+
+SceneDescription read_scene_file(const fs::path& path) {
+  return read_scene(TomlTable::parse_file(path), path, path.parent_path());
+}
+
+SceneDescription read_scene_text(std::string_view text, const std::string& display_name, const fs::path& base_dir) {
+  return read_scene(TomlTable::parse_string(text, display_name), display_name, base_dir);
 }
 
 }  // namespace rv::render

@@ -150,9 +150,12 @@ nlohmann::json ScenePlan::to_json() const {
 
 std::string ScenePlan::to_text() const {
   std::ostringstream out;
-  out << "bands: ";
-  for (std::size_t i = 0; i < bands.size(); ++i) out << (i ? ", " : "") << bands[i];
-  out << "\ncomputed:\n";
+  if (!bands.empty()) {
+    out << "bands: ";
+    for (std::size_t i = 0; i < bands.size(); ++i) out << (i ? ", " : "") << bands[i];
+    out << '\n';
+  }
+  out << "computed:\n";
   for (const auto& e : entries)
     if (e.computed) out << "  " << e.stage << ": " << e.reason << '\n';
   out << "left out:\n";
@@ -273,6 +276,14 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
     // A facet's hemisphere reaches below the horizon unless it faces straight up.
     if (length > 0 && n.z / length < 1.0 - 1e-9) ++facing_ground;
   }
+  {
+    Vec3 lower{1e300, 1e300, 1e300}, upper{-1e300, -1e300, -1e300};
+    for (const auto& v : s.mesh.positions_m) {
+      lower = {std::min(lower.x, double(v[0])), std::min(lower.y, double(v[1])), std::min(lower.z, double(v[2]))};
+      upper = {std::max(upper.x, double(v[0])), std::max(upper.y, double(v[1])), std::max(upper.z, double(v[2]))};
+    }
+    s.facts["bounds_m"] = {{"lower", {lower.x, lower.y, lower.z}}, {"upper", {upper.x, upper.y, upper.z}}};
+  }
   s.facts["triangles"] = s.mesh.triangle_count();
   s.facts["materials"] = s.mesh.materials;
   if (!visible.empty()) {
@@ -307,7 +318,11 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
                             d.colour_calibration.empty()
                                 ? "no colour_calibration in the scene file: the PNG maps R, G, B to sRGB directly"
                                 : d.colour_calibration.filename().string()});
-  plan.entries.push_back({"insertion into the at-range image", false, "not part of `rview render` scenes yet (issue 11)"});
+  if (d.composite)
+    plan.entries.push_back({"insertion into the at-range image", true,
+                            "[composite]: the vehicle on the at-range camera, inserted into the bundle's photograph"});
+  else
+    plan.entries.push_back({"insertion into the at-range image", false, "no [composite] table: the render stands alone"});
   s.facts["sun"] = {{"zenith_deg", bundle.sun_zenith_deg}, {"analytic_disk", analytic_sun}};
   if (plan_only) return loaded;
 
@@ -473,8 +488,13 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   scene.interreflection = d.interreflection;
   const auto bounds = s.rays->bounds_m();
   scene.ray_offset_m = std::max(1e-5, 1e-6 * norm(bounds.upper_m - bounds.lower_m));
-  s.camera.emplace(d.camera.position_m, d.camera.look_at_m, d.camera.up, d.camera.fov_deg, d.camera.width_px,
-                   d.camera.height_px);
+  scene.clip_below_z_m = d.clip_below_z_m;
+  if (d.camera.intrinsics)
+    s.camera.emplace(d.camera.position_m, d.camera.look_at_m - d.camera.position_m, d.camera.up, *d.camera.intrinsics,
+                     d.camera.width_px, d.camera.height_px);
+  else
+    s.camera.emplace(d.camera.position_m, d.camera.look_at_m, d.camera.up, d.camera.fov_deg, d.camera.width_px,
+                     d.camera.height_px);
   s.loaded = true;
   return loaded;
 }

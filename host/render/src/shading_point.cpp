@@ -22,6 +22,7 @@ std::optional<ShadingPoint> shade_hit(const RenderScene& scene, const Vec3& orig
   if (!hit.hit) return std::nullopt;
   ShadingPoint p;
   p.position_m = origin + direction * static_cast<double>(hit.t);
+  if (scene.clip_below_z_m && p.position_m.z < *scene.clip_below_z_m) return std::nullopt;
   p.normal = hit.geometric_normal;
   if (dot(p.normal, direction) > 0) p.normal = -p.normal;
   const double cos_o = -dot(p.normal, direction);

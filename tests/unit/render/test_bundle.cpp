@@ -58,6 +58,38 @@ void write_test_bundle(const std::filesystem::path& dir, const TestBundleOptions
   }
   if (o.filled_sun)
     j["closure"] = {{"sky_fill", {{"sun", {{"angular_radius_deg", 0.2666}, {"bands", sun_bands}}}}}};
+  if (o.at_range) {
+    const std::size_t w = o.at_range_width, h = o.at_range_height;
+    image::RadianceImage frame(w, h, {{.name = "R"}, {.name = "G1"}, {.name = "G2"}, {.name = "B"}});
+    // The camera's axes (as rv::composite::AtRangeView builds them) and its rays through the
+    // image: focal length fx / 2 in image pixels, principal point at the centre.
+    const double az = o.at_range_azimuth_deg * deg, dep = o.at_range_depression_deg * deg;
+    const Vec3 forward{std::sin(az) * std::cos(dep), std::cos(az) * std::cos(dep), -std::sin(dep)};
+    const Vec3 right = normalized(cross(forward, Vec3{0, 0, 1}));
+    const Vec3 down = cross(forward, right);
+    const double f = 0.5 * o.at_range_fx_photosites;
+    for (std::size_t y = 0; y < h; ++y)
+      for (std::size_t x = 0; x < w; ++x) {
+        const Vec3 d = forward + right * ((double(x) + 0.5 - 0.5 * double(w)) / f) + down * ((double(y) + 0.5 - 0.5 * double(h)) / f);
+        const float v = static_cast<float>(d.z < 0 ? o.terrain_radiance : o.sky_radiance);
+        for (std::size_t b = 0; b < 4; ++b) frame.plane(b)[y * w + x] = v;
+      }
+    image::write_exr(dir / "at-range.exr", frame);
+    nlohmann::json cam{{"schema", "rv.camera/1"}, {"width_px", 2 * w}, {"height_px", 2 * h},
+                       {"fx_px", o.at_range_fx_photosites}, {"fy_px", o.at_range_fx_photosites},
+                       {"cx_px", double(w) - 0.5}, {"cy_px", double(h) - 0.5}};
+    if (o.at_range_noise) {
+      nlohmann::json bands_noise;
+      for (const char* b : {"R", "G1", "G2", "B"})
+        bands_noise[b] = {{"signal_dn_per_radiance", 40000.0}, {"shot_dn_per_e", 0.1}, {"read_variance_dn2", 1.0},
+                          {"prnu_rel", 0.0}};
+      cam["noise"] = {{"exposure_s", 0.01}, {"bands", bands_noise}};
+    } else {
+      cam["noise"] = nullptr;
+    }
+    write_file_atomically(dir / "at-range-camera.json", cam.dump(2));
+    j["files"]["at_range"] = {{"image", "at-range.exr"}, {"camera", "at-range-camera.json"}};
+  }
   write_file_atomically(dir / "bundle.json", j.dump(2));
 }
 

@@ -17,6 +17,16 @@ struct TestBundleOptions {
   // Band names and their response windows (a flat response over [centre − 50, centre + 50] nm).
   std::vector<std::string> bands{"R", "G", "B"};
   std::vector<double> band_centres_nm{600, 540, 460};
+  // An at-range frame (bands R, G1, G2, B; at-range.exr + at-range-camera.json, rv.camera/1
+  // in full-resolution photosites): a pinhole looking along `at_range_azimuth_deg`, tilted
+  // down by `at_range_depression_deg`, `at_range_height_m` above a uniform terrain of
+  // `terrain_radiance`, the sky above the horizon of `sky_radiance`. Only for R, G, B.
+  bool at_range = false;
+  std::size_t at_range_width = 200, at_range_height = 120;  // image pixels (2 × 2 blocks)
+  double at_range_fx_photosites = 20000;
+  double at_range_azimuth_deg = 0, at_range_depression_deg = 0.5, at_range_height_m = 1.5;
+  double terrain_radiance = 0.03;
+  bool at_range_noise = true;
 };
 
 void write_test_bundle(const std::filesystem::path& dir, const TestBundleOptions& options = {});

@@ -17,17 +17,22 @@ namespace {
 constexpr std::size_t kMaxComponents = 64;
 constexpr double kKoschmiederContrast = 3.912;  // −ln(0.02)
 
-const spectral::Spectrum& grass() {
+const spectral::Spectrum& ground_material(const std::string& name) {
   for (const auto& material : builtin_ground_materials()) {
-    if (material.name() == "grass") return material;
+    if (material.name() == name) return material;
   }
-  throw Error("the built-in ground materials have no 'grass'");
+  throw Error("the built-in ground materials have no '" + name + "'");
 }
 
-VerticalTarget vegetation(const std::string& name, double east_m, double north_m) {
+// A board of three columns — grass, dry soil, gravel, left to right — standing on the
+// ground: three surfaces of distinct radiance in every band, so that the near and the far
+// board give the aerial-perspective fit three pairs (one pair cannot fix τ and L_path).
+VerticalTarget feature_board(const std::string& name, double east_m, double north_m,
+                             double column_width_m, double height_m) {
   return {.name = name, .east_m = east_m, .north_m = north_m, .bottom_above_ground_m = 0.0,
-          .width_m = 2.0, .height_m = 1.5, .columns = 1, .rows = 1,
-          .reflectances = {grass()}};
+          .width_m = 3.0 * column_width_m, .height_m = height_m, .columns = 3, .rows = 1,
+          .reflectances = {ground_material("grass"), ground_material("dry_soil"),
+                           ground_material("gravel")}};
 }
 
 void check(const VerticalTarget& t, std::size_t index) {
@@ -48,9 +53,22 @@ void check(const VerticalTarget& t, std::size_t index) {
 }  // namespace
 
 AtRangeConfig default_at_range_layout() {
+  // Both boards stand on one bearing, 0.596° west of north (east/north = −0.0104), so that
+  // their faces point the same way and see the same sky, sun and horizon: the fit assumes
+  // that a pair's two surfaces differ only by the air between them. The textured ground
+  // (seed 1, 4 m patches) lights each face too, and varies by ±3 % from place to place;
+  // 123.5 m and 1195 m are where, on that bearing, the two faces' irradiances agree within
+  // 0.03 % in each nikon-d200 band (a search over 115–125 m and 1185–1215 m; the composite
+  // suite checks the agreement). Seen from the rig (eye 1.5 m above the ground) the near
+  // board (1.5 × 1.0 m) spans elevations −0.70° to −0.23°, the far one (6 × 1.5 m) −0.072°
+  // to 0°, so neither hides the other, and the ColorChecker (0.44° to 0.71° east) hides
+  // neither.
+  constexpr double kBearing = -0.0104;  // east / north
   AtRangeConfig config;
-  config.targets.push_back(vegetation("vegetation-near", -3.5, 120.0));
-  config.targets.push_back(vegetation("vegetation-far", 18.0, 1200.0));
+  config.targets.push_back(
+      feature_board("feature-board-near", kBearing * 123.5, 123.5, 0.5, 1.0));
+  config.targets.push_back(
+      feature_board("feature-board-far", kBearing * 1195.0, 1195.0, 2.0, 1.5));
   VerticalTarget chart{.name = "colorchecker", .east_m = 0.6, .north_m = 60.0,
                        .bottom_above_ground_m = 1.0, .width_m = 0.28, .height_m = 0.20,
                        .columns = 6, .rows = 4, .reflectances = {}};
@@ -138,6 +156,36 @@ spectral::Spectrum AtRangeScene::compute_face_irradiance(const PreparedTarget& t
                             "at-range scene");
 }
 
+void AtRangeScene::horizon_weights(const Vec3& origin_m, const Vec3& unit_direction,
+                                   std::span<float> out) const {
+  // The sky just above the horizon in the ray's azimuth: the radiance the haze scatters
+  // towards the rig along a horizontal path (Koschmieder's L_h).
+  const Vec3& d = unit_direction;
+  const Vec3 horizontal =
+      normalized(Vec3{d.x, d.y, 1e-4 * std::max(1e-9, std::hypot(d.x, d.y))});
+  world_.weights(origin_m, horizontal, out);
+}
+
+spectral::Spectrum AtRangeScene::horizon_radiance(const Vec3& origin_m,
+                                                  const Vec3& view_direction) const {
+  const std::size_t n = world_.component_count();
+  std::array<float, kMaxComponents> w{};
+  horizon_weights(origin_m, normalized(view_direction), std::span<float>(w.data(), n));
+  const auto& grid = world_.wavelengths_nm();
+  std::vector<double> values(grid.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& phi = world_.component_spectra()[i].values();
+    for (std::size_t k = 0; k < grid.size(); ++k) values[k] += static_cast<double>(w[i]) * phi[k];
+  }
+  return spectral::Spectrum("horizon_radiance", grid, std::move(values), "W m-2 sr-1 nm-1",
+                            "at-range scene");
+}
+
+Vec3 AtRangeScene::face_centre_m(std::size_t target) const {
+  const auto& t = config_.targets.at(target);
+  return prepared_.at(target).bottom_centre_m + Vec3{0.0, 0.0, 0.5 * t.height_m};
+}
+
 double AtRangeScene::transmittance(double distance_m) const noexcept {
   return std::exp(-kKoschmiederContrast * distance_m / config_.visibility_m);
 }
@@ -177,8 +225,7 @@ void AtRangeScene::weights(const Vec3& origin_m, const Vec3& view_direction,
     return;
   }
   std::array<float, kMaxComponents> horizon{};
-  const Vec3 horizontal = normalized(Vec3{d.x, d.y, 1e-4 * std::max(1e-9, std::hypot(d.x, d.y))});
-  world_.weights(origin_m, horizontal, std::span<float>(horizon.data(), n));
+  horizon_weights(origin_m, d, std::span<float>(horizon.data(), n));
   double distance = 0.0;
   if (nearest < ground_distance) {
     distance = nearest;
@@ -200,6 +247,13 @@ nlohmann::json AtRangeScene::truth_json() const {
     const auto& t = config_.targets[i];
     const auto& p = prepared_[i];
     const double range = std::hypot(t.east_m, t.north_m);
+    // Seen from the rig origin, where the at-range camera stands (virtual_rig.cpp): the
+    // slant distance to the face's centre and the horizon radiance in its direction, the
+    // same weights weights() mixes in, so that a check can form τ = e^{−3.912 Δs / V} and
+    // L_path = L_h (1 − τ) per band.
+    const Vec3 centre = face_centre_m(i);
+    const double slant_range = norm(centre);
+    const auto horizon = horizon_radiance(Vec3{0.0, 0.0, 0.0}, centre);
     nlohmann::json patches = nlohmann::json::array();
     for (std::size_t k = 0; k < t.reflectances.size(); ++k) {
       patches.push_back({{"name", t.reflectances[k].name()},
@@ -214,6 +268,10 @@ nlohmann::json AtRangeScene::truth_json() const {
                        {"rows", t.rows},
                        {"range_m", range},
                        {"transmittance", transmittance(range)},
+                       {"face_centre_enu_m", {centre.x, centre.y, centre.z}},
+                       {"slant_range_m", slant_range},
+                       {"transmittance_at_slant_range", transmittance(slant_range)},
+                       {"horizon_radiance_w_m2_sr_nm", horizon.values()},
                        {"face_irradiance_w_m2_nm", irradiance_[i].values()},
                        {"patches", patches}});
   }

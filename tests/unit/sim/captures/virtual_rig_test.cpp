@@ -1,6 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "rv/core/error.hpp"
 #include "rv/firmware/rig_config.hpp"
@@ -55,13 +58,48 @@ TEST_CASE("the meter picks whole stops and clamps at 1/8000 s and 30 s") {
 }
 
 TEST_CASE("the at-range targets stand inside the at-range camera's frame") {
-  const VirtualRig rig = make_virtual_rig(fw::load_rig_config(RV_RIGS_DIR "/sim.toml"));
-  for (const auto& target : default_at_range_layout().targets) {
-    CAPTURE(target.name);
-    const rv::Vec3 centre{target.east_m, target.north_m,
-                          -rig.rig_height_m + target.bottom_above_ground_m + 0.5 * target.height_m};
-    const auto pixel = project(rig.range_camera, centre);
-    REQUIRE(pixel.has_value());
-    CHECK(inside_sensor(rig.range_camera, *pixel));
+  // Every corner of every target, at full resolution and at the demo's scale 0.5 (which
+  // keeps the field of view: 1504 × 1000 photosites of 15.6 µm), and no target's image
+  // overlaps another's, so the near board hides neither the far board nor the chart.
+  const VirtualRig full = make_virtual_rig(fw::load_rig_config(RV_RIGS_DIR "/sim.toml"));
+  const auto targets = default_at_range_layout().targets;
+  for (const double scale : {1.0, 0.5}) {
+    CAPTURE(scale);
+    const VirtualRig rig = scaled_rig(full, scale);
+    struct Box {
+      double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
+    };
+    std::vector<Box> boxes;
+    for (const auto& target : targets) {
+      CAPTURE(target.name);
+      // The face is perpendicular to the line of sight: its corners lie ± width / 2 along
+      // the horizontal tangent (−north, east) / range.
+      const double range = std::hypot(target.east_m, target.north_m);
+      const rv::Vec3 tangent{target.north_m / range, -target.east_m / range, 0.0};
+      const rv::Vec3 bottom{target.east_m, target.north_m,
+                            -rig.rig_height_m + target.bottom_above_ground_m};
+      Box box;
+      for (const double across : {-0.5, 0.5}) {
+        for (const double up : {0.0, 1.0}) {
+          const rv::Vec3 corner = bottom + across * target.width_m * tangent +
+                                  rv::Vec3{0.0, 0.0, up * target.height_m};
+          const auto pixel = project(rig.range_camera, corner);
+          REQUIRE(pixel.has_value());
+          CHECK(inside_sensor(rig.range_camera, *pixel));
+          box = {std::min(box.u0, pixel->u_px), std::min(box.v0, pixel->v_px),
+                 std::max(box.u1, pixel->u_px), std::max(box.v1, pixel->v_px)};
+        }
+      }
+      boxes.push_back(box);
+    }
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        CAPTURE(targets[i].name);
+        CAPTURE(targets[j].name);
+        const bool apart = boxes[i].u1 < boxes[j].u0 || boxes[j].u1 < boxes[i].u0 ||
+                           boxes[i].v1 < boxes[j].v0 || boxes[j].v1 < boxes[i].v0;
+        CHECK(apart);
+      }
+    }
   }
 }

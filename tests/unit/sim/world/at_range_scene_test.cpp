@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "rv/core/error.hpp"
 #include "rv/sim/at_range_scene.hpp"
@@ -106,4 +107,52 @@ TEST_CASE("bad at-range configurations are refused with the field") {
   target.columns = 2;  // two patches, one reflectance
   CHECK_THROWS_WITH_AS(AtRangeScene(world, {.visibility_m = 1e4, .targets = {target}}),
                        doctest::Contains("targets[0] (grey)"), rv::Error);
+}
+
+TEST_CASE("the default layout: two three-material boards on one bearing, truth to rebuild a ray") {
+  const World world{WorldConfig{}};
+  const AtRangeScene scene(world, default_at_range_layout());
+  const auto& targets = scene.config().targets;
+  REQUIRE(targets.size() == 3);
+  // The aerial-perspective fit needs ≥ 2 pairs of distinct radiance: three columns of three
+  // materials, the same near and far, on one bearing (faces lit alike).
+  for (std::size_t b = 0; b < 2; ++b) {
+    CAPTURE(targets[b].name);
+    CHECK(targets[b].columns == 3);
+    CHECK(targets[b].rows == 1);
+    for (std::size_t c = 0; c < 3; ++c) {
+      CHECK(targets[b].reflectances[c].name() == targets[0].reflectances[c].name());
+    }
+  }
+  CHECK(targets[0].reflectances[0].name() != targets[0].reflectances[1].name());
+  CHECK(targets[0].east_m / targets[0].north_m ==
+        doctest::Approx(targets[1].east_m / targets[1].north_m).epsilon(1e-12));
+  // Rebuild the radiance of the ray to each target's face centre from the truth alone:
+  // L = τ(s) L₀ + (1 − τ(s)) L_h with s the slant range and L_h the horizon radiance listed.
+  const auto truth = scene.truth_json();
+  const auto& grid = truth["wavelength_nm"];
+  const std::size_t k = grid.size() / 2;  // any wavelength knot
+  const double nm = grid[k].get<double>();
+  const Vec3 origin{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& t = truth["targets"][i];
+    CAPTURE(t["name"].get<std::string>());
+    const Vec3 centre = scene.face_centre_m(i);
+    CHECK(t["slant_range_m"].get<double>() == doctest::Approx(rv::norm(centre)).epsilon(1e-12));
+    const double tau = t["transmittance_at_slant_range"].get<double>();
+    CHECK(tau == doctest::Approx(std::exp(-3.912 * rv::norm(centre) / 20000.0)).epsilon(1e-12));
+    // The middle column (dry soil) is hit by the centre ray.
+    const double l0 = t["patches"][1]["radiance_w_m2_sr_nm"][k].get<double>();
+    const double lh = t["horizon_radiance_w_m2_sr_nm"][k].get<double>();
+    // 1e-5: the weights are floats.
+    CHECK(radiance_at(scene, origin, rv::normalized(centre), nm) ==
+          doctest::Approx(tau * l0 + (1.0 - tau) * lh).epsilon(1e-5));
+  }
+  // In the furnace the horizon is B everywhere.
+  const World f = furnace();
+  const AtRangeScene uniform(f, {.visibility_m = 1e4, .targets = {grey_board(50.0, 0.3)}});
+  const auto horizon = uniform.horizon_radiance(origin, {0.3, 1.0, -0.01});
+  CHECK(horizon.value_at(550.0) == doctest::Approx(kB).epsilon(1e-6));
+  CHECK(uniform.truth_json()["targets"][0]["horizon_radiance_w_m2_sr_nm"][0].get<double>() ==
+        doctest::Approx(kB).epsilon(1e-6));
 }

@@ -20,12 +20,22 @@ class PinholeCamera {
   // parallel to `up`.
   PinholeCamera(const Vec3& position_m, const Vec3& look_at_m, const Vec3& up, double horizontal_fov_deg,
                 std::size_t width_px, std::size_t height_px);
+  // A camera of given intrinsics (issue 11: a window of the at-range camera on the eye's
+  // grid): focal lengths in pixels along x and y, the principal point in this image's pixel
+  // coordinates ((0, 0) the top-left corner), looking along `forward` with `up` upwards.
+  struct Intrinsics {
+    double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
+  };
+  PinholeCamera(const Vec3& position_m, const Vec3& forward, const Vec3& up, const Intrinsics& intrinsics,
+                std::size_t width_px, std::size_t height_px);
 
   std::size_t width() const noexcept { return width_; }
   std::size_t height() const noexcept { return height_; }
   const Vec3& position_m() const noexcept { return position_; }
   const Vec3& forward() const noexcept { return forward_; }
   double focal_length_px() const noexcept { return focal_px_; }
+  const Vec3& right() const noexcept { return right_; }
+  const Vec3& down() const noexcept { return down_; }
 
   // Unit direction of the ray through image point (x, y).
   Vec3 ray_direction(double x, double y) const noexcept;
@@ -34,7 +44,8 @@ class PinholeCamera {
 
  private:
   Vec3 position_, forward_, right_, down_;
-  double focal_px_ = 0;
+  void set_axes(const Vec3& forward, const Vec3& up);
+  double focal_px_ = 0, focal_y_px_ = 0, cx_px_ = 0, cy_px_ = 0;
   std::size_t width_ = 0, height_ = 0;
 };
 

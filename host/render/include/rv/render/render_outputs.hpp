@@ -6,9 +6,11 @@
 // numbers. Every file is written atomically; the output directory must not hold a previous
 // render (nothing is overwritten).
 #include <filesystem>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
+#include "rv/calib/checker_calibration.hpp"
 #include "rv/render/integrator.hpp"
 #include "rv/render/scene_loader.hpp"
 
@@ -28,8 +30,13 @@ OutputFiles write_render_outputs(const std::filesystem::path& dir, const LoadedS
                                  const RenderResult& result);
 // Writes into DIR.partial-PID, then renames it to DIR (which must not exist or be empty); on
 // any error the staging folder is removed and DIR is untouched.
+// `extra` (if set) writes more files into the staging folder before the rename and may add
+// to render.json's summary (which is then rewritten): the compositor's outputs.
+using ExtraOutputs = std::function<void(const std::filesystem::path& staging, nlohmann::json& summary)>;
 OutputFiles write_render_outputs_staged(const std::filesystem::path& dir, const LoadedScene& scene,
-                                        const RenderResult& result);
+                                        const RenderResult& result, const ExtraOutputs& extra = {});
+// Linear sRGB of R, G, B band radiance through a colour calibration (XYZ, then sRGB).
+image::RadianceImage calibrated_srgb(const image::RadianceImage& render, const calib::ColourModel& model);
 
 // Apparent (brightness) temperature of each covered pixel of an LWIR radiance plane:
 // T = B⁻¹(L / coverage); 0 K where the pixel misses the vehicle (and marked invalid).

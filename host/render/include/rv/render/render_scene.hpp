@@ -47,6 +47,9 @@ struct RenderScene {
   std::vector<BandGroup> groups{};
   bool interreflection = false;  // one bounce between vehicle parts (off by default, as the seed)
   double ray_offset_m = 1e-4;    // secondary rays start this far off the surface
+  // A vehicle sunk into the terrain (issue 11): surface below this height is hidden, so a
+  // camera ray that meets it first sees the terrain (the photograph) instead.
+  std::optional<double> clip_below_z_m{};
 };
 
 }  // namespace rv::render

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "rv/core/vec3.hpp"
+#include "rv/render/composite_spec.hpp"
 #include "rv/render/integrator.hpp"
+#include "rv/render/pinhole_camera.hpp"
 
 namespace rv::render {
 
@@ -39,6 +41,9 @@ struct CameraSpec {
   Vec3 position_m{}, look_at_m{}, up{0, 0, 1};
   double fov_deg = 20;
   std::size_t width_px = 512, height_px = 384;
+  // Set by the compositor (a window of the at-range camera), never by the [camera] table:
+  // then fov_deg is unused and look_at_m − position_m is the optical axis.
+  std::optional<PinholeCamera::Intrinsics> intrinsics{};
 };
 
 struct LwirSpec {
@@ -59,8 +64,17 @@ struct SceneDescription {
   std::optional<LwirSpec> lwir{};
   RenderSettings settings{};
   bool interreflection = false;
+  // [composite]: the render inserted into the bundle's at-range photograph (issue 11); then
+  // the camera is the at-range camera's and [camera] must be absent.
+  std::optional<CompositeSpec> composite{};
+  // Surface below this height is hidden from the camera (a vehicle sunk into the terrain).
+  std::optional<double> clip_below_z_m{};
 };
 
 SceneDescription read_scene_file(const std::filesystem::path& path);
+// The same from TOML text (a batch item): `display_name` is what messages call it and
+// relative paths are resolved against `base_dir`.
+SceneDescription read_scene_text(std::string_view text, const std::string& display_name,
+                                 const std::filesystem::path& base_dir);
 
 }  // namespace rv::render

@@ -1,7 +1,7 @@
 #pragma once
 // The at-range view's scene (issue 3): the world's terrain and sky seen through a
 // Koschmieder atmosphere, with vertical targets standing on the ground at known places —
-// vegetation at near and far range (the features the aerial-perspective fit pairs up) and a
+// feature boards at near and far range (the pairs the aerial-perspective fit needs) and a
 // ColorChecker chart. It offers the World's component interface, so the renderer traces it
 // the same way.
 //
@@ -43,8 +43,12 @@ struct AtRangeConfig {
 };
 
 // The default layout seen by the rig's at-range camera (level, looking north, tilted down by
-// kAtRangeDepressionDeg): vegetation 2 m wide at 120 m and at 1200 m, and a ColorChecker
-// (0.28 × 0.20 m, Ohta spectra) on a 1 m stand at 60 m.
+// kAtRangeDepressionDeg), in this order:
+//   feature-board-near  1.5 × 1.0 m at 123.5 m north, 0.596° west of north
+//   feature-board-far   6 × 1.5 m at 1195 m north, on the same bearing
+//     each three columns, left to right grass, dry soil, gravel (the built-in ground
+//     materials): three aerial-perspective feature pairs of distinct radiance, equally lit
+//   colorchecker        0.28 × 0.20 m (Ohta spectra) on a 1 m stand at 60 m, 0.57° east.
 AtRangeConfig default_at_range_layout();
 inline constexpr double kAtRangeDepressionDeg = 0.8;
 
@@ -62,6 +66,14 @@ class AtRangeScene {
   // hemisphere, plus the direct beam.
   const spectral::Spectrum& face_irradiance(std::size_t target) const { return irradiance_.at(target); }
   const AtRangeConfig& config() const noexcept { return config_; }
+  // The horizon radiance L_h that weights() mixes into a ray from origin_m along
+  // view_direction: the world's sky just above the horizon in the ray's azimuth.
+  spectral::Spectrum horizon_radiance(const Vec3& origin_m, const Vec3& view_direction) const;
+  // The centre of a target's face (rig frame, metres).
+  Vec3 face_centre_m(std::size_t target) const;
+  // Per target: its geometry, horizontal range and Koschmieder transmittance, the slant range
+  // from the rig origin to the face centre and the transmittance over it, the horizon radiance
+  // in that direction, the face irradiance and each patch's radiance at zero range.
   nlohmann::json truth_json() const;
 
  private:
@@ -72,6 +84,8 @@ class AtRangeScene {
     std::size_t first_component = 0;
   };
   spectral::Spectrum compute_face_irradiance(const PreparedTarget& target) const;
+  void horizon_weights(const Vec3& origin_m, const Vec3& unit_direction,
+                       std::span<float> out) const;
 
   const World& world_;
   AtRangeConfig config_;

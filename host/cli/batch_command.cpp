@@ -1,0 +1,147 @@
+// rview batch BATCH.toml -o DIR [--spp N] [--time S] [--threads N] [--seed S] [--json]
+// Issue 11: one scene expanded over coatings × ranges × bundles (docs/formats/batch-file.md)
+// into a numbered image set: DIR/<id>_<names>/ holds each item's scene.toml and its render
+// (render/, with composite/ when the scene inserts into the at-range photograph),
+// DIR/images/<id>.png the item's picture, and DIR/manifest.{json,csv} every item with its
+// settings, status, files and numbers. The manifest is rewritten after every item, so a
+// stopped batch still has a whole one; a failed item is recorded with its message and the
+// batch goes on (exit status 1 if any failed).
+#include <spdlog/fmt/fmt.h>
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli_support.hpp"
+#include "render_scene.hpp"
+#include "rv/batch/batch_file.hpp"
+#include "rv/batch/expand.hpp"
+#include "rv/batch/item_scene.hpp"
+#include "rv/batch/manifest.hpp"
+#include "rv/batch/rebase_paths.hpp"
+#include "rv/core/atomic_file.hpp"
+#include "rv/core/error.hpp"
+#include "rv/render/scene_file.hpp"
+
+namespace rv::cli {
+namespace {
+namespace fs = std::filesystem;
+
+// The scene keys that hold paths (scene_file.cpp), re-anchored in each item's folder.
+const std::vector<std::string> kPathKeys{"bundle", "coatings", "colour_calibration", "vehicle.mesh",
+                                         "vehicle.camouflage.map", "vehicle.temperature_file",
+                                         "bands.lwir.sky_map", "composite.vegetation_mask"};
+
+struct BatchArgs {
+  std::string batch, output;
+  std::size_t spp = 0;
+  double time_s = 0;
+  unsigned threads = 0;
+  bool threads_given = false;
+  std::int64_t seed = -1;
+};
+
+// What a perception study reads per item: placement, size, contrast, the render's error.
+nlohmann::json item_numbers(const nlohmann::json& summary) {
+  nlohmann::json n = nlohmann::json::object();
+  for (const auto& [band, stats] : summary["image"]["bands"].items())
+    if (stats["relative_rms_error"].is_number()) n["render_relative_error"][band] = stats["relative_rms_error"];
+  if (summary.contains("composite")) {
+    const nlohmann::json& c = summary["composite"];
+    n["range_m"] = c["placement"]["slant_range_m"];
+    n["azimuth_deg"] = c["placement"]["azimuth_deg"];
+    const nlohmann::json& m = c["metrics"];
+    if (m.contains("angular_size_deg")) n["angular_size_deg"] = m["angular_size_deg"];
+    if (m.contains("area_deg2")) n["area_deg2"] = m["area_deg2"];
+    if (m.contains("contrast"))
+      for (const auto& [band, v] : m["contrast"].items())
+        if (v["weber_contrast"].is_number()) n["contrast"][band] = v["weber_contrast"];
+    if (c.contains("atmosphere") && c["atmosphere"].contains("at_vehicle_range"))
+      for (const auto& [band, v] : c["atmosphere"]["at_vehicle_range"].items()) n["transmittance"][band] = v["transmittance"];
+  }
+  return n;
+}
+
+void run_batch(const GlobalOptions& options, const BatchArgs& a) {
+  if (a.output.empty()) throw Error({.field = "-o", .expected = "an output directory"}, "no output directory given");
+  const batch::BatchFile file = batch::read_batch_file(a.batch);
+  const std::vector<batch::BatchItem> items = batch::expand(file);
+  const fs::path out(a.output);
+  if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
+    throw Error({.file = a.output, .expected = "a new or empty folder"}, "the batch's output folder already holds files");
+  fs::create_directories(out / "images");
+  std::vector<batch::ItemResult> results(items.size());
+  batch::write_manifest(out, file, items, results);
+  const bool progress = !options.json && isatty(fileno(stderr)) != 0;
+  std::size_t failed = 0;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const batch::BatchItem& item = items[i];
+    batch::ItemResult& r = results[i];
+    const fs::path folder = out / item.folder;
+    if (!options.json) fmt::print(stderr, "[{}/{}] {}\n", i + 1, items.size(), item.folder);
+    try {
+      fs::create_directories(folder);
+      batch::BatchItem anchored = item;
+      batch::rebase_relative_paths(anchored.scene, kPathKeys, file.scene_file.parent_path(), folder, {"builtin"});
+      write_file_atomically(folder / "scene.toml", batch::item_scene_toml(file, anchored, folder));
+      render::SceneDescription d = render::read_scene_file(folder / "scene.toml");
+      if (a.spp > 0) d.settings.max_spp = a.spp;
+      if (a.time_s > 0) d.settings.time_limit_s = a.time_s;
+      if (a.threads_given) d.settings.threads = a.threads;
+      if (a.seed >= 0) d.settings.seed = static_cast<std::uint64_t>(a.seed);
+      const nlohmann::json summary = render_scene(d, folder / "render", progress);
+      r.outputs["scene"] = item.folder + "/scene.toml";
+      r.outputs["render_json"] = item.folder + "/render/render.json";
+      r.outputs["render_exr"] = item.folder + "/render/render.exr";
+      const bool composite = summary.contains("composite");
+      const fs::path picture = folder / "render" / (composite ? "composite/composite.png" : "render.png");
+      if (composite) {
+        r.outputs["composite_png"] = item.folder + "/render/composite/composite.png";
+        r.outputs["composite_exr"] = item.folder + "/render/composite/composite.exr";
+        r.outputs["background_png"] = item.folder + "/render/composite/background.png";
+        r.outputs["composite_json"] = item.folder + "/render/composite/composite.json";
+      }
+      if (fs::exists(picture)) {
+        fs::copy_file(picture, out / "images" / (item.id + ".png"));
+        r.outputs["image"] = "images/" + item.id + ".png";
+      }
+      r.numbers = item_numbers(summary);
+      r.status = batch::ItemStatus::ok;
+      batch::check_item_result(r, item.id);
+    } catch (const std::exception& e) {
+      r = batch::ItemResult{.status = batch::ItemStatus::failed, .message = e.what()};
+      ++failed;
+      if (!options.json) fmt::print(stderr, "  item {} failed: {}\n", item.id, e.what());
+    }
+    batch::write_manifest(out, file, items, results);
+  }
+  const nlohmann::json report{{"batch", a.batch},
+                              {"output", a.output},
+                              {"items", items.size()},
+                              {"failed", failed},
+                              {"manifest", {(out / "manifest.json").string(), (out / "manifest.csv").string()}}};
+  print_result(options, report, [&] {
+    fmt::print("batch '{}': {} items, {} failed; manifest {}/manifest.csv (and .json), images in {}/images\n", file.name,
+               items.size(), failed, a.output, a.output);
+  });
+  if (failed > 0) throw Error({.file = (out / "manifest.csv").string()}, std::to_string(failed) + " item(s) failed (see the manifest)");
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app, const GlobalOptions& options) {
+  auto a = std::make_shared<BatchArgs>();
+  CLI::App* b = app.add_subcommand("batch", "Render a batch: one scene over coatings × ranges × bundles, with a manifest");
+  b->add_option("batch", a->batch, "Batch file (TOML, docs/formats/batch-file.md)")->required();
+  b->add_option("-o,--output", a->output, "Output directory to create")->required();
+  b->add_option("--spp", a->spp, "Samples per pixel at most, for every item")->check(CLI::Range(1, 1 << 20));
+  b->add_option("--time", a->time_s, "Per item: stop after the pass that crosses this many seconds")->check(CLI::PositiveNumber);
+  b->add_option("--seed", a->seed, "Random seed for every item")->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000}));
+  b->add_option("--threads", a->threads, "Worker threads (0: all cores)")->each([a](const std::string&) { a->threads_given = true; });
+  b->callback([&options, a] { run_batch(options, *a); });
+}
+
+}  // namespace rv::cli
