@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Sets everything up, builds, and runs the main job on built-in data. Until the end-to-end
-# demo on the simulated rig exists, the main job runs every stage that exists so far:
+# Sets everything up, builds, and runs the main job on the built-in simulated rig, from
+# nothing, with progress per stage and timings:
 #   - checks the simulated rig's configuration (rigd --check-config)
 #   - predicts the ColorChecker as the D70 camera sees it under D65 (spectral library, band
 #     averaging, CIE colorimetry) and writes it as a calibrated radiance image (EXR + PNG)
@@ -24,6 +24,11 @@
 #   - the clear-sky solar spectrum (SPECTRL2) and a band blackbody radiance
 #   - the renderer: the built-in tank lit by the bundle in visible RGB (through the colour
 #     calibration) and LWIR, with its plan, and the furnace and thermal validations
+#   - the insertion: the tank in the capture's at-range photograph, with its terrain shadow,
+#     through the atmosphere fitted on the virtual rig's feature boards (compared with the
+#     simulator's truth), at the eye's sampling, with the camera's noise
+#   - a batch (two camouflages x two ranges) with its manifest
+#   - the HTML report of the run (rview report html): out/demo/report.html
 # Results go to out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,25 +41,42 @@ bin=build/release
 out=out/demo
 mkdir -p "$out"
 
-echo "=== rig configuration (rigs/sim.toml) ==="
+# Timings per stage for the report: each `stage NAME` closes the previous stage.
+stages_tsv="$out/.stages.tsv"
+: > "$stages_tsv"
+stage_name=""
+stage_start=0
+demo_start=$(date +%s.%N)
+stage() {
+  local now
+  now=$(date +%s.%N)
+  if [ -n "$stage_name" ]; then
+    printf '%s\t%s\n' "$stage_name" "$(python3 -c "print($now - $stage_start)")" >> "$stages_tsv"
+  fi
+  stage_name=$1
+  stage_start=$now
+  echo "=== $1 ==="
+}
+
+stage "rig configuration (rigs/sim.toml)"
 "$bin/firmware/apps/rigd" --config rigs/sim.toml --check-config
 
-echo "=== ColorChecker under D65 seen by a Nikon D70 ==="
+stage "ColorChecker under D65 seen by a Nikon D70"
 "$bin/host/cli/rview" chart predict --reflectances colorchecker-babelcolor --illuminant d65 \
   --camera nikon-d70 -o "$out/colorchecker-d65-d70.exr" --preview "$out/colorchecker-d65-d70.png"
 "$bin/host/cli/rview" image info "$out/colorchecker-d65-d70.exr"
 
-echo "=== spectral integration: error against run time ==="
+stage "spectral integration: error against run time"
 "$bin/host/cli/rview" spectrum convergence -o "$out/spectral-convergence"
 
-echo "=== the mirror chain on the virtual rig (half resolution): calibrations, one capture unwarped ==="
+stage "the mirror chain on the virtual rig (half resolution): calibrations, one capture unwarped"
 rm -rf "$out/mirror-chain"
 tools/validate/unwarp_validation.sh "$out/mirror-chain" "$bin"
 "$bin/host/cli/rview" sphere picture "$out/mirror-chain/sphere.exr" -o "$out/mirror-chain/sphere.png"
 "$bin/host/cli/rview" simulate convergence --rig rigs/sim.toml --scale 0.1 \
   --out "$out/render-convergence"
 
-echo "=== rig daemon on the simulated rig: fire one capture ==="
+stage "rig daemon on the simulated rig: fire one capture"
 run=$out/rigd
 rm -rf "$run" && mkdir -p "$run"
 sock=$run/rigd.sock
@@ -80,10 +102,10 @@ trap - EXIT
 session=$(ls -d "$run"/sessions/sim-*)
 "$bin/firmware/apps/rigctl" export "$session" --out "$run/sensor-export"
 
-echo "=== ingest: the session's downloads re-hashed against what rigd recorded (read-only) ==="
+stage "ingest: the session's downloads re-hashed against what rigd recorded (read-only)"
 "$bin/host/cli/rview" ingest "$session" -o "$run/ingest.json"
 
-echo "=== the calibrated hemisphere bundle of the daemon's capture ==="
+stage "the calibrated hemisphere bundle of the daemon's capture"
 # The calibration set: the mirror chain's files. The virtual rig rendered the scene at its
 # own time (the capture's manifest), not at the moment rigd fired, so --time gives it.
 cat > "$out/mirror-chain/calibration.toml" <<'TOML'
@@ -110,11 +132,11 @@ rm -rf "$out/bundle"
 "$bin/host/cli/rview" bundle-check "$out/bundle"
 "$bin/host/cli/rview" sphere picture "$out/bundle/sky.exr" -o "$out/bundle/sky.png"
 
-echo "=== RAW decoding (LibRaw): the daemon's sky-mirror raw ==="
+stage "RAW decoding (LibRaw): the daemon's sky-mirror raw"
 sky_raw=$(ls "$session"/captures/1/sky-*)
 "$bin/host/cli/rview" decode "$sky_raw" -o "$out/sky-planes.exr"
 
-echo "=== photon transfer (EMVA 1288) on a simulated flat-field series ==="
+stage "photon transfer (EMVA 1288) on a simulated flat-field series"
 rm -rf "$out/ptc-series" && mkdir -p "$out/ptc-report"
 "$bin/host/cli/rview" simulate sphere --rig rigs/sim.toml --out "$out/ptc-series" --scale 0.05 \
   --no-previews --levels 0.00001 \
@@ -123,7 +145,7 @@ rm -rf "$out/ptc-series" && mkdir -p "$out/ptc-report"
 "$bin/host/cli/rview" calib ptc --series "$out/ptc-series" --constant-irradiance \
   -o "$out/ptc.json" --report-dir "$out/ptc-report"
 
-echo "=== colour: a ColorChecker photographed by the simulated sensor, rendered vs photographed (the seed's Figure 5) ==="
+stage "colour: a ColorChecker photographed by the simulated sensor, rendered vs photographed (the seed's Figure 5)"
 rm -rf "$out/colorchecker"
 "$bin/host/cli/rview" validate colorchecker --simulate "$out/colorchecker" \
   -o "$out/colorchecker/validation.json" --side-by-side "$out/colorchecker/side-by-side.png"
@@ -132,12 +154,12 @@ mkdir -p "$out/colorchecker/report"
   --illuminant "$out/colorchecker/irradiance.csv" --reflectances colorchecker-ohta \
   -o "$out/colorchecker/colour.json" --report-dir "$out/colorchecker/report"
 
-echo "=== sun and sky: clear-sky solar spectrum (SPECTRL2) and 8-12 um blackbody radiance ==="
+stage "sun and sky: clear-sky solar spectrum (SPECTRL2) and 8-12 um blackbody radiance"
 "$bin/host/cli/rview" clear-sky spectrum --zenith 40 --day-of-year 172 --ozone 0.3 --turbidity 0.1 \
   --temperature 20 --humidity 50 -o "$out/clear-sky-spectrum.csv"
 "$bin/host/cli/rview" thermal radiance --band 8:12um --temperature 300K
 
-echo "=== the renderer: the built-in tank lit by the bundle, visible RGB and LWIR ==="
+stage "the renderer: the built-in tank lit by the bundle, visible RGB and LWIR"
 # The scene: the tank 30 m north of the rig, wearing the demo's camouflage; LWIR under a
 # clear sky of 240 K brightness temperature over ground at the met station's air temperature.
 rm -rf "$out/render" && mkdir -p "$out/render"
@@ -185,4 +207,80 @@ TOML
 "$bin/host/cli/rview" validate furnace -o "$out/render/furnace.json"
 "$bin/host/cli/rview" validate thermal -o "$out/render/thermal.json"
 
-echo "demo outputs in $out/"
+stage "insertion: the tank in the at-range photograph, through the fitted atmosphere"
+# The at-range camera's pointing is the virtual rig's (north, 0.8 degrees down, 1.5 m above
+# the terrain: host/sim/captures/src/virtual_rig.cpp), as a field survey would give it. The
+# aerial-perspective pairs are the simulated feature boards' columns (near 123 m, far 1195 m),
+# marked from the rig's layout as a user would mark them on the photograph.
+pairs=$(python3 tools/demo/feature_pairs.py "$out/mirror-chain/capture/manifest.json" \
+  "$out/bundle/at-range-camera.json" 0 0.8)
+cat > "$out/render/at-range.toml" <<TOML
+# The demo's insertion (docs/formats/scene-file.md, [composite]): the tank 400 m out, right of
+# the line of sight, heading across it, seen through the fitted atmosphere.
+bundle = "../bundle"
+colour_calibration = "../colorchecker/colour.json"
+
+[vehicle]
+builtin = "tank"
+triangles = 20000
+heading_deg = 250
+[vehicle.coatings]
+track = "track_rubber"
+barrel = "gunmetal"
+[vehicle.camouflage]
+materials = ["hull"]
+coatings = ["camo_green", "camo_brown", "camo_black"]
+
+[composite]
+camera_azimuth_deg = 0
+camera_depression_deg = 0.8
+camera_height_m = 1.5
+pixel = [594, 150]
+range_m = 400
+depression_m = 0.15
+
+[composite.atmosphere]
+visibility_m = 20000            # also reported: the Koschmieder form from the met visibility
+$pairs
+
+[render]
+spp = 64
+TOML
+"$bin/host/cli/rview" render "$out/render/at-range.toml" --plan
+"$bin/host/cli/rview" render "$out/render/at-range.toml" -o "$out/render/insertion"
+# The fit against the virtual rig's truth (tools/demo/atmosphere_truth.py): tau from its
+# visibility over the pairs' path, L_path = L_h (1 - tau) with L_h the horizon radiance in
+# the at-range camera's bands.
+python3 tools/demo/atmosphere_truth.py "$out/render/insertion/composite/composite.json" \
+  "$out/mirror-chain/capture/manifest.json" calib/data/spectra/camera-nikon-d200-rgb-sensitivity.csv \
+  -o "$out/render/insertion/atmosphere-vs-truth.json"
+
+stage "batch: two camouflages x two ranges, numbered images and a manifest"
+cat > "$out/render/batch.toml" <<TOML
+# A small perception-study batch (docs/formats/batch-file.md) over the insertion scene.
+scene = "at-range.toml"
+name = "demo-camouflage"
+[[axis]]
+key = "composite.range_m"
+label = "range_m"
+values = [400, 800]
+names = ["400m", "800m"]
+[[axis]]
+key = "vehicle.camouflage.coatings"
+label = "camouflage"
+values = [["camo_green", "camo_brown", "camo_black"], ["camo_brown", "camo_brown", "camo_black"]]
+names = ["woodland", "desert"]
+TOML
+rm -rf "$out/batch"
+"$bin/host/cli/rview" batch "$out/render/batch.toml" -o "$out/batch" --spp 16
+
+stage "report"
+python3 - "$stages_tsv" "$out/stages.json" "$demo_start" <<'PY'
+import json, sys, time
+rows = [line.rstrip("\n").split("\t") for line in open(sys.argv[1]) if line.strip()]
+stages = [{"name": n, "seconds": float(s)} for n, s in rows]
+json.dump({"schema": "rv.demo-stages/1", "total_s": time.time() - float(sys.argv[3]), "stages": stages},
+          open(sys.argv[2], "w"), indent=2)
+PY
+"$bin/host/cli/rview" report html "$out"
+echo "demo outputs in $out/; the report: $out/report.html"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets everything up, builds and runs every test:
 #   1. installs the Debian packages (tools/setup.sh)
-#   2. release build with warnings as errors, all tests (CTest)
+#   2. release build with warnings as errors, all tests (CTest), then the main job
+#      (tools/demo.sh, skip with RV_SKIP_DEMO=1) and the check of its report
 #   3. firmware-only build (no OpenCV/Ceres/Embree/LibRaw/OpenEXR) and its tests
 #   4. ASan + UBSan build and all tests (skip with RV_SKIP_ASAN=1 for a quick local run)
 #   5. the libFuzzer targets, each for RV_FUZZ_SECONDS (20 s; 0 skips them), tools/fuzz.sh
@@ -22,6 +23,13 @@ run_preset() {
 }
 
 run_preset release
+# The main job end to end on the simulated rig (issue 11: the demo runs in CI), and a check
+# that its report holds this run's numbers.
+if [ "${RV_SKIP_DEMO:-0}" != "1" ]; then
+  echo "=== the main job (tools/demo.sh) and its report ==="
+  tools/demo.sh
+  python3 tools/demo/check_report.py out/demo
+fi
 run_preset firmware
 if [ "${RV_SKIP_ASAN:-0}" != "1" ]; then
   run_preset asan

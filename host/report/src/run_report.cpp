@@ -16,28 +16,47 @@ namespace detail {
 HtmlSection composite_section(const RunFolder& run) {
   HtmlSection section{.heading = "Composite: the vehicle inserted into the at-range image",
                       .id = "composite"};
-  const std::string folder = "render/composite/";
-  add_image(section, run, folder + "composite.png",
-            "The composite (sRGB preview of composite.exr)");
-  if (run.exists(folder + "composite.exr"))
-    section.paragraph("Band radiance of the composite: " + run.href(folder + "composite.exr") +
-                      ".");
-  const auto facts = run.load(folder + "composite.json");
-  if (!facts) {
-    mark_missing(section, folder + "composite.json");
+  // Every render of the run with a [composite] table: render/NAME/composite/composite.json.
+  const auto composites = run.find_files([](const std::string& name) {
+    return name.starts_with("render/") && name.ends_with("/composite/composite.json");
+  });
+  if (composites.empty()) {
+    mark_missing(section, "render/*/composite/composite.json");
     return section;
   }
-  // The composite's report is shown as it is, whatever its keys (placement, range, angular
-  // size, contrast per band, atmosphere fit, shadow ratios): nothing here restates a number.
-  add_json_tables(section, *facts, "composite.json");
+  for (const auto& file : composites) {
+    const std::string folder = file.substr(0, file.size() - std::string("composite.json").size());
+    section.subheading(file);
+    add_image(section, run, folder + "composite.png", "The composite (sRGB preview of composite.exr)");
+    if (run.exists(folder + "background.png"))
+      add_image(section, run, folder + "background.png", "The photograph alone on the same grid (vehicle absent)");
+    if (run.exists(folder + "composite.exr"))
+      section.paragraph("Band radiance of the composite: " + run.href(folder + "composite.exr") + ".");
+    const auto facts = run.load(file);
+    // The composite's report is shown as it is, whatever its keys (placement, range, angular
+    // size, contrast per band, atmosphere fit, shadow ratios): nothing here restates a number.
+    add_json_tables(section, *facts, "composite.json");
+    // The demo's comparison of the fit with the virtual rig's truth, when the run made one.
+    if (const auto truth = run.load(folder.substr(0, folder.size() - std::string("composite/").size()) +
+                                    "atmosphere-vs-truth.json"))
+      add_json_tables(section, *truth, "atmosphere-vs-truth.json");
+  }
+  // A batch of the run (rview batch): its manifest and numbered images.
+  for (const auto& manifest : run.find_files([](const std::string& name) { return name.ends_with("/manifest.csv"); })) {
+    const std::string folder = manifest.substr(0, manifest.size() - std::string("manifest.csv").size());
+    section.subheading("Batch " + folder);
+    section.paragraph("Manifest: " + run.href(manifest) + " and " + run.href(folder + "manifest.json") + ".");
+    for (const auto& image :
+         run.find_files([&](const std::string& name) { return name.starts_with(folder + "images/") && name.ends_with(".png"); }))
+      add_image(section, run, image, image);
+  }
   return section;
 }
 
 HtmlSection render_section(const RunFolder& run) {
   HtmlSection section{.heading = "Render outputs", .id = "render"};
   const auto renders = run.find_files([](const std::string& name) {
-    return name.starts_with("render/") && name.ends_with("/render.json") &&
-           !name.starts_with("render/composite/");
+    return name.starts_with("render/") && name.ends_with("/render.json");
   });
   if (renders.empty()) {
     mark_missing(section, "render/*/render.json");

@@ -65,8 +65,8 @@ void fake_run(const std::filesystem::path& run) {
   write(run / "spectral-convergence.json", R"({"tool": "rview spectrum convergence",
     "points": [{"setting": "20 nm", "parameter": 20, "error": 0.0267465,
                 "run_time_s": 6.4397e-05}]})");
-  write(run / "render/composite/composite.png", "png");
-  write(run / "render/composite/composite.json", R"({"range_m": 123.456,
+  write(run / "render/insert/composite/composite.png", "png");
+  write(run / "render/insert/composite/composite.json", R"({"range_m": 123.456,
     "placement": {"azimuth_deg": 12.5, "nested": {"depth_m": 7.25}},
     "bands": [{"band": "R", "contrast": 0.321}]})");
   write(run / "stages.json", R"({"schema": "rv.demo-stages/1", "stages": [
@@ -147,7 +147,7 @@ TEST_CASE(
   CHECK(doc.image_count() == 0);
   const auto missing = doc.missing();
   for (const char* file :
-       {"stages.json", "bundle/bundle.json", "render/composite/composite.json", "ptc.json",
+       {"stages.json", "bundle/bundle.json", "render/*/composite/composite.json", "ptc.json",
         "colorchecker/colour.json", "render/furnace.json", "render/thermal.json",
         "colorchecker/validation.json", "*convergence*.png"})
     CHECK_MESSAGE(std::find(missing.begin(), missing.end(), file) != missing.end(), file);
@@ -166,7 +166,7 @@ TEST_CASE("report: run report: image links are relative to the folder the report
   const auto doc = build_run_report(dir.path(), dir / "reports");
   const std::string html = rv::report::render_html(doc);
   CHECK(contains(html, "src=\"../bundle/sky.png\""));
-  CHECK(contains(html, "src=\"../render/composite/composite.png\""));
+  CHECK(contains(html, "src=\"../render/insert/composite/composite.png\""));
 }
 
 TEST_CASE("report: run report: a missing key is an em dash, never a made-up number") {

@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""CI's check of the main job (tools/test.sh): the demo's report exists, has every section
+filled from this run, and its numbers are the run's — the composite's contrast and range
+(composite.json), every stage's name and time (stages.json), the batch's images.
+
+Usage: check_report.py RUN_DIR      (exit 1 with a message naming what is wrong)"""
+import html
+import json
+import math
+import os
+import sys
+
+
+def report_number(v):
+    """The report's number format (host/report/src/run_report_support.cpp)."""
+    if v == math.floor(v) and abs(v) < 1e15:
+        return f"{v:.0f}"
+    if 1e-3 <= abs(v) < 1e6:
+        return f"{v:.{max(0, 3 - math.floor(math.log10(abs(v))))}f}"
+    return f"{v:.3e}"
+
+
+def main():
+    run = sys.argv[1]
+    problems = []
+    page = open(os.path.join(run, "report.html"), encoding="utf-8").read()
+    text = html.unescape(page)
+    if "Not produced by this run" in text:
+        problems.append("a section says its inputs were not produced by this run")
+    composite = json.load(open(os.path.join(run, "render", "insertion", "composite", "composite.json")))
+    for band, c in composite["metrics"]["contrast"].items():
+        shown = report_number(c["weber_contrast"])
+        if shown not in text:
+            problems.append(f"the composite's {band} contrast {shown} (composite.json) is not in the report")
+    slant = report_number(composite["placement"]["slant_range_m"])
+    if slant not in text:
+        problems.append(f"the vehicle's range {slant} m is not in the report")
+    if 'render/insertion/composite/composite.png' not in page:
+        problems.append("the composite picture is not linked")
+    stages = json.load(open(os.path.join(run, "stages.json")))["stages"]
+    for s in stages:
+        if s["name"] not in text:
+            problems.append(f"stage '{s['name']}' is missing from the timings")
+    images = sorted(os.listdir(os.path.join(run, "batch", "images")))
+    if len(images) != 4 or any(f"batch/images/{i}" not in page for i in images):
+        problems.append(f"the batch's 4 images are not all in the report ({images})")
+    if problems:
+        print("demo report check failed:\n  " + "\n  ".join(problems))
+        sys.exit(1)
+    print(f"demo report check: {len(stages)} stages, composite contrast and range, {len(images)} batch images: ok")
+
+
+if __name__ == "__main__":
+    main()
