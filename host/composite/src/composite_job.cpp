@@ -303,17 +303,29 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
     }
   }
   if (c.shadowed_patch) {
-    nlohmann::json emp = nlohmann::json::object();
+    // Each patch's own path radiance: at the slant range where its centre pixel's ray meets
+    // the terrain (a patch on the terrain, as the scene file says it must be).
+    const auto patch_range = [&](const render::PixelRect& r, const char* key) {
+      const Vec3 d = view.camera().ray_direction(0.5 * (r.x0 + r.x1), 0.5 * (r.y0 + r.y1));
+      if (!(d.z < 0))
+        throw Error({.field = std::string("composite.shadow.") + key, .expected = "a patch of terrain (below the horizon)"},
+                    "the empirical shadow's patch is in the sky");
+      return view.pointing().height_m / -d.z;
+    };
+    const double shadowed_range = patch_range(*c.shadowed_patch, "shadowed_patch");
+    const double lit_range = patch_range(*c.lit_patch, "lit_patch");
+    nlohmann::json emp{{"shadowed_range_m", shadowed_range}, {"lit_range_m", lit_range}};
     for (std::size_t b = 0; b < 3; ++b) {
       const RegionStatistics sh = region_statistics(view.photo(), bands[b], to_rect(*c.shadowed_patch), "shadowed_patch");
       const RegionStatistics lit = region_statistics(view.photo(), bands[b], to_rect(*c.lit_patch), "lit_patch");
-      const double p = air.path_radiance.empty() ? 0.0 : air.path_radiance[b];
-      if (!(lit.mean - p > 0))
-        throw Error({.field = "composite.shadow.lit_patch", .expected = "a lit patch brighter than the path radiance"},
-                    "the empirical shadow ratio is undefined");
-      empirical.push_back(std::clamp((sh.mean - p) / (lit.mean - p), 0.0, 1.0));
+      const double p_sh = path ? path->apply(0.0, bands[b], shadowed_range).radiance : 0.0;
+      const double p_lit = path ? path->apply(0.0, bands[b], lit_range).radiance : 0.0;
+      if (!(lit.mean - p_lit > 0) || !(sh.mean - p_sh >= 0))
+        throw Error({.field = "composite.shadow", .expected = "patches brighter than the path radiance in front of them"},
+                    "the empirical shadow ratio is undefined in band " + bands[b]);
+      empirical.push_back(std::clamp((sh.mean - p_sh) / (lit.mean - p_lit), 0.0, 1.0));
       emp[bands[b]] = {{"ratio", empirical.back()}, {"shadowed_mean", sh.mean}, {"lit_mean", lit.mean},
-                       {"path_radiance_removed", p}};
+                       {"path_radiance_removed", {{"shadowed", p_sh}, {"lit", p_lit}}}};
     }
     j["shadow"]["empirical"] = emp;
   }

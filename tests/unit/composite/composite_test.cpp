@@ -20,6 +20,7 @@
 #include "rv/core/error.hpp"
 #include "rv/geometry/ray_scene.hpp"
 #include "rv/image/exr_io.hpp"
+#include "rv/image/preview_io.hpp"
 #include "rv/render/scene_file.hpp"
 #include "rv/render/scene_loader.hpp"
 
@@ -229,6 +230,66 @@ TEST_CASE("the vehicle is seen through the atmosphere: tau V + L_path (Koschmied
     checked = true;
   }
   CHECK(checked);
+}
+
+TEST_CASE("the empirical shadow ratio from marked patches, the path radiance taken off; a vegetation mask") {
+  const test::TempDir dir("composite-empirical");
+  test::write_test_bundle(dir / "bundle", {.at_range = true, .at_range_depression_deg = 0.2, .at_range_noise = false});
+  // A shadow in the photograph: terrain at 0.4 × its radiance in a patch (x 20 … 40, y 90 … 100).
+  image::RadianceImage frame = image::read_exr(dir / "bundle" / "at-range.exr");
+  for (std::size_t b = 0; b < 4; ++b)
+    for (std::size_t y = 90; y < 100; ++y)
+      for (std::size_t x = 20; x < 40; ++x) frame.plane(b)[y * frame.width() + x] *= 0.4f;
+  image::write_exr(dir / "bundle" / "at-range.exr", frame);
+  // The mask: the left half of the frame is vegetation in front (white), the right half open.
+  image::RadianceImage mask(frame.width(), frame.height(), {{.name = "m"}});
+  for (std::size_t y = 0; y < mask.height(); ++y)
+    for (std::size_t x = 0; x < mask.width() / 2; ++x) mask.plane(std::size_t{0})[y * mask.width() + x] = 1.0f;
+  image::write_preview(dir / "mask.png", mask, {.bands = {"m"}, .exposure = 1.0, .encoding = image::PreviewEncoding::linear});
+  const auto job = composite::CompositeJob::prepare(render::read_scene_file(write_scene(
+      dir, 600,
+      "vegetation_mask = \"mask.png\"\n[composite.shadow]\nmethod = \"empirical\"\nshadowed_patch = [20, 90, 40, 100]\n"
+      "lit_patch = [60, 90, 80, 100]\n[composite.atmosphere]\nvisibility_m = 5000\n")));
+  const Run run = run_job(job, dir / "out");
+  // r = (L_shadow − P) / (L_lit − P), P the path radiance in front of each patch. The shadowed
+  // patch's centre (30, 95) is 70 px left of and 35 px below the principal point (100, 60) at
+  // f = 10⁴ px: its ray v = forward − 0.007 right + 0.0035 down meets the terrain 1.5 m below
+  // at the slant range s = 1.5 |v| / −v_z, v_z = −sin 0.2° − 0.0035 cos 0.2°;
+  // P = L_h (1 − e^{−3.912 s / V}) with the test sky L_h = 0.05.
+  const double vz = -std::sin(0.2 * kDeg) - 0.0035 * std::cos(0.2 * kDeg);
+  const double s = 1.5 * std::sqrt(1 + 0.007 * 0.007 + 0.0035 * 0.0035) / -vz;
+  const double p = 0.05 * (1 - std::exp(-3.912 * s / 5000));
+  // The lit patch (70, 95) sees 30 px left of the axis: a slightly shorter path.
+  const double s_lit = 1.5 * std::sqrt(1 + 0.003 * 0.003 + 0.0035 * 0.0035) / -vz;
+  const double p_lit = 0.05 * (1 - std::exp(-3.912 * s_lit / 5000));
+  const double expected = (0.4 * 0.03 - p) / (0.03 - p_lit);
+  CHECK(run.composite["shadow"]["empirical"]["shadowed_range_m"].get<double>() == doctest::Approx(s).epsilon(1e-6));
+  CHECK(run.composite["shadow"]["empirical"]["R"]["ratio"].get<double>() == doctest::Approx(expected).epsilon(1e-5));
+  CHECK(run.composite["shadow"]["applied"] == "empirical");
+  // The mask: on its left half the composite is the photograph, untouched (the box straddles
+  // the middle, so its left part is hidden behind the vegetation).
+  const image::RadianceImage eye = image::read_exr(dir / "out" / "composite" / "composite-eye.exr");
+  const image::RadianceImage background = composite::resample_photo(
+      composite::AtRangeView::load(dir / "bundle" / "at-range.exr", dir / "bundle" / "at-range-camera.json",
+                                   {.azimuth_deg = 0, .depression_deg = 0.2, .height_m = 1.5})
+          .photo(),
+      composite::eye_grid(composite::AtRangeView::load(dir / "bundle" / "at-range.exr",
+                                                       dir / "bundle" / "at-range-camera.json",
+                                                       {.azimuth_deg = 0, .depression_deg = 0.2, .height_m = 1.5}),
+                          240));
+  std::size_t hidden = 0, shown = 0;
+  for (std::size_t y = 0; y < eye.height(); ++y)
+    for (std::size_t x = 0; x < eye.width(); ++x) {
+      const std::size_t i = y * eye.width() + x;
+      if (x + 2 < eye.width() / 2) {
+        CHECK(eye.plane("G")[i] == background.plane("G")[i]);
+        hidden += 1;
+      } else if (x > eye.width() / 2 + 2 && eye.extra_plane("coverage")[i] > 0.99f) {
+        ++shown;
+      }
+    }
+  CHECK(hidden > 0);
+  CHECK(shown > 100);  // the box's right part is seen
 }
 
 TEST_CASE("placement: a pixel's azimuth and the range; geographic coordinates by the geodesic") {
