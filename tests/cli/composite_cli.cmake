@@ -31,8 +31,9 @@ rv_cli_test(batch_unknown_key 1 "typo-batch\\.toml:5:1: field 'axis\\[0\\]\\.lab
 file(WRITE ${RV_COMPOSITE_OUT}/batch.toml "scene = \"ok.toml\"\n[[axis]]\nkey = \"composite.range_m\"\nvalues = [100, 200]\n")
 # Every item fails (the bundle is missing): each is a row of the manifest with its message,
 # and the command exits 1 naming the manifest.
+# (A fresh output folder each run: a batch refuses a folder that holds files.)
 rv_cli_test(batch_failed_items 1 "2 item\\(s\\) failed"
-  COMMAND ${RVIEW} batch ${RV_COMPOSITE_OUT}/batch.toml -o ${RV_COMPOSITE_OUT}/b2)
+  COMMAND sh -c "rm -rf '${RV_COMPOSITE_OUT}/b2' && '${RVIEW}' batch '${RV_COMPOSITE_OUT}/batch.toml' -o '${RV_COMPOSITE_OUT}/b2' && exit 0; status=$?; grep -q failed '${RV_COMPOSITE_OUT}/b2/manifest.csv' || exit 3; exit $status")
 rv_cli_test(batch_help 0 "manifest" COMMAND ${RVIEW} batch --help)
 
 rv_cli_test(report_html_missing_folder 1 "nowhere.*no such folder"
