@@ -148,6 +148,8 @@ int main(int argc, char** argv) {
   bool as_json = false;
 
   CLI::App app{"rigctl: ask rigd (status, fire, captures, cameras, sensors, shutdown)"};
+  app.footer("Offline, without rigd: rigctl export SESSION_DIR --out DIR [--json] writes a session's GNSS and\n"
+             "weather history (see 'rigctl export --help'); 'export' must be the first word.");
   app.set_version_flag("--version", std::string("rigctl ") + rv::build_info::version);
   auto* socket_option =
       app.add_option("--socket", socket_path, "rigd's control socket (default: "

@@ -197,12 +197,13 @@ void RigDaemon::run() {
                socket_path().string(), session_->directory().string(),
                resumed_ ? " (resumed)" : "");
   // Readiness is computed on the rig thread (it owns the session); READY=1 follows it.
+  // READY=1 first, then the readiness status, so the status line is not overwritten.
   worker_->post([this] {
-    update_readiness();
-    boost::asio::post(io_, [this] {
-      notifier_.ready("rig '" + config_.id + "' running, session " + session_->name());
+    boost::asio::post(io_, [this, name = session_->name()] {
+      notifier_.ready("rig '" + config_.id + "' running, session " + name);
       if (notifier_.watchdog_interval()) watchdog_tick();
     });
+    update_readiness();
   });
   io_.run();
   worker_->stop();
@@ -218,6 +219,9 @@ void RigDaemon::sensor_tick() {
   if (stopped_) return;
   auto batch = std::make_shared<SensorBatch>(sensors_->take_batch(transport::monotonic_now_ns()));
   if (!batch->empty()) worker_->post([this, batch] { store_sensor_batch(*batch); });
+  // Readiness changes between captures too (a sensor's first sample, a filling disk, a
+  // dropped fix): the LED's rest state and the systemd status follow it every tick.
+  worker_->post([this] { update_readiness(); });
   sensor_timer_.expires_after(std::chrono::nanoseconds(options_.sensor_flush_ns));
   sensor_timer_.async_wait([this](const boost::system::error_code& error) {
     if (!error) sensor_tick();
@@ -381,7 +385,8 @@ void RigDaemon::update_readiness() {
   status += "; " + std::to_string(coordinator_->captures_fired()) + " capture(s) this run";
   boost::asio::post(io_, [this, ready, status = std::move(status)] {
     indicators_->set_ready(ready);
-    notifier_.status(status);
+    if (status != last_status_) notifier_.status(status);  // systemd hears of changes only
+    last_status_ = status;
   });
 }
 

@@ -117,11 +117,18 @@ IngestReport ingest_session(const fs::path& session_dir, const IngestOptions& op
   std::vector<bool> claimed(scanned.size(), false);
   json cameras = json::array(), on_card = json::array(), missing = json::array();
   for (const RigCamera& cam : s.cameras) {
+    // An image is looked for on the cards when rigd left it there (on_card) and also when its
+    // download failed or never came (failed, absent): a camera that fired keeps its image on
+    // its card, and without the card the capture lacks it, so it is reported missing.
     std::vector<CaptureTime> wanted;
+    std::map<std::int64_t, std::string> state_of;
     for (const auto& c : s.captures)
       for (const auto& cc : c.cameras)
-        if (cc.camera_id == cam.id && cc.download_state == "on_card")
+        if (cc.camera_id == cam.id &&
+            (cc.download_state == "on_card" || cc.download_state == "failed" || cc.download_state == "absent")) {
           wanted.push_back({c.id, static_cast<double>(c.requested_utc_ns) * 1e-9});
+          state_of[static_cast<std::int64_t>(c.id)] = cc.download_state;
+        }
     if (wanted.empty()) continue;
     std::vector<std::size_t> mine;
     std::vector<CardFile> files;
@@ -139,12 +146,13 @@ IngestReport ingest_session(const fs::path& session_dir, const IngestOptions& op
       claimed[mine[match.file]] = true;
       json j{{"capture_id", match.capture_id}, {"camera", cam.id}, {"file", f.path.string()},
              {"camera_clock", *f.id.timestamp_camera_clock}, {"residual_s", match.residual_s},
-             {"order_by_file_name", match.order_by_name}};
+             {"order_by_file_name", match.order_by_name},
+             {"download_state", state_of[static_cast<std::int64_t>(match.capture_id)]}};
       j["image_number"] = f.id.image_number ? json(*f.id.image_number) : json(nullptr);
       on_card.push_back(j);
     }
     for (const auto id : m.unmatched_captures)
-      missing.push_back({{"capture_id", id}, {"camera", cam.id},
+      missing.push_back({{"capture_id", id}, {"camera", cam.id}, {"download_state", state_of[static_cast<std::int64_t>(id)]},
                          {"problem", files.empty() ? "no file of this camera on the cards given"
                                                    : "no card file within the tolerance of this capture's time"}});
     summary.on_card_matched += m.matches.size();

@@ -80,7 +80,8 @@ TEST_CASE("ingest: stored images verified, card images matched, missing and stra
       for (const char* cam : {"sky", "ground", "range"}) session.record_camera(id, {.camera_id = cam});
       session.add_file(id, "sky", "DSC_" + std::to_string(k) + ".NEF", "sky image " + std::to_string(k));
       session.add_file(id, "ground", "DSC_" + std::to_string(k) + ".NEF", "ground image " + std::to_string(k));
-      session.set_download_state(id, "range", fw::DownloadState::on_card);
+      // Capture 5's range image never came (absent): looked for on the card all the same.
+      session.set_download_state(id, "range", k == 4 ? fw::DownloadState::absent : fw::DownloadState::on_card);
       (void)session.finish_capture(id, {});
     }
   }
@@ -136,6 +137,8 @@ TEST_CASE("ingest: stored images verified, card images matched, missing and stra
   }
   REQUIRE(r.json["missing"].size() == 1);
   CHECK(r.json["missing"][0]["capture_id"] == 5);
+  CHECK(r.json["missing"][0]["download_state"] == "absent");
+  CHECK(r.json["on_card"][0]["download_state"] == "on_card");
   const auto& range = r.json["cameras"][0];
   CHECK(range["camera"] == "range");
   CHECK(std::abs(range["clock_offset_s"].get<double>() - kRangeClockOffsetS) < 1.0);

@@ -88,6 +88,7 @@ class RigDaemon {
   std::vector<std::string> not_ready_reasons(const SpaceCheck& space);
   SpaceCheck next_capture_space();
   void update_readiness();  // rig thread: LED rest state and systemd STATUS
+  std::string last_status_;  // io thread: the STATUS last sent
   void signal(IndicatorSignal signal);  // from the rig thread, played on the event loop
   void watchdog_tick();                 // event loop
   void sensor_tick();                   // event loop: the hub's batch to the rig thread
