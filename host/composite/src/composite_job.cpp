@@ -287,7 +287,13 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
     ground.resize(4);
     const Window w = project_box(eye, ground, 1.0);
     if (w.width > 0) {
-      shadow = shadow_field(terrain, eye, view.terrain_z_m(), w.x0, w.y0, w.width, w.height, threads);
+      // Rays per pixel down its terrain footprint: the footprint's length in range at the
+      // vehicle, R² / (h f), over a quarter of the vehicle's height (the scale of its shadow's
+      // detail), 1 … 16.
+      const double footprint_m = s.placement.ground_range_m * s.placement.ground_range_m /
+                                 (view.pointing().height_m * s.grid.intrinsics.fy_px);
+      const auto rows = static_cast<std::size_t>(std::clamp(std::ceil(footprint_m / (0.25 * height)), 1.0, 16.0));
+      shadow = shadow_field(terrain, eye, view.terrain_z_m(), w.x0, w.y0, w.width, w.height, threads, rows);
       nlohmann::json phys{{"window_eye_px", {w.x0, w.y0, w.width, w.height}},
                           {"unshadowed_irradiance", terrain.unshadowed_irradiance()},
                           {"sun_irradiance", terrain.sun_irradiance()},
@@ -296,6 +302,7 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
                           {"umbra_mean_ratio", shadow->umbra_mean},
                           {"umbra_points", shadow->umbra_points},
                           {"sky_samples", c.shadow_sky_samples},
+                          {"rays_per_pixel", rows},
                           {"sun_samples", c.shadow_sun_samples}};
       j["shadow"]["physical"] = phys;
     } else {

@@ -115,24 +115,35 @@ std::vector<double> TerrainShadow::sky_estimate_sigma() const {
 }
 
 ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamera& camera, double terrain_z_m,
-                         std::size_t x0, std::size_t y0, std::size_t width, std::size_t height, unsigned threads) {
+                         std::size_t x0, std::size_t y0, std::size_t width, std::size_t height, unsigned threads,
+                         std::size_t rows_per_pixel) {
+  const std::size_t rays = std::max<std::size_t>(1, rows_per_pixel);
   ShadowField f{.x0 = x0, .y0 = y0, .width = width, .height = height};
   const std::size_t bands = shadow.band_count();
   f.ratio.assign(bands, std::vector<float>(width * height, 1.0f));
   f.sun_visible.assign(width * height, 1.0f);
   std::atomic<std::size_t> next_row{0};
   const auto work = [&] {
-    std::vector<double> r(bands);
+    std::vector<double> r(bands), sum(bands);
     for (std::size_t y = next_row++; y < height; y = next_row++)
       for (std::size_t x = 0; x < width; ++x) {
-        const Vec3 d = camera.ray_direction(static_cast<double>(x0 + x) + 0.5, static_cast<double>(y0 + y) + 0.5);
-        const Vec3 o = camera.position_m();
-        if (!(d.z < 0) || !(o.z > terrain_z_m)) continue;  // above the horizon: no terrain
-        const Vec3 p = o + d * ((terrain_z_m - o.z) / d.z);
-        double sun_visible = 1;
-        shadow.ratio(p, r, sun_visible);
-        for (std::size_t b = 0; b < bands; ++b) f.ratio[b][y * width + x] = static_cast<float>(r[b]);
-        f.sun_visible[y * width + x] = static_cast<float>(sun_visible);
+        std::fill(sum.begin(), sum.end(), 0.0);
+        double sun_sum = 0;
+        for (std::size_t k = 0; k < rays; ++k) {
+          const double sy = static_cast<double>(y0 + y) + (static_cast<double>(k) + 0.5) / static_cast<double>(rays);
+          const Vec3 d = camera.ray_direction(static_cast<double>(x0 + x) + 0.5, sy);
+          const Vec3 o = camera.position_m();
+          double sun_visible = 1;
+          if (d.z < 0 && o.z > terrain_z_m) {
+            shadow.ratio(o + d * ((terrain_z_m - o.z) / d.z), r, sun_visible);
+          } else {
+            std::fill(r.begin(), r.end(), 1.0);  // above the horizon: no terrain
+          }
+          for (std::size_t b = 0; b < bands; ++b) sum[b] += r[b];
+          sun_sum += sun_visible;
+        }
+        for (std::size_t b = 0; b < bands; ++b) f.ratio[b][y * width + x] = static_cast<float>(sum[b] / double(rays));
+        f.sun_visible[y * width + x] = static_cast<float>(sun_sum / double(rays));
       }
   };
   const unsigned n = std::max(1u, threads == 0 ? std::thread::hardware_concurrency() : threads);

@@ -51,9 +51,12 @@ class TerrainShadow {
   std::vector<double> unshadowed_, sun_;
 };
 
-// The ratio over a window of a camera's image: each pixel's ray meets the terrain plane
-// z = terrain_z_m (pixels looking above the horizon get 1). Planes per band, row-major over
-// the window, plus the sun-visible fraction. Threads over rows.
+// The ratio over a window of a camera's image, each pixel's the mean over `rows_per_pixel`
+// rays spread evenly down the pixel: far off, one pixel's footprint on the terrain runs
+// metres in range (R² / (h f)), more than a shadow's width, so its centre alone would alias
+// the shadow away or into a stripe. Each ray meets the terrain plane z = terrain_z_m (rays
+// above the horizon count 1). Planes per band, row-major over the window, plus the
+// sun-visible fraction. Threads over rows.
 struct ShadowField {
   std::size_t x0 = 0, y0 = 0, width = 0, height = 0;
   std::vector<std::vector<float>> ratio{};  // per band
@@ -64,6 +67,7 @@ struct ShadowField {
   std::size_t umbra_points = 0;
 };
 ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamera& camera, double terrain_z_m,
-                         std::size_t x0, std::size_t y0, std::size_t width, std::size_t height, unsigned threads);
+                         std::size_t x0, std::size_t y0, std::size_t width, std::size_t height, unsigned threads,
+                         std::size_t rows_per_pixel = 1);
 
 }  // namespace rv::composite
