@@ -167,7 +167,7 @@ void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
 }  // namespace
 
 void add_calib_commands(CLI::App& app, const GlobalOptions& options) {
-  CLI::App* calib = app.add_subcommand("calib", "Calibration fits: photon transfer (ptc)");
+  CLI::App* calib = app.add_subcommand("calib", "Calibration fits: photon transfer (ptc), sphere, checker, mirror, orient");
   calib->require_subcommand(1);
   add_calib_sphere_command(*calib, options);
   add_calib_mirror_command(*calib, options);

@@ -263,8 +263,14 @@ BundleResult build_bundle(const CaptureContext& capture, const CalibrationSet& c
       const double pitch_um = cam.optics->width_px > 0
                                   ? cam.optics->pixel_pitch_um * static_cast<double>(cam.optics->width_px) / frame_width
                                   : cam.optics->pixel_pitch_um;
-      const double f_px = cam.optics->focal_length_mm / (pitch_um * 1e-3);
-      range_camera["focal_length_mm"] = cam.optics->focal_length_mm;
+      // The focal length the frame was taken at: EXIF FocalLength when the file has it (a zoom
+      // may not be where the rig file says), else the rig file's.
+      const double exif_mm = range_image.metadata().value("raw", nlohmann::json::object()).value("focal_length_mm", 0.0);
+      const double focal_mm = exif_mm > 0 ? exif_mm : cam.optics->focal_length_mm;
+      const double f_px = focal_mm / (pitch_um * 1e-3);
+      range_camera["focal_length_mm"] = focal_mm;
+      range_camera["focal_length_source"] = exif_mm > 0 ? "EXIF FocalLength" : "rig file (the frame has no EXIF FocalLength)";
+      range_camera["rig_file_focal_length_mm"] = cam.optics->focal_length_mm;
       range_camera["pixel_pitch_um"] = pitch_um;
       range_camera["fx_px"] = f_px;
       range_camera["fy_px"] = f_px;

@@ -99,6 +99,7 @@ RawMetadata metadata_from_json(const nlohmann::json& j) {
   m.exposure_s = j.at("exposure_s").get<double>();
   m.iso = j.at("iso").get<double>();
   m.aperture_f = j.at("aperture_f").get<double>();
+  m.focal_length_mm = j.value("focal_length_mm", 0.0);
   if (!j.at("timestamp_camera_clock").is_null()) {
     m.timestamp_camera_clock = j.at("timestamp_camera_clock").get<std::string>();
   }

@@ -56,6 +56,7 @@ DecodedRaw unpack_and_check(LibRaw& processor, detail::DataErrorCounter& errors,
   m.exposure_s = setting(d.other.shutter, name, "exposure_s");
   m.iso = setting(d.other.iso_speed, name, "iso");
   m.aperture_f = setting(d.other.aperture, name, "aperture_f");
+  m.focal_length_mm = std::isfinite(d.other.focal_len) && d.other.focal_len > 0.0F ? static_cast<double>(d.other.focal_len) : 0.0;
   m.timestamp_camera_clock = camera_clock(d.other.timestamp);
   m.width = d.sizes.width;
   m.height = d.sizes.height;
@@ -163,6 +164,7 @@ nlohmann::json raw_metadata_to_json(const RawMetadata& m) {
           {"exposure_s", m.exposure_s},
           {"iso", m.iso},
           {"aperture_f", m.aperture_f},
+          {"focal_length_mm", m.focal_length_mm},
           {"timestamp_camera_clock",
            m.timestamp_camera_clock ? nlohmann::json(*m.timestamp_camera_clock)
                                     : nlohmann::json(nullptr)},

@@ -36,6 +36,7 @@ struct RawMetadata {
   double exposure_s = 0;
   double iso = 0;
   double aperture_f = 0;
+  double focal_length_mm = 0;  // EXIF FocalLength; 0 when the file gives none
   // The camera clock, "YYYY-MM-DDTHH:MM:SS" without a UTC offset: EXIF (before 2.31) and
   // maker notes record no time zone. Empty when the file records no time.
   std::optional<std::string> timestamp_camera_clock{};
