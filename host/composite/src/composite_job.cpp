@@ -25,11 +25,11 @@
 #include "rv/image/preview_io.hpp"
 #include "rv/render/render_outputs.hpp"
 #include "composite_metrics.hpp"
+#include "composite_stages.hpp"
 
 namespace rv::composite {
 namespace {
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Window {
   std::size_t x0 = 0, y0 = 0, width = 0, height = 0;
@@ -68,10 +68,6 @@ std::string number_text(double value, int precision) {
 
 Vec3 vec3_of(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 
-PixelRect to_rect(const render::PixelRect& r) {
-  return {static_cast<std::size_t>(std::floor(r.x0)), static_cast<std::size_t>(std::floor(r.y0)),
-          static_cast<std::size_t>(std::ceil(r.x1)), static_cast<std::size_t>(std::ceil(r.y1))};
-}
 
 // The vegetation mask on the eye grid: a PNG of the photograph's size (or of its full
 // photosite resolution, twice as large), grey or colour, white = vegetation in front.
@@ -205,7 +201,7 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
   const render::CompositeSpec& c = *s.description.composite;
   const AtRangeView& view = *s.view;
   nlohmann::json j{{"schema", "rv.composite/1"}, {"placement", s.placement_json}, {"at_range_camera", view.to_json()}};
-  const std::vector<std::string> bands{"R", "G", "B"};
+  const std::vector<std::string>& bands = kCompositeBands;
   for (const auto& b : bands)
     if (!result.image.has_band(b))
       throw Error({.file = s.description.file.string(), .field = "bands.visible", .expected = "R, G and B rendered"},
@@ -218,123 +214,25 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
   const image::RadianceImage background = resample_photo(view.photo(), s.grid);
   const render::PinholeCamera eye({0, 0, 0}, view.forward(), {0, 0, 1}, s.grid.intrinsics, s.grid.width, s.grid.height);
 
-  // Atmosphere between the observer and the vehicle.
-  AirToVehicle air;
-  std::optional<PathModel> path;
+  // Atmosphere between the observer and the vehicle, then the terrain shadow.
   const render::EnvironmentLight* field = loaded.visible_field();
-  const auto koschmieder = [&]() {
-    // L_h: the map just above the horizon along the camera's azimuth (the sky behind a far
-    // horizontal path), averaged over ±2° in azimuth.
-    std::vector<KoschmiederBand> kb;
-    std::vector<double> l(field->band_count()), sum(field->band_count(), 0.0);
-    for (int k = -2; k <= 2; ++k) {
-      const double az = (view.pointing().azimuth_deg + k) * kDeg, el = 0.5 * kDeg;
-      field->radiance({std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)}, l);
-      for (std::size_t b = 0; b < l.size(); ++b) sum[b] += l[b] / 5.0;
-    }
-    for (std::size_t b = 0; b < 3; ++b) kb.push_back({bands[b], sum[b], 0.0});
-    return koschmieder_path_model(*c.visibility_m, 0.0, kb);
-  };
-  if (!c.pairs.empty()) {
-    std::vector<FeaturePair> pairs;
-    for (const auto& f : c.pairs) pairs.push_back({f.name, to_rect(f.near), f.near_range_m, to_rect(f.far), f.far_range_m});
-    const AtmosphereFit fit = fit_aerial_perspective(view.photo(), pairs, bands);
-    j["atmosphere"] = {{"method", "aerial-perspective fit"}, {"fit", fit.to_json()}};
-    path = fit.path_model();
-    if (c.visibility_m && field != nullptr) j["atmosphere"]["koschmieder"] = koschmieder().to_json();
-  } else if (c.visibility_m && field != nullptr) {
-    path = koschmieder();
-    j["atmosphere"] = {{"method", "Koschmieder"}, {"model", path->to_json()}};
-  } else {
-    j["atmosphere"] = {{"method", nullptr}, {"left_out", "no feature pairs and no visibility given"}};
-  }
-  if (path) {
-    nlohmann::json at = nlohmann::json::object();
-    for (const auto& b : bands) {
-      air.transmittance.push_back(path->transmittance(b, s.placement.slant_range_m));
-      const ApparentRadiance p = path->apply(0.0, b, s.placement.slant_range_m);
-      air.path_radiance.push_back(p.radiance);
-      at[b] = {{"transmittance", air.transmittance.back()}, {"path_radiance", p.radiance}, {"path_radiance_sigma", p.sigma}};
-    }
-    j["atmosphere"]["at_vehicle_range"] = at;
-    j["atmosphere"]["vehicle_range_m"] = s.placement.slant_range_m;
-  }
-
-  // Terrain shadow: over the ground the vehicle can darken — its footprint grown by its
-  // shadow's length along the anti-sun direction and by three heights all round (blocked sky
-  // falls off as (h/d)²: under 1 % beyond that).
-  std::optional<ShadowField> shadow;
-  std::vector<double> empirical;
+  const AtmosphereStage air_stage = atmosphere_stage(c, view, field, s.placement.slant_range_m);
+  j["atmosphere"] = air_stage.json;
   const render::BandGroup* visible_group = nullptr;
   for (const auto& g : loaded.scene().groups)
     if (g.environment == field) visible_group = &g;
+  std::optional<ShadowField> shadow;
   if (field != nullptr && visible_group != nullptr) {
-    const TerrainShadow terrain(*loaded.scene().rays, *field, visible_group->sun, c.shadow_sky_samples, c.shadow_sun_samples);
-    const double height = s.bounds_hi.z - view.terrain_z_m();
-    Vec3 lo = s.bounds_lo, hi = s.bounds_hi;
-    const double grow = 3.0 * height;
-    lo = {lo.x - grow, lo.y - grow, view.terrain_z_m()};
-    hi = {hi.x + grow, hi.y + grow, view.terrain_z_m()};
-    if (visible_group->sun && visible_group->sun->direction_enu.z > 0) {
-      const Vec3 sd = visible_group->sun->direction_enu;
-      const double length = std::min(30.0 * height, height / std::max(sd.z, 1e-3) * std::hypot(sd.x, sd.y));
-      const double horizontal = std::max(1e-9, std::hypot(sd.x, sd.y));
-      const Vec3 tip{-sd.x / horizontal * length, -sd.y / horizontal * length, 0};
-      lo = {std::min(lo.x, lo.x + tip.x), std::min(lo.y, lo.y + tip.y), lo.z};
-      hi = {std::max(hi.x, hi.x + tip.x), std::max(hi.y, hi.y + tip.y), hi.z};
-    }
-    std::vector<Vec3> ground = box_corners(lo, hi);
-    ground.resize(4);
-    const Window w = project_box(eye, ground, 1.0);
-    if (w.width > 0) {
-      // Rays per pixel down its terrain footprint: the footprint's length in range at the
-      // vehicle, R² / (h f), over a quarter of the vehicle's height (the scale of its shadow's
-      // detail), 1 … 16.
-      const double footprint_m = s.placement.ground_range_m * s.placement.ground_range_m /
-                                 (view.pointing().height_m * s.grid.intrinsics.fy_px);
-      const auto rows = static_cast<std::size_t>(std::clamp(std::ceil(footprint_m / (0.25 * height)), 1.0, 16.0));
-      shadow = shadow_field(terrain, eye, view.terrain_z_m(), w.x0, w.y0, w.width, w.height, threads, rows);
-      nlohmann::json phys{{"window_eye_px", {w.x0, w.y0, w.width, w.height}},
-                          {"unshadowed_irradiance", terrain.unshadowed_irradiance()},
-                          {"sun_irradiance", terrain.sun_irradiance()},
-                          {"sky_estimate_sigma", terrain.sky_estimate_sigma()},
-                          {"minimum_ratio", shadow->minimum},
-                          {"umbra_mean_ratio", shadow->umbra_mean},
-                          {"umbra_points", shadow->umbra_points},
-                          {"sky_samples", c.shadow_sky_samples},
-                          {"rays_per_pixel", rows},
-                          {"sun_samples", c.shadow_sun_samples}};
-      j["shadow"]["physical"] = phys;
-    } else {
-      j["shadow"]["physical"] = {{"left_out", "the ground around the vehicle is outside the frame"}};
-    }
+    const ShadowStage physical = physical_shadow_stage(c, view, eye, s.grid, s.placement, *loaded.scene().rays, *field,
+                                                       visible_group->sun, s.bounds_lo, s.bounds_hi, threads);
+    shadow = physical.field;
+    j["shadow"]["physical"] = physical.json;
   }
+  std::vector<double> empirical;
   if (c.shadowed_patch) {
-    // Each patch's own path radiance: at the slant range where its centre pixel's ray meets
-    // the terrain (a patch on the terrain, as the scene file says it must be).
-    const auto patch_range = [&](const render::PixelRect& r, const char* key) {
-      const Vec3 d = view.camera().ray_direction(0.5 * (r.x0 + r.x1), 0.5 * (r.y0 + r.y1));
-      if (!(d.z < 0))
-        throw Error({.field = std::string("composite.shadow.") + key, .expected = "a patch of terrain (below the horizon)"},
-                    "the empirical shadow's patch is in the sky");
-      return view.pointing().height_m / -d.z;
-    };
-    const double shadowed_range = patch_range(*c.shadowed_patch, "shadowed_patch");
-    const double lit_range = patch_range(*c.lit_patch, "lit_patch");
-    nlohmann::json emp{{"shadowed_range_m", shadowed_range}, {"lit_range_m", lit_range}};
-    for (std::size_t b = 0; b < 3; ++b) {
-      const RegionStatistics sh = region_statistics(view.photo(), bands[b], to_rect(*c.shadowed_patch), "shadowed_patch");
-      const RegionStatistics lit = region_statistics(view.photo(), bands[b], to_rect(*c.lit_patch), "lit_patch");
-      const double p_sh = path ? path->apply(0.0, bands[b], shadowed_range).radiance : 0.0;
-      const double p_lit = path ? path->apply(0.0, bands[b], lit_range).radiance : 0.0;
-      if (!(lit.mean - p_lit > 0) || !(sh.mean - p_sh >= 0))
-        throw Error({.field = "composite.shadow", .expected = "patches brighter than the path radiance in front of them"},
-                    "the empirical shadow ratio is undefined in band " + bands[b]);
-      empirical.push_back(std::clamp((sh.mean - p_sh) / (lit.mean - p_lit), 0.0, 1.0));
-      emp[bands[b]] = {{"ratio", empirical.back()}, {"shadowed_mean", sh.mean}, {"lit_mean", lit.mean},
-                       {"path_radiance_removed", {{"shadowed", p_sh}, {"lit", p_lit}}}};
-    }
-    j["shadow"]["empirical"] = emp;
+    const EmpiricalShadow e = empirical_shadow_stage(c, view, air_stage.path);
+    empirical = e.ratio;
+    j["shadow"]["empirical"] = e.json;
   }
   j["shadow"]["applied"] = c.shadow == render::ShadowMethod::empirical ? "empirical" : "physical";
 
@@ -348,7 +246,7 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
                                                 .shadow = shadow ? &*shadow : nullptr,
                                                 .empirical_ratio = c.shadow == render::ShadowMethod::empirical ? empirical
                                                                                                                 : std::vector<double>{},
-                                                .air = air,
+                                                .air = air_stage.air,
                                                 .vegetation = vegetation.empty() ? nullptr : &vegetation});
   // Decimation: the composite, the photograph alone (the "vehicle absent" stimulus) and the
   // coverage and background weight as bands of their own.
