@@ -1,7 +1,7 @@
 // rview render SCENE.toml [-o DIR] [--plan] [--spp N] [--time S] [--target-error E]
 //   [--mode sampled|reference] [--threads N] [--json]
 // rview model tank -o FILE.ply [--triangles N] [--camouflage FILE.png --size N --seed S] [--json]
-// Issue 10: the renderer (docs/guides/render.md) and the built-in vehicle as a file.
+// Issue 10: the renderer (docs/guides/render-runs.md) and the built-in vehicle as a file.
 #include <spdlog/fmt/fmt.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -188,7 +188,7 @@ nlohmann::json render_scene(render::SceneDescription d, const fs::path& output, 
 
 void add_render_commands(CLI::App& app, const GlobalOptions& options) {
   auto a = std::make_shared<RenderArgs>();
-  CLI::App* r = app.add_subcommand("render", "Render a vehicle lit by a bundle (scene file: docs/guides/render.md)");
+  CLI::App* r = app.add_subcommand("render", "Render a vehicle lit by a bundle, optionally inserted into its at-range photograph (scene file: docs/formats/scene-file.md)");
   r->add_option("scene", a->scene, "Scene file (TOML)")->required();
   r->add_option("-o,--output", a->output, "Output directory to create (not needed with --plan)");
   r->add_flag("--plan", a->plan, "Print what will be computed and what is left out, and stop");

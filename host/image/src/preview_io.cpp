@@ -73,6 +73,8 @@ std::vector<std::string> preview_bands(const RadianceImage& image, const Preview
     return options.bands;
   }
   if (image.has_band("R") && image.has_band("G") && image.has_band("B")) return {"R", "G", "B"};
+  // A CFA frame's planes (decoded raws, at-range.exr): the first green for green.
+  if (image.has_band("R") && image.has_band("G1") && image.has_band("B")) return {"R", "G1", "B"};
   auto names = image.band_names();
   if (names.size() == 1) return names;
   if (names.size() == 3) {

@@ -62,8 +62,11 @@ void check_output_dir(const fs::path& dir) {
                 "the output directory holds files (a previous render is never overwritten)");
 }
 
-OutputFiles write_render_outputs_staged(const fs::path& dir, const LoadedScene& scene, const RenderResult& result,
+OutputFiles write_render_outputs_staged(const fs::path& given, const LoadedScene& scene, const RenderResult& result,
                                         const ExtraOutputs& extra) {
+  // "out/" and "out" are one folder: the staging folder goes beside it, never inside it.
+  fs::path dir = given.lexically_normal();
+  if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();
   check_output_dir(dir);
   const fs::path stage = dir.string() + ".partial-" + std::to_string(::getpid());
   std::error_code ec;

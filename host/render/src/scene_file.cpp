@@ -137,6 +137,7 @@ SceneDescription read_scene(const TomlTable& root, const fs::path& path, const f
   scene.vehicle = read_vehicle(root.table("vehicle"), base);
   if (const auto composite = root.optional_table("composite")) {
     root.forbid("camera", "with [composite] the camera is the bundle's at-range camera");
+    root.table("vehicle").forbid("position_m", "with [composite] the placement (pixel + range_m, or latitude/longitude) puts the vehicle");
     scene.composite = read_composite(*composite, base);
   } else {
     scene.camera = read_camera(root.table("camera"));

@@ -20,7 +20,8 @@ HtmlSection composite_section(const RunFolder& run) {
   const auto composites = run.find_files([](const std::string& name) {
     return name.starts_with("render/") && name.ends_with("/composite/composite.json");
   });
-  if (composites.empty()) {
+  const auto manifests = run.find_files([](const std::string& name) { return name.ends_with("/manifest.csv"); });
+  if (composites.empty() && manifests.empty()) {
     mark_missing(section, "render/*/composite/composite.json");
     return section;
   }
@@ -42,7 +43,7 @@ HtmlSection composite_section(const RunFolder& run) {
       add_json_tables(section, *truth, "atmosphere-vs-truth.json");
   }
   // A batch of the run (rview batch): its manifest and numbered images.
-  for (const auto& manifest : run.find_files([](const std::string& name) { return name.ends_with("/manifest.csv"); })) {
+  for (const auto& manifest : manifests) {
     const std::string folder = manifest.substr(0, manifest.size() - std::string("manifest.csv").size());
     section.subheading("Batch " + folder);
     section.paragraph("Manifest: " + run.href(manifest) + " and " + run.href(folder + "manifest.json") + ".");
@@ -66,8 +67,12 @@ HtmlSection render_section(const RunFolder& run) {
     const std::string folder = file.substr(0, file.size() - std::string("render.json").size());
     const auto r = run.load(file);
     section.subheading(file);
+    const bool calibrated = r->contains("files") && (*r)["files"].contains("srgb") &&
+                            (*r)["files"]["srgb"].is_object() &&
+                            !(*r)["files"]["srgb"].value("colour_calibration", nlohmann::json()).is_null();
     add_image(section, run, folder + "render.png",
-              "Visible bands through the colour calibration (" + folder + "render.png)");
+              std::string(calibrated ? "Visible bands through the colour calibration (" : "Visible bands R, G, B shown directly (") +
+                  folder + "render.png)");
     if (run.exists(folder + "apparent-temperature.png"))
       add_image(section, run, folder + "apparent-temperature.png",
                 "LWIR apparent temperature, range " +

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fstream>
@@ -174,6 +175,10 @@ void run_kills(std::uint64_t seed, int kills_wanted) {
     }
     REQUIRE(helper.acks().size() == 4);
     capture_us = std::chrono::duration<double, std::micro>(Clock::now() - start).count() / 4.0;
+    // At a few microseconds a capture is faster than the scheduler's jitter on a loaded
+    // machine: with kill points that short, a whole seed's kills could land before the first
+    // acknowledgement. 50 µs keeps them within some tens of captures.
+    capture_us = std::max(capture_us, 50.0);
     int status = 0;
     helper.kill_and_reap(status);
   }

@@ -105,7 +105,12 @@ TEST_CASE("simulate capture is deterministic for a seed and writes a manifest") 
     const std::string raw = frame["raw"];
     CAPTURE(raw);
     CHECK(slurp(a / raw) == slurp(b / raw));
-    CHECK(slurp(a / raw) != slurp(c / raw));
+    // Another seed gives other noise — except in a frame saturated throughout (at this tiny
+    // scale the telephoto's huge photosites fill past the white level), which reads white.
+    const auto truth = read_json(a / frame["truth"].get<std::string>());
+    const auto& f = truth["frame"];
+    if (f["saturated_pixel_count"].get<double>() < f["width"].get<double>() * f["height"].get<double>())
+      CHECK(slurp(a / raw) != slurp(c / raw));
     CHECK(fs::exists(a / frame["truth"].get<std::string>()));
   }
   CHECK(manifest["timing_s"].contains("sky-mirror"));

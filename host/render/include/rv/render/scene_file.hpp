@@ -1,5 +1,5 @@
 #pragma once
-// The scene file of `rview render` (issue 10; key-by-key reference in docs/guides/render.md):
+// The scene file of `rview render` (issue 10; key-by-key reference in docs/formats/scene-file.md):
 // a TOML file naming the bundle that lights the scene, the vehicle (a mesh file or the
 // built-in tank, its placement, coatings, camouflage map and temperatures), the observer's
 // camera, the bands and the render settings. Paths are relative to the scene file. Every
