@@ -277,18 +277,19 @@ TEST_CASE("the empirical shadow ratio from marked patches, the path radiance tak
                                                        dir / "bundle" / "at-range-camera.json",
                                                        {.azimuth_deg = 0, .depression_deg = 0.2, .height_m = 1.5}),
                           240));
-  std::size_t hidden = 0, shown = 0;
+  std::size_t hidden = 0, changed = 0, shown = 0;
   for (std::size_t y = 0; y < eye.height(); ++y)
     for (std::size_t x = 0; x < eye.width(); ++x) {
       const std::size_t i = y * eye.width() + x;
       if (x + 2 < eye.width() / 2) {
-        CHECK(eye.plane("G")[i] == background.plane("G")[i]);
+        changed += eye.plane("G")[i] != background.plane("G")[i] ? 1 : 0;
         hidden += 1;
       } else if (x > eye.width() / 2 + 2 && eye.extra_plane("coverage")[i] > 0.99f) {
         ++shown;
       }
     }
   CHECK(hidden > 0);
+  CHECK(changed == 0);
   CHECK(shown > 100);  // the box's right part is seen
 }
 
