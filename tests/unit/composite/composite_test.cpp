@@ -282,7 +282,7 @@ TEST_CASE("the empirical shadow ratio from marked patches, the path radiance tak
     for (std::size_t x = 0; x < eye.width(); ++x) {
       const std::size_t i = y * eye.width() + x;
       if (x + 2 < eye.width() / 2) {
-        changed += eye.plane("G")[i] != background.plane("G")[i] ? 1 : 0;
+        if (eye.plane("G")[i] != background.plane("G")[i]) ++changed;
         hidden += 1;
       } else if (x > eye.width() / 2 + 2 && eye.extra_plane("coverage")[i] > 0.99f) {
         ++shown;
