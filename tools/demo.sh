@@ -165,6 +165,16 @@ stage "the renderer: the built-in tank lit by the bundle, visible RGB and LWIR"
 rm -rf "$out/render" && mkdir -p "$out/render"
 ground_k=$(python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["met"]["values"] or {}; \
 t=m.get("air_temperature_c"); print(f"{(t if t is not None else 15.0) + 273.15:.2f}")' "$out/bundle/bundle.json")
+# The tank's paint, shared by the demo's scenes.
+paint=$(cat <<'TOML'
+[vehicle.coatings]
+track = "track_rubber"
+barrel = "gunmetal"
+[vehicle.camouflage]
+materials = ["hull"]
+coatings = ["camo_green", "camo_brown", "camo_black"]
+TOML
+)
 cat > "$out/render/scene.toml" <<TOML
 # The demo's render (docs/formats/scene-file.md).
 bundle = "../bundle"
@@ -175,12 +185,7 @@ builtin = "tank"
 triangles = 20000
 position_m = [0, 30, 0]
 heading_deg = 60
-[vehicle.coatings]
-track = "track_rubber"
-barrel = "gunmetal"
-[vehicle.camouflage]
-materials = ["hull"]
-coatings = ["camo_green", "camo_brown", "camo_black"]
+$paint
 [vehicle.temperature_k]       # a sun-warmed tank, engine off, tracks warm from driving
 hull = 305
 track = 315
@@ -224,12 +229,7 @@ colour_calibration = "../colorchecker/colour.json"
 builtin = "tank"
 triangles = 20000
 heading_deg = 250
-[vehicle.coatings]
-track = "track_rubber"
-barrel = "gunmetal"
-[vehicle.camouflage]
-materials = ["hull"]
-coatings = ["camo_green", "camo_brown", "camo_black"]
+$paint
 
 [composite]
 camera_azimuth_deg = 0
