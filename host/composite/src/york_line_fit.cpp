@@ -68,32 +68,38 @@ YorkLineFit york_line_fit(std::span<const YorkPoint> points) {
 
   YorkLineFit fit;
   std::vector<double> w(n), beta(n);
-  double x_bar = 0.0, y_bar = 0.0;
-  bool converged = false;
-  for (std::size_t iteration = 1; iteration <= kMaxIterations; ++iteration) {
-    // Steps 3–4: the weights W_i and the weighted centroid (X̄, Ȳ), eq. (4).
-    double w_sum = 0.0;
+  double x_bar = 0.0, y_bar = 0.0, w_sum = 0.0;
+  // Steps 3–4: the weights W_i at slope b and the weighted centroid (X̄, Ȳ), eq. (4).
+  const auto weigh = [&](double b) {
+    w_sum = 0.0;
     x_bar = 0.0;
     y_bar = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      w[i] = point_weight(points[i], slope, i);
+      w[i] = point_weight(points[i], b, i);
       w_sum += w[i];
       x_bar += w[i] * points[i].x;
       y_bar += w[i] * points[i].y;
     }
     x_bar /= w_sum;
     y_bar /= w_sum;
-    // Steps 5–6: β_i = W_i [U_i/ω_Y + b V_i/ω_X − (b U_i + V_i) r_i/α_i], eq. (6), and the
-    // improved slope b = Σ W β V / Σ W β U, eq. (5), with 1/ω = σ² and 1/α = σ_x σ_y.
+  };
+  // Step 5: β_i = W_i [U_i/ω_Y + b V_i/ω_X − (b U_i + V_i) r_i/α_i], eq. (6), with 1/ω = σ²
+  // and 1/α = σ_x σ_y; U_i, V_i about the centroid.
+  const auto beta_of = [&](std::size_t i, double b) {
+    const auto& p = points[i];
+    const double u = p.x - x_bar, v = p.y - y_bar;
+    return w[i] * (u * p.sigma_y * p.sigma_y + b * v * p.sigma_x * p.sigma_x -
+                   (b * u + v) * p.correlation * p.sigma_x * p.sigma_y);
+  };
+  bool converged = false;
+  for (std::size_t iteration = 1; iteration <= kMaxIterations; ++iteration) {
+    weigh(slope);
+    // Step 6: the improved slope b = Σ W β V / Σ W β U, eq. (5).
     double numerator = 0.0, denominator = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const auto& p = points[i];
-      const double u = p.x - x_bar;
-      const double v = p.y - y_bar;
-      beta[i] = w[i] * (u * p.sigma_y * p.sigma_y + slope * v * p.sigma_x * p.sigma_x -
-                        (slope * u + v) * p.correlation * p.sigma_x * p.sigma_y);
-      numerator += w[i] * beta[i] * v;
-      denominator += w[i] * beta[i] * u;
+      beta[i] = beta_of(i, slope);
+      numerator += w[i] * beta[i] * (points[i].y - y_bar);
+      denominator += w[i] * beta[i] * (points[i].x - x_bar);
     }
     if (!(std::abs(denominator) > 0.0) || !std::isfinite(numerator / denominator)) {
       throw Error({.field = "points", .expected = "x values that differ beyond their errors"},
@@ -114,24 +120,10 @@ YorkLineFit york_line_fit(std::span<const YorkPoint> points) {
   }
   // Final weights and β at the converged slope, then steps 7–8: a = Ȳ − b X̄, the adjusted
   // x_i = X̄ + β_i, and σ_b² = 1 / Σ W_i u_i², σ_a² = 1/ΣW + x̄² σ_b², eq. (13).
-  double w_sum = 0.0;
-  x_bar = 0.0;
-  y_bar = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    w[i] = point_weight(points[i], slope, i);
-    w_sum += w[i];
-    x_bar += w[i] * points[i].x;
-    y_bar += w[i] * points[i].y;
-  }
-  x_bar /= w_sum;
-  y_bar /= w_sum;
+  weigh(slope);
   double x_adjusted_bar = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = points[i];
-    const double u = p.x - x_bar;
-    const double v = p.y - y_bar;
-    beta[i] = w[i] * (u * p.sigma_y * p.sigma_y + slope * v * p.sigma_x * p.sigma_x -
-                      (slope * u + v) * p.correlation * p.sigma_x * p.sigma_y);
+    beta[i] = beta_of(i, slope);
     x_adjusted_bar += w[i] * (x_bar + beta[i]);
   }
   x_adjusted_bar /= w_sum;
