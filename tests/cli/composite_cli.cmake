@@ -19,6 +19,9 @@ rv_cli_test(composite_no_place 1 "no-place\\.toml.*field 'composite\\.pixel'.*no
 file(WRITE ${RV_COMPOSITE_OUT}/twice.toml "${RV_SCENE_HEAD}[composite]\ncamera_azimuth_deg = 0\ncamera_depression_deg = 0.5\ncamera_height_m = 1.5\npixel = [1, 1]\nrange_m = 50\nlatitude_deg = 42.5\nlongitude_deg = -83\n")
 rv_cli_test(composite_placed_twice 1 "twice\\.toml.*placed twice"
   COMMAND ${RVIEW} render ${RV_COMPOSITE_OUT}/twice.toml --plan)
+file(WRITE ${RV_COMPOSITE_OUT}/no-green.toml "${RV_SCENE_HEAD}[composite]\ncamera_azimuth_deg = 0\ncamera_depression_deg = 0.5\ncamera_height_m = 1.5\npixel = [1, 1]\nrange_m = 50\n[bands]\nvisible = [\"R\", \"B\"]\n")
+rv_cli_test(composite_needs_rgb 1 "no-green\\.toml.*bands\\.visible.*no G"
+  COMMAND ${RVIEW} render ${RV_COMPOSITE_OUT}/no-green.toml --plan)
 file(WRITE ${RV_COMPOSITE_OUT}/ok.toml "${RV_SCENE_HEAD}[composite]\ncamera_azimuth_deg = 0\ncamera_depression_deg = 0.5\ncamera_height_m = 1.5\npixel = [1, 1]\nrange_m = 50\n")
 rv_cli_test(composite_missing_bundle 1 "no-such-bundle/bundle\\.json"
   NO_FILE ${RV_COMPOSITE_OUT}/o3

@@ -117,6 +117,14 @@ const nlohmann::json& CompositeJob::placement_json() const noexcept { return sta
 CompositeJob CompositeJob::prepare(const render::SceneDescription& scene) {
   if (!scene.composite) throw Error({.file = scene.file.string(), .field = "composite"}, "the scene has no [composite] table");
   const render::CompositeSpec& c = *scene.composite;
+  // The photograph has R, G, B: a scene that leaves one out has nothing to composite (said
+  // before the render, not after it).
+  if (scene.visible_bands)
+    for (const auto& band : kCompositeBands)
+      if (std::find(scene.visible_bands->begin(), scene.visible_bands->end(), band) == scene.visible_bands->end())
+        throw Error({.file = scene.file.string(), .field = "bands.visible", .expected = "R, G and B (the at-range photograph's bands)",
+                     .got = "no " + band},
+                    "the composite needs the visible bands R, G, B");
   CompositeJob job;
   State& s = *job.state_;
   s.description = scene;
