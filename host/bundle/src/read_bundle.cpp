@@ -25,7 +25,9 @@ double number(const nlohmann::json& j, const std::string& key, const std::string
 
 }  // namespace
 
-BundleSummary read_bundle(const fs::path& dir, image::RadianceImage* sky_map) {
+BundleSummary read_bundle(const fs::path& dir, image::RadianceImage* sky_map, SkyCheck check) {
+  if (check == SkyCheck::header && sky_map != nullptr)
+    throw Error("read_bundle: a header-only check hands back no sky map");
   const fs::path file = dir / "bundle.json";
   const std::string name = file.string();
   const nlohmann::json j = image::read_json_file(file);
@@ -70,9 +72,16 @@ BundleSummary read_bundle(const fs::path& dir, image::RadianceImage* sky_map) {
   if (!sky.is_string())
     throw Error({.file = name, .field = "files.sky", .expected = "a file name", .got = sky.dump()}, "bad bundle");
   s.sky = dir / sky.get<std::string>();
-  image::RadianceImage map = image::read_exr(s.sky);
-  sphere::check_sphere_map(map, s.sky.string());
-  if (map.band_names() != s.bands)
+  image::RadianceImage map;
+  std::vector<std::string> sky_bands;
+  if (check == SkyCheck::pixels) {
+    map = image::read_exr(s.sky);
+    sphere::check_sphere_map(map, s.sky.string());
+    sky_bands = map.band_names();
+  } else {
+    for (const auto& band : image::read_exr_header(s.sky).bands) sky_bands.push_back(band.name);
+  }
+  if (sky_bands != s.bands)
     throw Error({.file = s.sky.string(), .field = "bands", .expected = "the bands bundle.json lists"},
                 "sky map and bundle disagree");
   if (files.contains("at_range") && files["at_range"].is_object()) {

@@ -128,7 +128,8 @@ CompositeJob CompositeJob::prepare(const render::SceneDescription& scene) {
   CompositeJob job;
   State& s = *job.state_;
   s.description = scene;
-  const bundle::BundleSummary bundle = bundle::read_bundle(scene.bundle);
+  // Its place and at-range files; the sky's pixels are read by the render's load.
+  const bundle::BundleSummary bundle = bundle::read_bundle(scene.bundle, nullptr, bundle::SkyCheck::header);
   s.view = AtRangeView::load(bundle.at_range, bundle.at_range_camera,
                              {.azimuth_deg = c.camera_azimuth_deg, .depression_deg = c.camera_depression_deg,
                               .height_m = c.camera_height_m});

@@ -80,9 +80,11 @@ struct BundleFacts {
   image::RadianceImage sky_map;  // sky.exr as read_bundle validated it
 };
 
-BundleFacts read_bundle_facts(const fs::path& dir) {
+// plan_only: the sky map's header is checked, its pixels are neither read nor kept.
+BundleFacts read_bundle_facts(const fs::path& dir, bool plan_only) {
   BundleFacts f;
-  const bundle::BundleSummary summary = bundle::read_bundle(dir, &f.sky_map);  // validated
+  const bundle::BundleSummary summary = plan_only ? bundle::read_bundle(dir, nullptr, bundle::SkyCheck::header)
+                                                  : bundle::read_bundle(dir, &f.sky_map);  // validated
   const fs::path file = dir / "bundle.json";
   const nlohmann::json j = image::read_json_file(file);
   f.bands = summary.bands;
@@ -206,7 +208,7 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   const std::string scene_file = d.file.string();
 
   // Bands.
-  BundleFacts bundle = read_bundle_facts(d.bundle);
+  BundleFacts bundle = read_bundle_facts(d.bundle, plan_only);
   std::vector<std::size_t> visible;  // indices into bundle.bands
   if (d.visible_bands) {
     for (const auto& name : *d.visible_bands) {

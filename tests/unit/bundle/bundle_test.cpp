@@ -127,6 +127,19 @@ TEST_CASE("a bundle reads back, and a damaged one is named by file and field") {
           "at-range.exr");
   write(dir.path() / "bundle.json", good.dump().substr(0, 40));
   CHECK_THROWS_WITH_AS(read_bundle(dir.path()), doctest::Contains("bundle.json"), rv::Error);
+
+  // The header-only check (planning): the same summary, and a band list the sky map does not
+  // hold is still refused — from sky.exr's header alone.
+  write(dir.path() / "bundle.json", good.dump());
+  const BundleSummary h = read_bundle(dir.path(), nullptr, SkyCheck::header);
+  CHECK(h.bands == s.bands);
+  CHECK(h.sky == s.sky);
+  nlohmann::json renamed = good;
+  renamed["bands"][2]["name"] = "NIR";
+  write(dir.path() / "bundle.json", renamed.dump());
+  CHECK_THROWS_WITH_AS(read_bundle(dir.path(), nullptr, SkyCheck::header), doctest::Contains("sky.exr"), rv::Error);
+  rv::image::RadianceImage map;
+  CHECK_THROWS_AS(read_bundle(dir.path(), &map, SkyCheck::header), rv::Error);
 }
 
 TEST_CASE("the sun fit profile separates measured and modelled rings and draws the fitted law") {

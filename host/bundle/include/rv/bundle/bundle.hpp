@@ -67,7 +67,12 @@ struct BundleSummary {
   std::filesystem::path sky, at_range, at_range_camera;  // at_range empty when left out
 };
 // With `sky_map`, the validated sky.exr is handed back too, so that a reader that needs its
-// pixels (the renderer) does not read the file a second time.
-BundleSummary read_bundle(const std::filesystem::path& dir, image::RadianceImage* sky_map = nullptr);
+// pixels (the renderer) does not read the file a second time. SkyCheck::header checks only
+// sky.exr's header (it exists, is an EXR, holds the bands bundle.json lists) without decoding
+// its pixels: for planning (a render's --plan, the compositor's placement), where the map is
+// read — and validated whole — later or not at all; `sky_map` must then be null.
+enum class SkyCheck { pixels, header };
+BundleSummary read_bundle(const std::filesystem::path& dir, image::RadianceImage* sky_map = nullptr,
+                          SkyCheck check = SkyCheck::pixels);
 
 }  // namespace rv::bundle
