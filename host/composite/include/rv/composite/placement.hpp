@@ -3,8 +3,9 @@
 // azimuth) plus a horizontal range, or geographic coordinates, from which the geodesic range
 // and azimuth from the rig follow (GeographicLib, Karney 2013, through rv_geodesy). The
 // vehicle's origin (ground under the hull centre) is put on the level terrain plane, lowered
-// by `depression_m` into it. Earth curvature is left out: over 2 km the terrain falls
-// s²/(2R) ≈ 0.3 m below the tangent plane, 0.009 mrad, under a tenth of a pixel at 240 px/deg.
+// by `depression_m` into it. Earth curvature is left out: the terrain falls s²(1 − k)/(2R)
+// below the tangent plane (k ≈ 0.13, standard refraction), 0.27 m at 2 km, seen 0.14 mrad low:
+// about one final pixel at 2 km, 0.4 eye pixel at 400 m (docs/reference/compositing.md).
 #include <optional>
 #include <string>
 
