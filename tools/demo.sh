@@ -250,9 +250,9 @@ TOML
 "$bin/host/cli/rview" render "$out/render/at-range.toml" -o "$out/render/insertion"
 # The fit against the virtual rig's truth (tools/demo/atmosphere_truth.py): tau from its
 # visibility over the pairs' path, L_path = L_h (1 - tau) with L_h the horizon radiance in
-# the at-range camera's bands.
+# the at-range camera's bands as its calibration defines them (the refined responses).
 python3 tools/demo/atmosphere_truth.py "$out/render/insertion/composite/composite.json" \
-  "$out/mirror-chain/capture/manifest.json" calib/data/spectra/camera-nikon-d200-rgb-sensitivity.csv \
+  "$out/mirror-chain/capture/manifest.json" "$out/mirror-chain/range-responses.csv" \
   -o "$out/render/insertion/atmosphere-vs-truth.json"
 
 stage "batch: two camouflages x two ranges, numbered images and a manifest"

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@
 #include "rv/report/stopwatch.hpp"
 #include "rv/spectral/band.hpp"
 #include "rv/spectral/spectral_library.hpp"
+#include "rv/spectral/spectrum_csv.hpp"
 
 namespace rv::cli {
 namespace {
@@ -41,6 +43,7 @@ struct CheckerArgs {
   std::string reflectances = "colorchecker-babelcolor";
   std::string output;
   std::string report_dir;
+  std::string refined_responses;  // CSV of the refined responses, when asked for
   bool no_peer = false;
 };
 
@@ -90,12 +93,15 @@ void run_checker(const GlobalOptions& options, const CheckerArgs& args) {
   const auto calibration = calib::calibrate_checker(image, reference, checker_options);
 
   nlohmann::json result = calib::to_json(calibration);
+  std::optional<calib::SensitivityRefinement> refinement;
   try {
-    const auto refinement =
+    refinement =
         calib::refine_sensitivities(reflectances, illuminant, camera,
                                     calib::measured_values(calibration.samples), calibration.used);
-    result["sensitivity_refinement"] = refinement_json(refinement);
+    result["sensitivity_refinement"] = refinement_json(*refinement);
   } catch (const Error& e) {
+    // Asked for the refined responses, the user gets an error rather than a missing file.
+    if (!args.refined_responses.empty()) throw;
     result["sensitivity_refinement"] = nullptr;
     result["warnings"].push_back(std::string("no sensitivity refinement: ") + e.description());
   }
@@ -112,8 +118,13 @@ void run_checker(const GlobalOptions& options, const CheckerArgs& args) {
   result["run_time_s"] = watch.elapsed_s();
 
   std::vector<std::filesystem::path> written;
+  if (!args.refined_responses.empty()) {
+    spectral::write_spectra_csv(args.refined_responses, refinement->refined_responses());
+    written.push_back(args.refined_responses);
+  }
   if (!args.report_dir.empty())
-    written = calib::write_checker_report(calibration, image, args.report_dir);
+    for (const auto& p : calib::write_checker_report(calibration, image, args.report_dir))
+      written.push_back(p);
   write_file_atomically(args.output, result.dump(2) + "\n");
   written.insert(written.begin(), args.output);
   nlohmann::json printed = result;
@@ -177,6 +188,9 @@ void add_calib_checker_command(CLI::App& calib, const GlobalOptions& options) {
   checker->add_option("-o,--output", args->output, "Result JSON (rv.calib.colour/1)")->required();
   checker->add_option("--report-dir", args->report_dir,
                       "Existing directory for the overlay PNG and the CSV table");
+  checker->add_option("--refined-responses", args->refined_responses,
+                      "Write the responses refined on the chart as CSV (for calib sphere "
+                      "--camera-response)");
   checker->add_flag("--no-peer", args->no_peer, "Skip the OpenCV ccm comparison");
   checker->callback([&options, args] { run_checker(options, *args); });
 }

@@ -46,6 +46,17 @@ rv_cli_test(calib_checker_json 0 "\"schema\": \"rv\\.calib\\.colour/1\""
 rv_cli_test(validate_colorchecker_photo 0 "refined responses, weighted \\(ours\\) +[01]\\.[0-9]+ "
   COMMAND ${RVIEW} validate colorchecker --photo ${RV_CC_OUT}/sim/chart.exr --irradiance ${RV_CC_OUT}/sim/irradiance.csv
           --reflectances colorchecker-ohta --corners ${RV_CC_OUT}/sim/corners.json)
+# The responses refined on the chart, written for calib sphere --camera-response: the file is
+# reported, and it reads back as a band set (chart predict takes it as the camera).
+rv_cli_test(calib_checker_refined_responses 0 "wrote .*refined\\.csv"
+  COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/sim/chart.exr --corners ${RV_CC_OUT}/sim/corners.json
+          --illuminant ${RV_CC_OUT}/sim/irradiance.csv --reflectances colorchecker-ohta --no-peer
+          --refined-responses ${RV_CC_OUT}/refined.csv -o ${RV_CC_OUT}/colour-refined.json)
+set_tests_properties(cli.calib_checker_refined_responses PROPERTIES FIXTURES_REQUIRED rv_checker_sim
+                     FIXTURES_SETUP rv_checker_refined)
+rv_cli_test(calib_checker_refined_responses_read 0 "wrote .*refined-pred\\.exr"
+  COMMAND ${RVIEW} chart predict --camera ${RV_CC_OUT}/refined.csv -o ${RV_CC_OUT}/refined-pred.exr)
+set_tests_properties(cli.calib_checker_refined_responses_read PROPERTIES FIXTURES_REQUIRED rv_checker_refined)
 set_tests_properties(cli.validate_colorchecker_photo cli.calib_checker_detect cli.calib_checker_detect_all_patches cli.calib_checker_peer
                      cli.calib_checker_json PROPERTIES FIXTURES_REQUIRED rv_checker_sim)
 

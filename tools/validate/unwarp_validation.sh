@@ -6,8 +6,11 @@
 #      that only the sun saturates) -> rview calib orient --refine-intrinsics: the sky
 #      camera's orientation and its intrinsics refined by the sun (the boards alone leave
 #      degree-level errors in the sky: see docs/validation/mirror.md);
-#   2b. a Hoffman-sphere series of each camera (rview simulate sphere --camera, including
-#      the capture's 1/2000 s) -> rview calib sphere, one calibration per camera;
+#   2b. a ColorChecker photographed by the at-range camera (rview validate colorchecker
+#      --simulate) -> rview calib checker --refined-responses: its responses' shape; then a
+#      Hoffman-sphere series of each camera (rview simulate sphere --camera, including the
+#      capture's 1/2000 s) -> rview calib sphere, one calibration per camera (the at-range
+#      one with the refined responses);
 #   3. one capture at another time (rview simulate capture) -> rview unwarp of the sky frame
 #      (decode, calibration, the sun-track orientation and refined intrinsics) and of the
 #      ground frame (its board calibration and the nominal orientation: the ground camera
@@ -37,12 +40,23 @@ echo "--- the sun track over a day: orientation and refined intrinsics of the sk
   --out "$out/day" > /dev/null
 "$rview" --json calib orient "$out/day" --mirror "$out/mirror-sky.json" --refine-intrinsics \
   --refined-mirror "$out/mirror-sky-refined.json" -o "$out/orient-sky.json" > "$out/orient-sky.log"
+echo "--- the at-range camera's responses refined on a ColorChecker it photographs"
+# The virtual sensor counts photons, so its true response is not the catalogue curve's shape;
+# calibrated on the CIE A sphere with the catalogue shape, daylit scenes would read 2-5 % off
+# (docs/reference/colour-calibration.md, section 5). The chart's refinement learns the shape.
+rm -rf "$out/chart-range"
+"$rview" validate colorchecker --simulate "$out/chart-range" --camera-response nikon-d200 \
+  -o "$out/chart-range/validation.json" > /dev/null
+"$rview" calib checker "$out/chart-range/chart.exr" --illuminant "$out/chart-range/irradiance.csv" \
+  --reflectances colorchecker-ohta --camera-response nikon-d200 --corners "$out/chart-range/corners.json" \
+  --no-peer --refined-responses "$out/range-responses.csv" -o "$out/colour-range.json" > /dev/null
 echo "--- sphere series of each camera, radiometric calibrations"
 for cam in sky:up ground:down range:range; do
   name=${cam%%:*}
   role=${cam##*:}
   response=nikon-d70
-  [ "$role" = range ] && response=nikon-d200   # the D1x stand-in of rigs/sim.toml
+  # The D1x stand-in of rigs/sim.toml: nikon-d200, its shape refined on the chart.
+  [ "$role" = range ] && response=$out/range-responses.csv
   "$rview" simulate sphere --rig "$rig" --scale $scale --no-previews --camera "$role" --out "$out/sphere-$name" \
     --levels "${levels[@]}" --exposures 0.0005 0.001 0.004 0.016667 0.0666667 > /dev/null
   mkdir -p "$out/lab-$name"

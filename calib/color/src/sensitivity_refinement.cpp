@@ -99,6 +99,29 @@ std::array<double, 3> SensitivityRefinement::predict(const spectral::Spectrum& r
   return out;
 }
 
+std::vector<spectral::Spectrum> SensitivityRefinement::refined_responses() const {
+  std::vector<spectral::Spectrum> out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& r = bands.bands.at(k).response;
+    std::vector<double> values;
+    for (const double nm : r.wavelengths_nm()) {
+      const double shifted = nm - shift_nm[k];
+      if (!r.covers(shifted)) {
+        values.push_back(0.0);
+        continue;
+      }
+      const double x = (nm - 580.0) / 200.0;
+      double exponent = 0.0;
+      for (int j = 1; j <= 3; ++j)
+        exponent += perturbation[k][static_cast<std::size_t>(j - 1)] * legendre(j, x);
+      values.push_back(r.value_at(shifted) * std::exp(exponent));
+    }
+    out.emplace_back(bands.bands[k].name, r.wavelengths_nm(), std::move(values), r.unit(),
+                     "refined on the ColorChecker from " + bands.name);
+  }
+  return out;
+}
+
 SensitivityRefinement refine_sensitivities(const std::vector<spectral::Spectrum>& reflectances,
                                            const spectral::Spectrum& irradiance,
                                            const spectral::BandSet& camera,

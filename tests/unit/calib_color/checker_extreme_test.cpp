@@ -6,6 +6,7 @@
 
 #include "chart_fixture.hpp"
 #include "rv/core/error.hpp"
+#include "rv/spectral/band_average.hpp"
 #include "rv/spectral/spectral_library.hpp"
 
 namespace rv {
@@ -139,6 +140,34 @@ TEST_CASE("sensitivity refinement learns a photon-counting camera from exact dat
   // λ/λ0 = exp(ln(λ/580)) ≈ exp(0.345 P1(x)) on 380–780 nm: every band tilts upwards.
   for (std::size_t k = 0; k < 3; ++k)
     CHECK(r.perturbation[k][0] > 0.05);
+  // The refined responses as a file would carry them (calib checker --refined-responses):
+  // a radiometric calibration on a CIE A sphere that defines its bands with them carries to
+  // daylight without the catalogue's bias. Calibrated with response r on A, a spectrum S
+  // reads avg_r(A) avg_true(S) / avg_true(A), against avg_r(S) in r's own bands.
+  const auto refined = r.refined_responses();
+  REQUIRE(refined.size() == 3);
+  const auto a = spectral::load_spectrum("a");
+  const auto truth = test::photon_counting_d70();
+  const auto catalogue = test::d70();
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(refined[k].name() == catalogue.bands[k].name);
+    CHECK(refined[k].wavelengths_nm() == catalogue.bands[k].response.wavelengths_nm());
+    const auto bias = [&](const spectral::Band& band) {
+      const auto avg = [](const spectral::Spectrum& s, const spectral::Band& b) {
+        return spectral::band_average(s, b).value;
+      };
+      return avg(a, band) * avg(e, truth.bands[k]) / (avg(a, truth.bands[k]) * avg(e, band)) - 1;
+    };
+    const double catalogue_bias = bias(catalogue.bands[k]);
+    const double refined_bias = bias(spectral::make_band(refined[k].name(), refined[k]));
+    MESSAGE("band ", k, ": A-to-daylight bias, catalogue ", catalogue_bias, ", refined ",
+            refined_bias);
+    // The catalogue misses by 1.9–2.6 % (A is red, daylight blue, and the tilt ∝ λ weights
+    // them differently within each band); the refined shape, learned under daylight alone,
+    // gives ~0.1 %. 0.5 % is the bound: a quarter of the issue's 2 % radiance budget.
+    CHECK(std::abs(catalogue_bias) > 0.015);
+    CHECK(std::abs(refined_bias) < 0.005);
+  }
   std::vector<bool> few(24, false);
   for (std::size_t p = 0; p < 7; ++p)
     few[p] = true;

@@ -200,3 +200,47 @@ TEST_CASE("virtual rig: the fit on the at-range boards recovers τ and L_path wi
   }
   CHECK(json["feature_pairs"].size() == 3);
 }
+
+TEST_CASE("virtual rig: the boards' grass pads light them alike whatever the ground's seed") {
+  // A capture's world takes a seed derived from the capture (the demo's was
+  // 5355785570781487993): without the pads, its textured ground lit the far board 3.5 % less
+  // than the near one in nikon-d200 R and 1.1 % more in B, and the pair fit's τ came out
+  // scaled by that ratio. With them, the ground beyond 25 m is ~2–3 % of the ground's share
+  // (at_range_scene.cpp), so the faces agree to ~0.1 %; 3e-3 leaves room for that.
+  const auto bands = spectral::load_band_set("nikon-d200");
+  for (const std::uint64_t seed : {std::uint64_t{5355785570781487993ULL}, std::uint64_t{2},
+                                   std::uint64_t{77}}) {
+    CAPTURE(seed);
+    sim::WorldConfig config;
+    config.ground_seed = seed;
+    const sim::World world{config};
+    const sim::AtRangeScene scene(world, sim::default_at_range_layout());
+    for (const auto& band : bands.bands) {
+      CAPTURE(band.name);
+      const double e_near = spectral::band_average(scene.face_irradiance(0), band).value;
+      const double e_far = spectral::band_average(scene.face_irradiance(1), band).value;
+      CHECK(e_far / e_near == doctest::Approx(1.0).epsilon(3e-3));
+    }
+  }
+  // The pad replaces the texture where the ground is seen too: a ray from the rig to the
+  // ground 10 m in front of the near board sees grass alone (before the air's share).
+  const sim::World world{sim::WorldConfig{}};
+  const auto layout = sim::default_at_range_layout();
+  const sim::AtRangeScene scene(world, layout);
+  const auto& names = world.component_names();
+  const auto grass = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), "ground_grass") - names.begin());
+  REQUIRE(grass < names.size());
+  const Vec3 ground{layout.targets[0].east_m, layout.targets[0].north_m - 10.0,
+                    -world.config().rig_height_m};
+  std::vector<float> w(scene.component_count());
+  scene.weights({0.0, 0.0, 0.0}, ground, w);
+  const double tau = scene.transmittance(rv::norm(ground));
+  CHECK(w[grass] > 0.99 * tau);
+  for (const auto& other : {"ground_dry_soil", "ground_gravel"}) {
+    const auto i = static_cast<std::size_t>(std::find(names.begin(), names.end(), other) -
+                                            names.begin());
+    REQUIRE(i < names.size());
+    CHECK(w[i] < 0.01);  // only the horizon's share, which holds no ground
+  }
+}

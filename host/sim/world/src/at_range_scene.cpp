@@ -27,12 +27,17 @@ const spectral::Spectrum& ground_material(const std::string& name) {
 // A board of three columns — grass, dry soil, gravel, left to right — standing on the
 // ground: three surfaces of distinct radiance in every band, so that the near and the far
 // board give the aerial-perspective fit three pairs (one pair cannot fix τ and L_path).
+// Each stands on a pad of grass 25 m in radius: the ground beyond it sends a vertical face at
+// 0.5–0.75 m height about 4δ/π ≈ 2–3 % of the ground's share of its irradiance (δ = atan(h/r),
+// the band of depressions the far ground fills, cosine-weighted over the face's lower
+// quarter-sphere), so the texture's ±3 % leaves the two boards' irradiances equal to ~0.1 %.
 VerticalTarget feature_board(const std::string& name, double east_m, double north_m,
                              double column_width_m, double height_m) {
   return {.name = name, .east_m = east_m, .north_m = north_m, .bottom_above_ground_m = 0.0,
           .width_m = 3.0 * column_width_m, .height_m = height_m, .columns = 3, .rows = 1,
           .reflectances = {ground_material("grass"), ground_material("dry_soil"),
-                           ground_material("gravel")}};
+                           ground_material("gravel")},
+          .pad_radius_m = 25.0, .pad_material = "grass"};
 }
 
 void check(const VerticalTarget& t, std::size_t index) {
@@ -43,9 +48,11 @@ void check(const VerticalTarget& t, std::size_t index) {
   if (!finite || !(t.width_m > 0.0) || !(t.height_m > 0.0) || t.bottom_above_ground_m < 0.0 ||
       t.columns < 1 || t.rows < 1 ||
       t.reflectances.size() != static_cast<std::size_t>(t.columns * t.rows) ||
-      std::hypot(t.east_m, t.north_m) < 1.0) {
+      std::hypot(t.east_m, t.north_m) < 1.0 || !std::isfinite(t.pad_radius_m) ||
+      t.pad_radius_m < 0.0 || (t.pad_radius_m > 0.0 && t.pad_material.empty())) {
     throw Error({.field = field,
-                 .expected = "finite size > 0, ≥ 1 m from the rig, one reflectance per patch"},
+                 .expected = "finite size > 0, ≥ 1 m from the rig, one reflectance per patch, "
+                             "a pad radius ≥ 0 m with a material"},
                 "invalid at-range target");
   }
 }
@@ -56,10 +63,9 @@ AtRangeConfig default_at_range_layout() {
   // Both boards stand on one bearing, 0.596° west of north (east/north = −0.0104), so that
   // their faces point the same way and see the same sky, sun and horizon: the fit assumes
   // that a pair's two surfaces differ only by the air between them. The textured ground
-  // (seed 1, 4 m patches) lights each face too, and varies by ±3 % from place to place;
-  // 123.5 m and 1195 m are where, on that bearing, the two faces' irradiances agree within
-  // 0.03 % in each nikon-d200 band (a search over 115–125 m and 1185–1215 m; the composite
-  // suite checks the agreement). Seen from the rig (eye 1.5 m above the ground) the near
+  // lights each face too and varies by ±3 % from place to place (with the capture's seed),
+  // so each board stands on a grass pad (feature_board); the composite suite checks that the
+  // two faces' irradiances agree. Seen from the rig (eye 1.5 m above the ground) the near
   // board (1.5 × 1.0 m) spans elevations −0.70° to −0.23°, the far one (6 × 1.5 m) −0.072°
   // to 0°, so neither hides the other, and the ColorChecker (0.44° to 0.71° east) hides
   // neither.
@@ -71,7 +77,8 @@ AtRangeConfig default_at_range_layout() {
       feature_board("feature-board-far", kBearing * 1195.0, 1195.0, 2.0, 1.5));
   VerticalTarget chart{.name = "colorchecker", .east_m = 0.6, .north_m = 60.0,
                        .bottom_above_ground_m = 1.0, .width_m = 0.28, .height_m = 0.20,
-                       .columns = 6, .rows = 4, .reflectances = {}};
+                       .columns = 6, .rows = 4, .reflectances = {}, .pad_radius_m = 0.0,
+                       .pad_material = {}};
   chart.reflectances = spectral::load_spectra("colorchecker-ohta");
   config.targets.push_back(std::move(chart));
   return config;
@@ -86,6 +93,8 @@ AtRangeScene::AtRangeScene(const World& world, AtRangeConfig config)
   spectra_ = world_.component_spectra();
   const double ground_z = -world_.config().rig_height_m;
   const auto& grid = world_.wavelengths_nm();
+  // Every target's geometry and pad first: a face's irradiance sees every pad.
+  std::size_t next_component = spectra_.size();
   for (std::size_t i = 0; i < config_.targets.size(); ++i) {
     const auto& t = config_.targets[i];
     check(t, i);
@@ -93,9 +102,20 @@ AtRangeScene::AtRangeScene(const World& world, AtRangeConfig config)
     p.bottom_centre_m = {t.east_m, t.north_m, ground_z + t.bottom_above_ground_m};
     p.normal = normalized(Vec3{-t.east_m, -t.north_m, 0.0});
     p.tangent = Vec3{-p.normal.y, p.normal.x, 0.0};  // rig's right when it looks at the target
-    p.first_component = spectra_.size();
+    p.first_component = next_component;
+    next_component += t.reflectances.size();
+    if (t.pad_radius_m > 0.0) {
+      ground_material(t.pad_material);  // a built-in material, or an error naming it
+      const auto& names = world_.component_names();
+      const auto found = std::find(names.begin(), names.end(), "ground_" + t.pad_material);
+      // A world with a uniform ground has no texture to replace: the pad changes nothing.
+      if (found != names.end()) p.pad_component = static_cast<std::size_t>(found - names.begin());
+    }
     prepared_.push_back(p);
-    irradiance_.push_back(compute_face_irradiance(p));
+  }
+  for (std::size_t i = 0; i < config_.targets.size(); ++i) {
+    const auto& t = config_.targets[i];
+    irradiance_.push_back(compute_face_irradiance(prepared_[i]));
     const auto& e = irradiance_.back();
     for (const auto& reflectance : t.reflectances) {
       // Lambertian face: L = ρ E / π (Nicodemus et al., NBS Monograph 160, 1977).
@@ -132,7 +152,7 @@ spectral::Spectrum AtRangeScene::compute_face_irradiance(const PreparedTarget& t
                          static_cast<double>(azimuths);
       const Vec3 d = mu * target.normal +
                      sin_theta * (std::cos(phi) * target.tangent + std::sin(phi) * up);
-      world_.weights(centre, d, std::span<float>(w.data(), n));
+      world_weights(centre, d, std::span<float>(w.data(), n));
       // dω = dμ dφ; ∫ μ dω with weights summing to 1 on μ ∈ (0, 1) and 2π in azimuth.
       const double factor = mu * rule.weights[q] * 2.0 * std::numbers::pi /
                             static_cast<double>(azimuths);
@@ -179,6 +199,28 @@ spectral::Spectrum AtRangeScene::horizon_radiance(const Vec3& origin_m,
   }
   return spectral::Spectrum("horizon_radiance", grid, std::move(values), "W m-2 sr-1 nm-1",
                             "at-range scene");
+}
+
+void AtRangeScene::world_weights(const Vec3& origin_m, const Vec3& unit_direction,
+                                 std::span<float> out) const {
+  const Vec3& d = unit_direction;
+  if (d.z < 0.0) {
+    // The ground plane z = −rig_height_m, as World::trace meets it.
+    const double t = (origin_m.z + world_.config().rig_height_m) / -d.z;
+    const double x = origin_m.x + t * d.x;
+    const double y = origin_m.y + t * d.y;
+    for (std::size_t i = 0; i < prepared_.size(); ++i) {
+      const auto& target = config_.targets[i];
+      if (!prepared_[i].pad_component ||
+          std::hypot(x - target.east_m, y - target.north_m) >= target.pad_radius_m) {
+        continue;
+      }
+      std::fill(out.begin(), out.end(), 0.0f);
+      out[*prepared_[i].pad_component] = 1.0f;
+      return;
+    }
+  }
+  world_.weights(origin_m, d, out);
 }
 
 Vec3 AtRangeScene::face_centre_m(std::size_t target) const {
@@ -232,7 +274,7 @@ void AtRangeScene::weights(const Vec3& origin_m, const Vec3& view_direction,
     out[hit_component] = 1.0f;
   } else {
     distance = ground_distance;
-    world_.weights(origin_m, d, out.first(n));
+    world_weights(origin_m, d, out.first(n));
   }
   const double tau = transmittance(distance);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(tau * static_cast<double>(out[i]));

@@ -29,7 +29,8 @@ World furnace() {
 VerticalTarget grey_board(double north_m, double reflectance) {
   return {.name = "grey", .east_m = 0.0, .north_m = north_m, .bottom_above_ground_m = 0.0,
           .width_m = 4.0, .height_m = 4.0, .columns = 1, .rows = 1,
-          .reflectances = {Spectrum("grey", {380, 780}, {reflectance, reflectance})}};
+          .reflectances = {Spectrum("grey", {380, 780}, {reflectance, reflectance})},
+          .pad_radius_m = 0.0, .pad_material = {}};
 }
 
 double radiance_at(const AtRangeScene& scene, const Vec3& origin, const Vec3& d, double nm) {

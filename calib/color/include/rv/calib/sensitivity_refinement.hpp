@@ -28,6 +28,12 @@ struct SensitivityRefinement {
   int iterations = 0;
   // Predicted band radiance of a reflectance with the refined responses.
   std::array<double, 3> predict(const spectral::Spectrum& reflectance) const;
+  // The refined responses r'_k on the catalogue's wavelength grid, named as its bands, in
+  // its units: the shape only (a_k is left out: a band radiance ∫L r' / ∫r' does not depend
+  // on it), zero where r_k(λ − δ_k) falls outside the catalogue's range. A radiometric
+  // calibration given these (calib sphere --camera-response FILE.csv) defines its bands with
+  // the camera's measured shape instead of the catalogue's.
+  std::vector<spectral::Spectrum> refined_responses() const;
 
   spectral::BandSet bands{};  // the catalogue responses
   spectral::Spectrum irradiance{"E", {0, 1}, {0, 0}};

@@ -11,6 +11,7 @@
 // with V the meteorological visibility (2 % contrast threshold) and L_h the horizon sky
 // radiance in the viewing direction. The extinction is taken as spectrally flat (the
 // visual-range form), so it is a per-ray weight. Sky rays are left as the world gives them.
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,6 +36,13 @@ struct VerticalTarget {
   int columns = 1;
   int rows = 1;
   std::vector<spectral::Spectrum> reflectances;  // columns × rows, row by row
+  // A pad of one built-in ground material (ground_materials.hpp) within pad_radius_m of the
+  // bottom edge's centre, in place of the world's texture (0 or empty: none). It exists so
+  // that two boards can be equally lit by the ground: the textured ground varies by ±3 %
+  // from place to place in the light it sends onto a vertical face, and a pair fit assumes
+  // that the near and the far surface differ only by the air between them.
+  double pad_radius_m = 0.0;
+  std::string pad_material;
 };
 
 struct AtRangeConfig {
@@ -47,7 +55,8 @@ struct AtRangeConfig {
 //   feature-board-near  1.5 × 1.0 m at 123.5 m north, 0.596° west of north
 //   feature-board-far   6 × 1.5 m at 1195 m north, on the same bearing
 //     each three columns, left to right grass, dry soil, gravel (the built-in ground
-//     materials): three aerial-perspective feature pairs of distinct radiance, equally lit
+//     materials): three aerial-perspective feature pairs of distinct radiance, each board
+//     standing on a 25 m grass pad so that both are equally lit
 //   colorchecker        0.28 × 0.20 m (Ohta spectra) on a 1 m stand at 60 m, 0.57° east.
 AtRangeConfig default_at_range_layout();
 inline constexpr double kAtRangeDepressionDeg = 0.8;
@@ -82,10 +91,15 @@ class AtRangeScene {
     Vec3 normal;   // horizontal, towards the rig
     Vec3 tangent;  // horizontal, to the rig's right when it faces the target
     std::size_t first_component = 0;
+    std::optional<std::size_t> pad_component;  // the world's component of the pad material
   };
   spectral::Spectrum compute_face_irradiance(const PreparedTarget& target) const;
   void horizon_weights(const Vec3& origin_m, const Vec3& unit_direction,
                        std::span<float> out) const;
+  // The world's weights, except that a ray meeting the ground inside a target's pad sees the
+  // pad's material alone.
+  void world_weights(const Vec3& origin_m, const Vec3& unit_direction,
+                     std::span<float> out) const;
 
   const World& world_;
   AtRangeConfig config_;
