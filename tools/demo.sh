@@ -11,12 +11,15 @@
 #     sphere series -> rview calib sphere; one capture -> rview unwarp both mirrors -> rview
 #     sphere merge -> a picture, checked against the simulator's sun; and the renderer's
 #     error against run time
-#   - runs the rig daemon on the simulated rig (rigd --sim: simulated GPIO, cameras serving
-#     that capture's raws, GNSS receiver and weather station on pseudo-terminals), fires a
-#     capture with rigctl, lists it, stops rigd and exports the session's GNSS/met history
-#   - builds the calibrated hemisphere bundle of that capture (rview bundle: unwarp, merge,
-#     sun and blind-spot fill, closure) and validates it (rview bundle-check)
-#   - checks the session's downloads against their recorded SHA-256 (rview ingest)
+#   - runs the rig daemon on the simulated rig (rigd --sim: simulated GPIO, the mirror cameras
+#     serving that capture's raws, the at-range D1x a card camera as on a field rig, GNSS
+#     receiver and weather station on pseudo-terminals), fires a capture with rigctl, lists
+#     it, stops rigd and exports the session's GNSS/met history
+#   - checks the session's downloads against their recorded SHA-256 and finds the D1x's
+#     image on its card (rview ingest --card)
+#   - builds the calibrated hemisphere bundle of that capture (rview bundle --ingest: unwarp,
+#     merge, sun and blind-spot fill, closure, the at-range frame from the card) and
+#     validates it (rview bundle-check)
 #   - decodes the daemon's sky-mirror raw with LibRaw into calibrated-ready CFA planes (EXR)
 #   - photon transfer (EMVA 1288) on a small simulated flat-field series
 #   - colour: a ColorChecker photographed by the simulated sensor, calibrated and rendered
@@ -80,7 +83,10 @@ stage "rig daemon on the simulated rig: fire one capture"
 run=$out/rigd
 rm -rf "$run" && mkdir -p "$run"
 sock=$run/rigd.sock
-"$bin/firmware/apps/rigd" --config rigs/sim.toml --sim --sim-raws "$out/mirror-chain/capture" \
+# As on a field rig, the at-range D1x is a card camera (libgphoto2 does not support it):
+# rigd fires it and records its image as left on the card (tools/demo/card_rig.py).
+python3 tools/demo/card_rig.py rigs/sim.toml "$run/rig.toml"
+"$bin/firmware/apps/rigd" --config "$run/rig.toml" --sim --sim-raws "$out/mirror-chain/capture" \
   --session-root "$run/sessions" --socket "$sock" --log-level warn &
 rigd_pid=$!
 trap 'kill "$rigd_pid" 2>/dev/null || true' EXIT
@@ -102,8 +108,12 @@ trap - EXIT
 session=$(ls -d "$run"/sessions/sim-*)
 "$bin/firmware/apps/rigctl" export "$session" --out "$run/sensor-export"
 
-stage "ingest: the session's downloads re-hashed against what rigd recorded (read-only)"
-"$bin/host/cli/rview" ingest "$session" -o "$run/ingest.json"
+stage "ingest: the session's downloads re-hashed, the D1x's image found on its card (read-only)"
+# The D1x's card: the virtual rig's at-range raw, as the camera named it on its card.
+card=$run/card-d1x/DCIM/100NCD1X
+mkdir -p "$card"
+cp "$out/mirror-chain/capture/raw/capture-range.dng" "$card/DSC_0001.DNG"
+"$bin/host/cli/rview" ingest "$session" --card "$run/card-d1x" -o "$run/ingest.json"
 
 stage "the calibrated hemisphere bundle of the daemon's capture"
 # The calibration set: the mirror chain's files. The virtual rig rendered the scene at its
@@ -128,7 +138,7 @@ scene_time=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["ti
   "$out/mirror-chain/capture/manifest.json")
 rm -rf "$out/bundle"
 "$bin/host/cli/rview" bundle 1 --session "$session" --calib "$out/mirror-chain" --time "$scene_time" \
-  --map-cache "$out/mirror-chain/map-cache" -o "$out/bundle"
+  --ingest "$run/ingest.json" --map-cache "$out/mirror-chain/map-cache" -o "$out/bundle"
 "$bin/host/cli/rview" bundle-check "$out/bundle"
 "$bin/host/cli/rview" sphere picture "$out/bundle/sky.exr" -o "$out/bundle/sky.png"
 

@@ -7,6 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 add_library(rv_bundle STATIC
   src/capture_context.cpp
+  src/card_images.cpp
   src/calibration_set.cpp
   src/time_conversion.cpp
   src/build_bundle.cpp

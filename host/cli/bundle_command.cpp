@@ -1,5 +1,5 @@
 // rview bundle CAPTURE_ID --session DIR --calib DIR|calibration.toml [--rig FILE] -o BUNDLE/
-//   [--time ISO8601] [--turbidity TAU500] [--height N] [--supersample N] [--map-cache DIR |
+//   [--ingest INGEST.json] [--time ISO8601] [--turbidity TAU500] [--height N] [--supersample N] [--map-cache DIR |
 //   --no-map-cache] [--json]
 // rview bundle-check BUNDLE/ [--json]
 // Issue 9: one capture's calibrated hemisphere bundle, and its validation as the renderer
@@ -10,11 +10,13 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "rv/bundle/bundle.hpp"
 #include "rv/bundle/calibration_set.hpp"
 #include "rv/bundle/capture_context.hpp"
+#include "rv/bundle/card_images.hpp"
 #include "rv/core/error.hpp"
 #include "rv/report/stopwatch.hpp"
 #include "rv/unwarp/unwarp_map_cache.hpp"
@@ -26,7 +28,7 @@ namespace fs = std::filesystem;
 
 struct BundleArgs {
   std::int64_t capture = 0;
-  std::string session, calib, rig, output, time, map_cache;
+  std::string session, calib, rig, output, time, map_cache, ingest;
   double turbidity = -1;
   std::size_t height = 1024;
   int supersample = 2;
@@ -38,7 +40,9 @@ void run_bundle(const GlobalOptions& options, const BundleArgs& a) {
   const report::Stopwatch clock;
   const fs::path calib = fs::is_directory(a.calib) ? fs::path(a.calib) / "calibration.toml" : fs::path(a.calib);
   const bundle::CalibrationSet set = bundle::load_calibration_set(calib);
-  const bundle::CaptureContext capture = bundle::read_capture_context(a.session, a.capture);
+  bundle::CaptureContext capture = bundle::read_capture_context(a.session, a.capture);
+  std::vector<bundle::CardImage> card_images;
+  if (!a.ingest.empty()) card_images = bundle::add_card_images(capture, a.ingest);
   bundle::BundleOptions o;
   o.height = a.height;
   o.supersample = a.supersample;
@@ -53,8 +57,13 @@ void run_bundle(const GlobalOptions& options, const BundleArgs& a) {
                      {"time", r.bundle["time"]}, {"closure", r.bundle["closure"]},
                      {"provenance_solid_angle_sr", r.bundle["provenance_solid_angle_sr"]},
                      {"run_time_s", clock.elapsed_s()}};
+  out["card_images"] = nlohmann::json::array();
+  for (const auto& c : card_images)
+    out["card_images"].push_back({{"role", c.role}, {"camera", c.camera}, {"file", c.file.string()}});
   print_result(options, out, [&] {
     fmt::print("wrote {} (capture {} of {}), {:.1f} s\n", a.output, a.capture, a.session, clock.elapsed_s());
+    for (const auto& c : card_images)
+      fmt::print("  {} image from the card ({}): {}\n", c.role, c.camera, c.file.string());
     for (const bundle::BundleStage& s : r.stages)
       fmt::print("  {:<14} {:<4} {}{}\n", s.stage, s.ran ? "ran" : "left", s.detail,
                  s.ran && s.seconds > 0 ? fmt::format(" ({:.2f} s)", s.seconds) : "");
@@ -84,6 +93,9 @@ void add_bundle_commands(CLI::App& app, const GlobalOptions& options) {
   b->add_option("--calib", a->calib, "Calibration set: a folder with calibration.toml, or the file")->required();
   b->add_option("--rig", a->rig, "Rig file (default: the session's copy)");
   b->add_option("-o,--output", a->output, "Bundle folder to create")->required();
+  b->add_option("--ingest", a->ingest,
+                 "Ingest report (rview ingest --card … -o FILE): this capture's card images stand in for "
+                 "the downloads it lacks");
   b->add_option("--time", a->time, "Override the capture time (ISO 8601 with offset): the session clock was wrong");
   b->add_option("--turbidity", a->turbidity, "Aerosol optical depth at 500 nm (sun photometer); else from the sky");
   b->add_option("--height", a->height, "Sphere rows (width is twice)")->check(CLI::Range(16, 8192));

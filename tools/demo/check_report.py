@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """CI's check of the main job (tools/test.sh): the demo's report exists, has every section
 filled from this run, and its numbers are the run's — the composite's contrast and range
-(composite.json), every stage's name and time (stages.json), the batch's images.
+(composite.json), every stage's name and time (stages.json), the batch's images, and the
+card camera's image found on its card and used by the bundle.
 
 Usage: check_report.py RUN_DIR      (exit 1 with a message naming what is wrong)"""
 import html
@@ -44,10 +45,22 @@ def main():
     images = sorted(os.listdir(os.path.join(run, "batch", "images")))
     if len(images) != 4 or any(f"batch/images/{i}" not in page for i in images):
         problems.append(f"the batch's 4 images are not all in the report ({images})")
+    # The card camera's image: rigd left it on the card, ingest found it, the bundle took it.
+    ingest = json.load(open(os.path.join(run, "rigd", "ingest.json")))
+    cards = [c for c in ingest["on_card"] if c["download_state"] == "on_card"]
+    if not cards:
+        problems.append("rigd/ingest.json matched no image left on a card (the D1x is a card camera)")
+    for c in cards:
+        if c["file"] not in text:
+            problems.append(f"the card image {c['file']} (rigd/ingest.json) is not in the report")
+    at_range = json.load(open(os.path.join(run, "bundle", "at-range-camera.json")))
+    if cards and at_range["image"]["file"] != cards[0]["file"]:
+        problems.append(f"the bundle's at-range image is {at_range['image']['file']}, not the card's")
     if problems:
         print("demo report check failed:\n  " + "\n  ".join(problems))
         sys.exit(1)
-    print(f"demo report check: {len(stages)} stages, composite contrast and range, {len(images)} batch images: ok")
+    print(f"demo report check: {len(stages)} stages, composite contrast and range, {len(images)} batch images, "
+          f"{len(cards)} card image: ok")
 
 
 if __name__ == "__main__":

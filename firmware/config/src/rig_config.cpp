@@ -161,12 +161,18 @@ CameraConfig read_camera(const std::string& id, const TomlTable& table, Location
                 : role == "down" ? CameraRole::down
                                  : CameraRole::range;
   locations.camera_roles.push_back(table.context("role"));
-  camera.driver = table.required_choice("driver", {"gphoto2", "sim"}) == "sim"
-                      ? CameraDriver::sim
-                      : CameraDriver::gphoto2;
+  const std::string driver = table.required_choice("driver", {"gphoto2", "card", "sim"});
+  camera.driver = driver == "sim"    ? CameraDriver::sim
+                  : driver == "card" ? CameraDriver::card
+                                     : CameraDriver::gphoto2;
   camera.model = read_nonempty(table, "model");
-  if (camera.driver == CameraDriver::sim) {
-    table.forbid("port", "used only by the gphoto2 driver, not by 'sim'");
+  if (camera.driver != CameraDriver::gphoto2) {
+    table.forbid("port", "used only by the gphoto2 driver, not by '" + driver + "'");
+  }
+  if (camera.driver == CameraDriver::card && !table.optional<std::string>("serial")) {
+    // rview ingest tells the card's files from the other cameras' by the EXIF serial.
+    table.fail("serial", "missing",
+               "the body's serial number: rview ingest finds a card camera's images by it");
   }
   camera.port = table.optional<std::string>("port");
   camera.serial = table.optional<std::string>("serial");

@@ -22,7 +22,15 @@ std::string_view to_string(CameraRole role) noexcept {
 }
 
 std::string_view to_string(CameraDriver driver) noexcept {
-  return driver == CameraDriver::gphoto2 ? "gphoto2" : "sim";
+  switch (driver) {
+    case CameraDriver::gphoto2:
+      return "gphoto2";
+    case CameraDriver::card:
+      return "card";
+    case CameraDriver::sim:
+      return "sim";
+  }
+  return "?";
 }
 
 std::string_view to_string(GpioDriver driver) noexcept {

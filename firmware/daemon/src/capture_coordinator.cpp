@@ -1,5 +1,6 @@
 #include "rv/firmware/capture_coordinator.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <string>
 #include <string_view>
@@ -129,6 +130,27 @@ CaptureSummary CaptureCoordinator::fire(const StoreTime& requested) {
   }
 }
 
+void CaptureCoordinator::record_card_camera(CaptureId id, std::size_t camera,
+                                            const FiringResult& firing, CaptureSummary& summary) {
+  const std::string& camera_id = config_.cameras[camera].id;
+  // Its sync edge is the only sign a card camera gives that it fired. Without a sync line
+  // rigd cannot tell, and the image is expected on the card; with one that stayed silent,
+  // it is recorded absent (ingest looks for absent images on the cards too).
+  const bool silent = std::find(firing.missing_sync.begin(), firing.missing_sync.end(), camera) !=
+                      firing.missing_sync.end();
+  if (silent) {
+    health_[camera] = {false, "camera '" + camera_id + "' (card) gave no sync edge at capture " +
+                                  std::to_string(id)};
+    session_.set_download_state(id, camera_id, DownloadState::absent);
+    summary.flags.push_back("camera-missing:" + camera_id);
+    session_.log_event("camera_no_file", {{"camera", camera_id}, {"card", true}}, id);
+    return;
+  }
+  health_[camera] = {};
+  session_.set_download_state(id, camera_id, DownloadState::on_card);
+  session_.log_event("camera_on_card", {{"camera", camera_id}}, id);
+}
+
 CaptureSummary CaptureCoordinator::run_capture(CaptureId id, const FiringResult& firing) {
   CaptureSummary summary;
   summary.id = id;
@@ -154,6 +176,10 @@ CaptureSummary CaptureCoordinator::run_capture(CaptureId id, const FiringResult&
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     CameraDevice& camera = *cameras_[i];
     const std::string& camera_id = config_.cameras[i].id;
+    if (camera.leaves_images_on_card()) {
+      record_card_camera(id, i, firing, summary);
+      continue;
+    }
     try {
       std::vector<DownloadedFile> files = camera.collect_new_files(deadline_ns);
       if (files.empty()) {

@@ -14,6 +14,7 @@
 #include "rv/firmware/capture_clock.hpp"
 #include "rv/firmware/capture_coordinator.hpp"
 #include "rv/firmware/transport/line_source.hpp"
+#include "rv/firmware/card_camera.hpp"
 #include "rv/firmware/gphoto2_camera.hpp"
 #include "rv/firmware/make_rig_gpio.hpp"
 #include "rv/firmware/raw_source.hpp"
@@ -72,7 +73,12 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
   // 2. Cameras, in the rig file's order.
   std::shared_ptr<RawSource> raws;
   for (const auto& camera : config_.cameras) {
-    if (options_.simulate || camera.driver == CameraDriver::sim) {
+    if (camera.driver == CameraDriver::card) {
+      // Fired by its lines, never downloaded, with or without --sim: there is nothing to
+      // simulate (the simulated GPIO answers its release with a sync edge like any other).
+      sim_cameras_.push_back(nullptr);
+      cameras_.push_back(std::make_unique<CardCamera>(camera));
+    } else if (options_.simulate || camera.driver == CameraDriver::sim) {
       if (!raws) {
         if (options_.sim_raws) raws = std::make_shared<VirtualRigRawSource>(*options_.sim_raws);
         else raws = std::make_shared<SyntheticRawSource>();
@@ -94,8 +100,8 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
   if (simulated_time && !options_.simulate) {
     // A simulated GPIO with real cameras would mix clocks; the rig file's validation allows
     // it, rigd does not.
-    for (const auto* camera : sim_cameras_)
-      if (camera == nullptr)
+    for (std::size_t i = 0; i < sim_cameras_.size(); ++i)
+      if (sim_cameras_[i] == nullptr && !cameras_[i]->leaves_images_on_card())
         throw Error("rig '" + config_.id + "': a simulated GPIO driver needs simulated cameras "
                     "(use --sim, or driver = \"sim\" for every camera)");
   }
@@ -423,7 +429,9 @@ nlohmann::json RigDaemon::cameras_fields() const {
     const auto& identity = cameras_[i]->identity();
     list.push_back({{"id", config.id},
                     {"role", std::string(to_string(config.role))},
-                    {"driver", sim_cameras_[i] ? "sim" : "gphoto2"},
+                    {"driver", sim_cameras_[i]                          ? "sim"
+                               : cameras_[i]->leaves_images_on_card() ? "card"
+                                                                      : "gphoto2"},
                     {"model", identity.model},
                     {"serial", identity.serial},
                     {"port", identity.port},

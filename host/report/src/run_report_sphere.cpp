@@ -109,6 +109,29 @@ HtmlSection sphere_section(const RunFolder& run) {
             "The mirror chain's merged sphere (virtual rig, half resolution)");
   add_image(section, run, "bundle/sun-fit.png",
             "Sun disk and aureole: measured rings against the fitted law");
+  // Where the capture's images came from: rigd's downloads re-hashed, and the card camera's
+  // image found on its card (rview ingest), which the bundle took (bundle --ingest).
+  if (const auto ingest = run.load("rigd/ingest.json")) {
+    HtmlTable images{.caption = "The capture's images (rigd/ingest.json)",
+                     .header = {"capture", "camera", "where", "status", "file"}};
+    if (const json* rows = find(*ingest, {"stored"}); rows != nullptr && rows->is_array())
+      for (const auto& r : *rows)
+        images.rows.push_back({cell(r, {"capture_id"}), cell(r, {"camera"}), "downloaded by rigd",
+                               cell(r, {"status"}), cell(r, {"file"})});
+    if (const json* rows = find(*ingest, {"on_card"}); rows != nullptr && rows->is_array())
+      for (const auto& r : *rows)
+        images.rows.push_back({cell(r, {"capture_id"}), cell(r, {"camera"}),
+                               "on its card (" + cell(r, {"download_state"}) + ")",
+                               "matched, residual " + cell(r, {"residual_s"}) + " s",
+                               cell(r, {"file"})});
+    if (const json* rows = find(*ingest, {"missing"}); rows != nullptr && rows->is_array())
+      for (const auto& r : *rows)
+        images.rows.push_back({cell(r, {"capture_id"}), cell(r, {"camera"}), "missing",
+                               cell(r, {"problem"}), std::string(kAbsent)});
+    section.table(std::move(images));
+  } else {
+    mark_missing(section, "rigd/ingest.json");
+  }
   if (const auto bundle = run.load("bundle/bundle.json")) {
     add_bundle_tables(section, *bundle);
   } else {

@@ -158,6 +158,19 @@ const std::vector<RuleCase>& rule_cases() {
       {"a sim camera has no port",
        {{"model = \"Nikon D1X\"", "model = \"Nikon D1X\"\nport = \"usb:1,2\" #!"}},
        "field 'cameras.range.port': not allowed: used only by the gphoto2 driver"},
+      {"a card camera needs its serial (ingest matches its card files by it)",
+       {{"[cameras.range]\nrole = \"range\"\ndriver = \"sim\"",
+         "[cameras.range] #!\nrole = \"range\"\ndriver = \"card\""}},
+       "field 'cameras.range.serial': missing: expected the body's serial number"},
+      {"a card camera has no port",
+       {{"[cameras.range]\nrole = \"range\"\ndriver = \"sim\"",
+         "[cameras.range]\nrole = \"range\"\ndriver = \"card\"\nserial = \"5009213\"\n"
+         "port = \"usb:1,2\" #!"}},
+       "field 'cameras.range.port': not allowed: used only by the gphoto2 driver, not by 'card'"},
+      {"unknown driver",
+       {{"[cameras.range]\nrole = \"range\"\ndriver = \"sim\"",
+         "[cameras.range]\nrole = \"range\"\ndriver = \"usb\" #!"}},
+       "field 'cameras.range.driver': unknown value: expected one of gphoto2, card, sim, got 'usb'"},
       {"unknown role",
        {{"role = \"down\"", "role = \"side\" #!"}},
        "field 'cameras.ground.role': unknown value: expected one of up, down, range, got 'side'"},
@@ -368,6 +381,18 @@ TEST_CASE("simulated sensor truth is refused for a real camera") {
   text += "[cameras.sky.simulation]\nfull_well_e = 40000\n";
   CHECK_THROWS_WITH_AS((void)fw::parse_rig_config(text, "rigs/t.toml"),
                        doctest::Contains("sim cameras only"), rv::Error);
+}
+
+TEST_CASE("a card camera: fired by its lines, identified by its serial") {
+  std::string text = kValidRig;
+  const std::string from = "[cameras.range]\nrole = \"range\"\ndriver = \"sim\"";
+  text.replace(text.find(from), from.size(),
+               "[cameras.range]\nrole = \"range\"\ndriver = \"card\"\nserial = \"5009213\"");
+  const fw::RigConfig rig = fw::parse_rig_config(text, "rigs/t.toml");
+  REQUIRE(rig.cameras.size() == 3);
+  CHECK(rig.cameras[2].driver == fw::CameraDriver::card);
+  CHECK(rig.cameras[2].serial == "5009213");
+  CHECK(fw::to_json(rig)["cameras"][2]["driver"] == "card");
 }
 
 TEST_CASE("the JSON form holds every field") {

@@ -10,6 +10,7 @@
 
 #include "rv/core/error.hpp"
 #include "rv/firmware/capture_coordinator.hpp"
+#include "rv/firmware/card_camera.hpp"
 #include "rv/firmware/raw_source.hpp"
 #include "rv/firmware/rig_config.hpp"
 #include "rv/firmware/session.hpp"
@@ -92,6 +93,105 @@ TEST_CASE("coordinator: a camera that never fires is reported missing") {
   CHECK(has_flag(summary, "camera-missing:" + rig.config.cameras[2].id));
   CHECK(summary.stored_files.size() == 2);
   CHECK(summary.state != fw::CaptureState::pending);
+}
+
+namespace {
+
+// rigs/sim.toml with its range camera a card camera (the Nikon D1x of a field rig), on a
+// simulated GPIO whose range camera answers its release or stays silent.
+struct CardRig {
+  CardRig(const rv::test::TempDir& dir, bool card_answers)
+      : config(card_config()),
+        gpio(config, gpio_options(config, card_answers)),
+        session(fw::Session::create(dir.path(), config.source_file, "coordinator")) {
+    auto raws = std::make_shared<fw::SyntheticRawSource>(1024);
+    for (const auto& camera : config.cameras) {
+      if (camera.driver == fw::CameraDriver::card) {
+        sims.push_back(nullptr);
+        cameras.push_back(std::make_unique<fw::CardCamera>(camera));
+        continue;
+      }
+      auto device = std::make_unique<fw::SimCamera>(camera, raws);
+      sims.push_back(device.get());
+      cameras.push_back(std::move(device));
+    }
+    fw::CoordinatorOptions options;
+    options.simulated_time = true;
+    options.on_released = [this](std::size_t camera, std::int64_t release_ns) {
+      if (sims.at(camera)) sims[camera]->release(release_ns);
+    };
+    coordinator = std::make_unique<fw::CaptureCoordinator>(config, gpio, cameras, session, options);
+  }
+  static fw::RigConfig card_config() {
+    fw::RigConfig c = fw::load_rig_config(RV_RIGS_DIR "/sim.toml");
+    for (auto& camera : c.cameras) {
+      if (camera.role != fw::CameraRole::range) continue;
+      camera.driver = fw::CameraDriver::card;
+      camera.serial = "5009213";
+    }
+    return c;
+  }
+  static fw::SimulatedGpioOptions gpio_options(const fw::RigConfig& c, bool card_answers) {
+    fw::SimulatedGpioOptions o;
+    o.cameras = fw::simulated_camera_timings(c, 2.0);
+    for (std::size_t i = 0; i < c.cameras.size(); ++i)
+      if (c.cameras[i].driver == fw::CameraDriver::card) o.cameras[i].fires = card_answers;
+    return o;
+  }
+  std::size_t card_index() const {
+    for (std::size_t i = 0; i < config.cameras.size(); ++i)
+      if (config.cameras[i].driver == fw::CameraDriver::card) return i;
+    return config.cameras.size();
+  }
+
+  fw::RigConfig config;
+  fw::SimulatedRigGpio gpio;
+  fw::Session session;
+  std::vector<std::unique_ptr<fw::CameraDevice>> cameras;
+  std::vector<fw::SimCamera*> sims;
+  std::unique_ptr<fw::CaptureCoordinator> coordinator;
+};
+
+fw::DownloadState state_of(const fw::CaptureRecord& record, const std::string& camera_id) {
+  for (const auto& c : record.cameras)
+    if (c.camera_id == camera_id) return c.download_state;
+  FAIL("no row for camera " << camera_id);
+  return fw::DownloadState::pending;
+}
+
+}  // namespace
+
+TEST_CASE("coordinator: a card camera that answered is recorded on_card, the capture complete") {
+  rv::test::TempDir dir("coord-card");
+  CardRig rig(dir, true);
+  const std::size_t card = rig.card_index();
+  REQUIRE(card < rig.config.cameras.size());
+  const std::string& card_id = rig.config.cameras[card].id;
+  const auto summary = rig.coordinator->fire(rig.gpio.now_ns());
+  CHECK(summary.state == fw::CaptureState::complete);
+  CHECK(summary.flags.empty());
+  CHECK(summary.stored_files.size() == 2);  // nothing downloaded from the card camera
+  const auto record = rig.session.capture(summary.id);
+  CHECK(state_of(record, card_id) == fw::DownloadState::on_card);
+  CHECK(rig.coordinator->camera_health()[card].answered);
+  CHECK(rig.session.check_capture(summary.id).empty());
+}
+
+TEST_CASE("coordinator: a silent card camera is recorded absent and flagged missing") {
+  // Its sync line stayed quiet: no sign it fired, so rigd does not claim the card holds an
+  // image (ingest still looks for absent images on the cards).
+  rv::test::TempDir dir("coord-card-silent");
+  CardRig rig(dir, false);
+  const std::size_t card = rig.card_index();
+  const std::string& card_id = rig.config.cameras[card].id;
+  const auto summary = rig.coordinator->fire(rig.gpio.now_ns());
+  CHECK(has_flag(summary, "camera-missing:" + card_id));
+  CHECK(has_flag(summary, "sync-missing:" + card_id));
+  CHECK(summary.stored_files.size() == 2);
+  const auto record = rig.session.capture(summary.id);
+  CHECK(state_of(record, card_id) == fw::DownloadState::absent);
+  CHECK_FALSE(rig.coordinator->camera_health()[card].answered);
+  CHECK(rig.coordinator->camera_health()[card].problem.find("no sync edge") != std::string::npos);
 }
 
 TEST_CASE("coordinator: no space, no capture begun, and the refusal says why") {

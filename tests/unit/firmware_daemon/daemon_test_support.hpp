@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "rv/firmware/rig_config.hpp"
 #include "rv/firmware/rig_daemon.hpp"
@@ -15,8 +16,10 @@ namespace rv::test {
 class RunningDaemon {
  public:
   // `adjust` may change the options (session name, faults, the store's file system).
+  // `adjust_rig` may change rigs/sim.toml as loaded (e.g. a camera's driver).
   explicit RunningDaemon(const TempDir& dir,
-                         const std::function<void(firmware::DaemonOptions&)>& adjust = {})
+                         const std::function<void(firmware::DaemonOptions&)>& adjust = {},
+                         const std::function<void(firmware::RigConfig&)>& adjust_rig = {})
       : socket_(dir / "rigd.sock"), sessions_(dir / "sessions") {
     firmware::DaemonOptions options;
     options.simulate = true;
@@ -26,7 +29,9 @@ class RunningDaemon {
     options.handle_signals = false;
     options.indicator_time_scale = 0.01;
     if (adjust) adjust(options);
-    daemon_.emplace(firmware::load_rig_config(RV_RIGS_DIR "/sim.toml"), options);
+    firmware::RigConfig rig = firmware::load_rig_config(RV_RIGS_DIR "/sim.toml");
+    if (adjust_rig) adjust_rig(rig);
+    daemon_.emplace(std::move(rig), options);
     thread_ = std::thread([this] { daemon_->run(); });
   }
   ~RunningDaemon() { stop(); }

@@ -113,6 +113,56 @@ TEST_CASE("rigd: status, fire gives a durable capture with 3 files, captures lis
   CHECK(session.check_capture(records[0].id).empty());
 }
 
+TEST_CASE("rigd: a card camera is fired, not downloaded, and its image recorded on_card") {
+  // The Nikon D1x of a field rig: libgphoto2 cannot talk to it, so the rig file says
+  // driver = "card". rigd still wakes and releases it and sees its sync edge; the capture is
+  // complete with two stored files and the third left on the card for rview ingest --card.
+  rv::test::TempDir dir("rigd-card");
+  std::filesystem::path session_dir;
+  std::string card_id;
+  {
+    RunningDaemon daemon(dir, {}, [&](fw::RigConfig& rig) {
+      for (auto& camera : rig.cameras) {
+        if (camera.role != fw::CameraRole::range) continue;
+        camera.driver = fw::CameraDriver::card;
+        camera.serial = "5009213";
+        card_id = camera.id;
+      }
+    });
+    REQUIRE_FALSE(card_id.empty());
+    session_dir = daemon.session_dir();
+    const json status = fw::send_control_request(daemon.socket(), {{"id", 1}, {"cmd", "status"}});
+    CHECK(status["ready"] == true);
+    const json cameras = fw::send_control_request(daemon.socket(), {{"id", 2}, {"cmd", "cameras"}});
+    bool listed = false;
+    for (const auto& c : cameras["cameras"]) {
+      if (c["id"] != card_id) continue;
+      listed = true;
+      CHECK(c["driver"] == "card");
+      CHECK(c["serial"] == "5009213");
+      CHECK(c["port"] == "card:" + card_id);
+    }
+    CHECK(listed);
+    const json fire = fw::send_control_request(daemon.socket(), {{"id", 3}, {"cmd", "fire"}});
+    REQUIRE(fire["ok"] == true);
+    CHECK(fire["state"] == "complete");
+    CHECK(fire["flags"].empty());
+    CHECK(fire["files"].size() == 2);
+    CHECK(fire["skew_ms"].get<double>() <= 35.0);  // its sync edge counts in the skew
+  }
+  fw::Session session = fw::Session::open(session_dir);
+  const auto records = session.captures();
+  REQUIRE(records.size() == 1);
+  CHECK(records[0].state == fw::CaptureState::complete);
+  for (const auto& camera : records[0].cameras) {
+    CAPTURE(camera.camera_id);
+    CHECK(camera.download_state ==
+          (camera.camera_id == card_id ? fw::DownloadState::on_card : fw::DownloadState::stored));
+    CHECK(camera.sync_ns.has_value());
+  }
+  CHECK(session.check_capture(records[0].id).empty());
+}
+
 TEST_CASE("rigd: bad lines get error replies and the connection stays usable") {
   rv::test::TempDir dir("rigd-bad");
   RunningDaemon daemon(dir);

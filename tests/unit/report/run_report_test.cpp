@@ -69,6 +69,13 @@ void fake_run(const std::filesystem::path& run) {
   write(run / "render/insert/composite/composite.json", R"({"range_m": 123.456,
     "placement": {"azimuth_deg": 12.5, "nested": {"depth_m": 7.25}},
     "bands": [{"band": "R", "contrast": 0.321}]})");
+  write(run / "rigd/ingest.json", R"({"schema": "rv.ingest/1",
+    "stored": [{"capture_id": 1, "camera": "sky", "file": "s/captures/1/sky-DSC_0001.DNG",
+                "status": "verified"}],
+    "on_card": [{"capture_id": 1, "camera": "range", "file": "/media/D1X/DSC_0007.NEF",
+                 "download_state": "on_card", "residual_s": 0.25}],
+    "missing": [{"capture_id": 2, "camera": "range", "download_state": "absent",
+                 "problem": "no card file matches"}]})");
   write(run / "stages.json", R"({"schema": "rv.demo-stages/1", "stages": [
     {"name": "bundle", "seconds": 1.5, "detail": "sky & ground"},
     {"name": "render", "seconds": 2.25}, {"name": "report", "seconds": 0.5}]})");
@@ -128,6 +135,11 @@ TEST_CASE("report: run report: the run report shows the numbers of the run's fil
   CHECK(contains(html, "<td>depth_m</td><td>7.250</td>"));
   CHECK(contains(html, "<caption>composite.json.bands</caption>"));
   CHECK(contains(html, "<td>R</td><td>0.3210</td>"));
+  // The capture's images: downloaded, found on a card, missing.
+  CHECK(contains(html, "<td>sky</td><td>downloaded by rigd</td><td>verified</td>"));
+  CHECK(contains(html, "<td>range</td><td>on its card (on_card)</td><td>matched, residual 0.2500 s</td>"
+                       "<td>/media/D1X/DSC_0007.NEF</td>"));
+  CHECK(contains(html, "<td>missing</td><td>no card file matches</td>"));
   // Timings with their total (1.5 + 2.25 + 0.5 s), details escaped.
   CHECK(contains(html, "<td>sky &amp; ground</td>"));
   CHECK(contains(html, "<td>total</td><td>4.250</td>"));

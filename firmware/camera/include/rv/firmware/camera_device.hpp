@@ -1,11 +1,13 @@
 #pragma once
 // The camera layer's one interface: what rigd needs from a camera, whatever talks to it
-// (libgphoto2 for a real body, the simulated camera for the sim rig). The shutter release is
-// electrical (the GPIO layer): a camera device only identifies and configures the body and,
-// after a release, watches for and downloads the files the capture produced.
+// (libgphoto2 for a real body, nothing for a card-only body, the simulated camera for the
+// sim rig). The shutter release is electrical (the GPIO layer): a camera device only
+// identifies and configures the body and, after a release, watches for and downloads the
+// files the capture produced.
 //
 // (The brief called this interface CameraDriver; that name is the rig config's enum
-// rv::firmware::CameraDriver {gphoto2, sim}, which says which implementation a camera uses.)
+// rv::firmware::CameraDriver {gphoto2, card, sim}, which says which implementation a camera
+// uses.)
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -65,6 +67,10 @@ class CameraDevice {
   // arrived and no more follow within the device's settle time. An empty result means
   // nothing arrived in time. Throws rv::Error naming the camera if it fails or vanishes.
   virtual std::vector<DownloadedFile> collect_new_files(std::int64_t deadline_ns) = 0;
+
+  // True for a camera rigd fires but never downloads from (card_camera.hpp): its image is
+  // recorded as left on its card.
+  virtual bool leaves_images_on_card() const noexcept { return false; }
 };
 
 }  // namespace rv::firmware

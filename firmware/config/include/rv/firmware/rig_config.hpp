@@ -20,7 +20,7 @@ inline constexpr int kRigFormatVersion = 1;
 // What a camera photographs: the sky mirror (up), the ground mirror (down), or the scene at
 // range. A rig has exactly one camera of each role.
 enum class CameraRole { up, down, range };
-enum class CameraDriver { gphoto2, sim };
+enum class CameraDriver { gphoto2, card, sim };
 enum class GpioDriver { gpiod, sim };
 enum class GnssSource { none, gpsd, nmea_serial, sim };
 enum class MetSource { none, wxt_serial, nmea_serial, sim };
@@ -81,7 +81,7 @@ struct CameraConfig {
   CameraDriver driver = CameraDriver::sim;
   std::string model;                  // e.g. "Nikon D100", as libgphoto2 names it
   std::optional<std::string> port;    // libgphoto2 port ("usb:001,004"); gphoto2 only
-  std::optional<std::string> serial;  // serial number the camera reports
+  std::optional<std::string> serial;  // serial number the camera reports (required: card)
   double shutter_lag_ms = 0.0;        // nominal release-to-exposure delay
   CameraLines lines;
   std::optional<CameraOptics> optics;          // the virtual rig requires it

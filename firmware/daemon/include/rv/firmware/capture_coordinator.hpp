@@ -84,6 +84,10 @@ class CaptureCoordinator {
 
  private:
   CaptureSummary run_capture(CaptureId id, const FiringResult& firing);
+  // A card camera's row: on_card once it fired, absent (and flagged) if its sync line
+  // stayed silent.
+  void record_card_camera(CaptureId id, std::size_t camera, const FiringResult& firing,
+                          CaptureSummary& summary);
 
   const RigConfig& config_;
   RigGpio& gpio_;
