@@ -11,10 +11,12 @@
 #     sphere series -> rview calib sphere; one capture -> rview unwarp both mirrors -> rview
 #     sphere merge -> a picture, checked against the simulator's sun; and the renderer's
 #     error against run time
+#   - the field capture: the virtual rig at the place and time of a real NMEA log
+#     (rigs/replay/, tools/demo/field_rig.py)
 #   - runs the rig daemon on the simulated rig (rigd --sim: simulated GPIO, the mirror cameras
-#     serving that capture's raws, the at-range D1x a card camera as on a field rig, GNSS
-#     receiver and weather station on pseudo-terminals), fires a capture with rigctl, lists
-#     it, stops rigd and exports the session's GNSS/met history
+#     serving the field capture's raws, the at-range D1x a card camera as on a field rig, the
+#     real log replayed as GNSS receiver and weather station on pseudo-terminals), fires a
+#     capture with rigctl, lists it, stops rigd and exports the session's GNSS/met history
 #   - checks the session's downloads against their recorded SHA-256 and finds the D1x's
 #     image on its card (rview ingest --card)
 #   - builds the calibrated hemisphere bundle of that capture (rview bundle --ingest: unwarp,
@@ -79,14 +81,26 @@ tools/validate/unwarp_validation.sh "$out/mirror-chain" "$bin"
 "$bin/host/cli/rview" simulate convergence --rig rigs/sim.toml --scale 0.1 \
   --out "$out/render-convergence"
 
+stage "the field capture: the virtual rig where and when a real GNSS/weather log was recorded"
+# rigd replays a real NMEA log (rigs/replay/README.md) as its GNSS receiver and weather
+# station, so the virtual rig renders the capture at the log's first fix and time
+# (tools/demo/field_rig.py), with the rig's calibrations from the mirror chain above.
+field=$out/field
+rm -rf "$field" && mkdir -p "$field"
+replay_log=rigs/replay/bundg_zeus_9.log
+field_time=$(python3 tools/demo/field_rig.py rigs/sim.toml "$replay_log" "$field/rig-sim.toml" "$field/rig-rigd.toml")
+"$bin/host/cli/rview" simulate capture --rig "$field/rig-sim.toml" --scale 0.5 --no-previews \
+  --time "$field_time" --out "$field/capture" > /dev/null
+echo "rendered the capture at the log's first fix, $field_time"
+
 stage "rig daemon on the simulated rig: fire one capture"
 run=$out/rigd
 rm -rf "$run" && mkdir -p "$run"
 sock=$run/rigd.sock
 # As on a field rig, the at-range D1x is a card camera (libgphoto2 does not support it):
-# rigd fires it and records its image as left on the card (tools/demo/card_rig.py).
-python3 tools/demo/card_rig.py rigs/sim.toml "$run/rig.toml"
-"$bin/firmware/apps/rigd" --config "$run/rig.toml" --sim --sim-raws "$out/mirror-chain/capture" \
+# rigd fires it and records its image as left on the card.
+"$bin/firmware/apps/rigd" --config "$field/rig-rigd.toml" --sim --sim-raws "$field/capture" \
+  --sim-gnss-log "$replay_log" --sim-met-log "$replay_log" \
   --session-root "$run/sessions" --socket "$sock" --log-level warn &
 rigd_pid=$!
 trap 'kill "$rigd_pid" 2>/dev/null || true' EXIT
@@ -112,12 +126,13 @@ stage "ingest: the session's downloads re-hashed, the D1x's image found on its c
 # The D1x's card: the virtual rig's at-range raw, as the camera named it on its card.
 card=$run/card-d1x/DCIM/100NCD1X
 mkdir -p "$card"
-cp "$out/mirror-chain/capture/raw/capture-range.dng" "$card/DSC_0001.DNG"
+cp "$field/capture/raw/capture-range.dng" "$card/DSC_0001.DNG"
 "$bin/host/cli/rview" ingest "$session" --card "$run/card-d1x" -o "$run/ingest.json"
 
 stage "the calibrated hemisphere bundle of the daemon's capture"
-# The calibration set: the mirror chain's files. The virtual rig rendered the scene at its
-# own time (the capture's manifest), not at the moment rigd fired, so --time gives it.
+# The calibration set: the mirror chain's files. The virtual rig rendered the scene at the
+# log's first fix; rigd fired some seconds of replayed log later, so --time gives the
+# rendered instant (the capture's manifest).
 cat > "$out/mirror-chain/calibration.toml" <<'TOML'
 # The virtual rig's calibrations (tools/validate/unwarp_validation.sh).
 [up]
@@ -135,7 +150,7 @@ mounts = ["89,8"]
 radiometric = "calib-range.json"
 TOML
 scene_time=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["time"])' \
-  "$out/mirror-chain/capture/manifest.json")
+  "$field/capture/manifest.json")
 rm -rf "$out/bundle"
 "$bin/host/cli/rview" bundle 1 --session "$session" --calib "$out/mirror-chain" --time "$scene_time" \
   --ingest "$run/ingest.json" --map-cache "$out/mirror-chain/map-cache" -o "$out/bundle"
@@ -227,7 +242,7 @@ stage "insertion: the tank in the at-range photograph, through the fitted atmosp
 # the terrain: host/sim/captures/src/virtual_rig.cpp), as a field survey would give it. The
 # aerial-perspective pairs are the simulated feature boards' columns (near 123 m, far 1195 m),
 # marked from the rig's layout as a user would mark them on the photograph.
-pairs=$(python3 tools/demo/feature_pairs.py "$out/mirror-chain/capture/manifest.json" \
+pairs=$(python3 tools/demo/feature_pairs.py "$field/capture/manifest.json" \
   "$out/bundle/at-range-camera.json" 0 0.8)
 cat > "$out/render/at-range.toml" <<TOML
 # The demo's insertion (docs/formats/scene-file.md, [composite]): the tank 400 m out, right of
@@ -262,7 +277,7 @@ TOML
 # visibility over the pairs' path, L_path = L_h (1 - tau) with L_h the horizon radiance in
 # the at-range camera's bands as its calibration defines them (the refined responses).
 python3 tools/demo/atmosphere_truth.py "$out/render/insertion/composite/composite.json" \
-  "$out/mirror-chain/capture/manifest.json" "$out/mirror-chain/range-responses.csv" \
+  "$field/capture/manifest.json" "$out/mirror-chain/range-responses.csv" \
   -o "$out/render/insertion/atmosphere-vs-truth.json"
 
 stage "batch: two camouflages x two ranges, numbered images and a manifest"

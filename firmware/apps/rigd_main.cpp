@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
   bool new_session = false;
   std::vector<std::string> sim_faults;
   std::string sim_gnss_log;
+  std::string sim_met_log;
   bool no_sim_sensors = false;
 
   CLI::App app{"rigd: RenderView field rig daemon"};
@@ -139,6 +140,12 @@ int main(int argc, char** argv) {
       ->needs("--sim");
   app.add_option("--sim-gnss-log", sim_gnss_log,
                  "With --sim: replay this NMEA receiver log as the GNSS instead of a generated stream")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile)
+      ->needs("--sim");
+  app.add_option("--sim-met-log", sim_met_log,
+                 "With --sim: replay this NMEA weather log (XDR, MDA, MWV, MTW) as the weather "
+                 "station instead of a simulated WXT")
       ->type_name("FILE")
       ->check(CLI::ExistingFile)
       ->needs("--sim");
@@ -200,9 +207,18 @@ int main(int argc, char** argv) {
       rv::firmware::sensor_sim::SimulatedSensorsOptions sim_options;
       sim_options.simulate_all = has_position;
       if (!sim_gnss_log.empty()) sim_options.gnss_replay_log = sim_gnss_log;
+      if (!sim_met_log.empty()) sim_options.met_replay_log = sim_met_log;
       sim_sensors = rv::firmware::sensor_sim::start_simulated_sensors(sim_io, run_config, dev_dir, sim_options);
       options.sim_gnss_device = sim_sensors->paths().gnss;
       options.sim_met_device = sim_sensors->paths().met;
+      if (!sim_met_log.empty() && sim_sensors->paths().met) {
+        // A replayed NMEA weather log is read as an NMEA station, through the same serial
+        // path and parser as a real one.
+        run_config.met.source = fw::MetSource::nmea_serial;
+        run_config.met.device = sim_sensors->paths().met->string();
+        run_config.met.baud = rv::firmware::sensor_sim::kSimulatedGnssBaud;
+        options.sim_met_device.reset();
+      }
       sim_thread = std::thread([&sim_io] { sim_io.run(); });
     } else if (simulate) {
       run_config.gnss.source = fw::GnssSource::none;

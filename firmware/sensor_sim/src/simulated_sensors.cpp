@@ -36,7 +36,8 @@ std::unique_ptr<SimulatedSensors> start_simulated_sensors(boost::asio::io_contex
                                                           SimulatedSensorsOptions options) {
   const bool want_gnss = options.simulate_all || options.gnss_replay_log.has_value() ||
                          config.gnss.source == GnssSource::sim;
-  const bool want_met = options.simulate_all || config.met.source == MetSource::sim;
+  const bool want_met = options.simulate_all || options.met_replay_log.has_value() ||
+                        config.met.source == MetSource::sim;
   const std::optional<SimulatedPosition> position =
       options.position ? options.position : config.gnss.position;
 
@@ -73,7 +74,15 @@ std::unique_ptr<SimulatedSensors> start_simulated_sensors(boost::asio::io_contex
   }
 
   std::unique_ptr<PtyStream> met;
-  if (want_met) {
+  if (want_met && options.met_replay_log) {
+    met = std::make_unique<PtyStream>(
+        io,
+        PtyStreamOptions{.link = dir / "met.tty",
+                         .period = options.met_replay_period,
+                         .align_to_realtime = !options.utc_clock,
+                         .drop_for = options.met_drop_for},
+        make_replay_generator(*options.met_replay_log));
+  } else if (want_met) {
     WxtStationSimOptions station = options.station;
     if (position) {
       station.weather.latitude_deg = position->latitude_deg;

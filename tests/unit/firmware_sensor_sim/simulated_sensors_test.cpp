@@ -116,6 +116,35 @@ TEST_CASE("a GNSS log replayed on gnss.tty instead of the generated stream") {
   source.stop();
 }
 
+TEST_CASE("an NMEA weather log replayed on met.tty, read by the NMEA station parser") {
+  // The project's copy of gpsd's bundg_zeus_9.log (rigs/replay/), which the main job
+  // replays: its weather is MWV wind (XDR temperature and barometer come empty).
+  const std::filesystem::path log = std::filesystem::path(RV_RIGS_DIR) / "replay/bundg_zeus_9.log";
+  rv::test::TempDir dir("sensor-sim-facade-met-replay");
+  boost::asio::io_context io;
+  rv::firmware::RigConfig config;  // a field rig: no simulated sources
+  sim::SimulatedSensorsOptions options;
+  options.met_replay_log = log;
+  options.met_replay_period = 10ms;
+  auto sensors_sim = sim::start_simulated_sensors(io, config, dir, options);
+  CHECK_FALSE(sensors_sim->paths().gnss);
+  REQUIRE(sensors_sim->paths().met);
+  std::vector<sensors::MetSample> samples;
+  sensors::NmeaReader nmea({.on_met = [&](const sensors::MetSample& m) { samples.push_back(m); }});
+  transport::SerialLineSource source(
+      io, rv::test::serial_options(sensors_sim->paths().met->string()),
+      [&](std::string_view line, std::int64_t t) { nmea.feed_line(line, t); });
+  source.start();
+  REQUIRE(rv::test::run_until(io, [&] { return samples.size() >= 3; }));
+  // Wind arrives (MWV), and the empty XDR temperature stays absent rather than becoming 0.
+  bool wind = false;
+  for (const auto& m : samples) wind = wind || m.wind_speed_m_s.has_value();
+  CHECK(wind);
+  for (const auto& m : samples) CHECK_FALSE(m.air_temperature_c.has_value());  // sent empty
+  source.stop();
+  sensors_sim->stop();
+}
+
 TEST_CASE("a generated GNSS stream without a position is one clear error") {
   rv::test::TempDir dir("sensor-sim-facade-error");
   boost::asio::io_context io;

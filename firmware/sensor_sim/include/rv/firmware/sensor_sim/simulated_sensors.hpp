@@ -2,11 +2,12 @@
 // The sensors of `rigd --sim`: a simulated NMEA GNSS receiver (or a replayed receiver log) and
 // a simulated Vaisala WXT, each a PtyStream behind a symlink in `dir`:
 //   dir/gnss.tty  NMEA 0183, one epoch a second (open it at 4800 baud: meaningless on a pty)
-//   dir/met.tty   WXT ASCII composite 0R0 every 5 s (open it at 19200 baud)
+//   dir/met.tty   WXT ASCII composite 0R0 every 5 s (open it at 19200 baud), or a replayed
+//                 NMEA weather log, one epoch a second
 // The daemon then reads them with the same SerialLineSource and parsers as a real rig.
 // GNSS is simulated when the rig's sensors.gnss source is "sim" (its position is used), when
-// a replay log is given, or with `simulate_all`; met when sensors.met source is "sim", or
-// with `simulate_all`.
+// a replay log is given, or with `simulate_all`; met when sensors.met source is "sim", a
+// replay log is given, or with `simulate_all`.
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -31,6 +32,11 @@ struct SimulatedSensorsOptions {
   // Replay this receiver log on gnss.tty instead of generating NMEA.
   std::optional<std::filesystem::path> gnss_replay_log{};
   ReplayOptions gnss_replay{};
+  // Replay this NMEA weather log (XDR, MDA, MWV, MTW sentences, e.g. gpsd's bundg_zeus_9) on
+  // met.tty, one epoch a second, instead of the simulated WXT; rigd must then read met.tty
+  // as an NMEA station (sensors.met source "nmea-serial").
+  std::optional<std::filesystem::path> met_replay_log{};
+  std::chrono::milliseconds met_replay_period{1000};  // one epoch group per tick
   // The receiver's position; default: the rig's sensors.gnss position.
   std::optional<SimulatedPosition> position{};
   std::chrono::milliseconds gnss_period{1000};
