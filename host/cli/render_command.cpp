@@ -43,10 +43,10 @@ struct RenderArgs {
 void apply_overrides(render::SceneDescription& d, const RenderArgs& a) {
   if (a.spp > 0) d.settings.max_spp = a.spp;
   if (a.time_s > 0) d.settings.time_limit_s = a.time_s;
-  if (a.target_error > 0) {
-    d.settings.target_error = a.target_error;
-    if (a.spp == 0) d.settings.max_spp = 1 << 16;  // the error decides
-  }
+  if (a.target_error > 0) d.settings.target_error = a.target_error;
+  // Asked for a time or an error, the user wants that to decide, not the scene's (or the
+  // default 64) samples per pixel: the cap is lifted unless --spp is given too.
+  if ((a.time_s > 0 || a.target_error > 0) && a.spp == 0) d.settings.max_spp = 1 << 16;
   if (!a.mode.empty()) d.settings.mode = a.mode == "reference" ? render::RenderMode::reference : render::RenderMode::sampled;
   if (a.threads_given) d.settings.threads = a.threads;
   if (a.seed >= 0) d.settings.seed = static_cast<std::uint64_t>(a.seed);
@@ -193,7 +193,7 @@ void add_render_commands(CLI::App& app, const GlobalOptions& options) {
   r->add_option("-o,--output", a->output, "Output directory to create (not needed with --plan)");
   r->add_flag("--plan", a->plan, "Print what will be computed and what is left out, and stop");
   r->add_option("--spp", a->spp, "Samples per pixel at most")->check(CLI::Range(1, 1 << 20));
-  r->add_option("--time", a->time_s, "Stop after the pass that crosses this many seconds")->check(CLI::PositiveNumber);
+  r->add_option("--time", a->time_s, "Stop after the pass that crosses this many seconds (lifts the spp cap unless --spp)")->check(CLI::PositiveNumber);
   r->add_option("--target-error", a->target_error, "Stop when every band's relative RMS error is below this")
       ->check(CLI::Range(1e-9, 1.0));
   r->add_option("--mode", a->mode, "sampled (Monte Carlo) or reference (deterministic quadrature)")

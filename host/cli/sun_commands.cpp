@@ -56,9 +56,39 @@ std::string event_time(const sun::CivilTime& date, double local_hours) {
   return sun::format_iso8601_local(sun::add_days(date, day_offset), local_hours);
 }
 
-nlohmann::json local_time_or_null(const sun::CivilTime& date, const std::optional<double>& hours) {
-  if (!hours) return nullptr;
-  return event_time(date, *hours);
+// The sunrise, transit and sunset of the input's local calendar date. The paper's events
+// belong to a UT day (above), so west of Greenwich its sunset is the previous evening's and
+// east of it the sunrise can be the next morning's; the events of the UT days before and
+// after are computed too, and each event is the one that falls on the local date.
+struct LocalDayEvents {
+  std::optional<std::string> sunrise, transit, sunset;
+};
+
+LocalDayEvents local_day_events(const sun::CivilTime& time, const sun::SolarPositionInput& base) {
+  LocalDayEvents events;
+  const std::string local_date = sun::format_iso8601_local(time, 12.0).substr(0, 10);
+  const auto take = [&](std::optional<std::string>& slot, const sun::CivilTime& date,
+                        const std::optional<double>& hours) {
+    if (slot || !hours) return;
+    const std::string text = event_time(date, *hours);
+    if (text.substr(0, 10) == local_date) slot = text;
+  };
+  for (const int offset : {0, -1, 1}) {
+    const sun::CivilTime date = sun::add_days(time, offset);
+    sun::SolarPositionInput input = base;
+    input.year = date.year;
+    input.month = date.month;
+    input.day = date.day;
+    const sun::SolarPosition p = sun::solar_position(input);
+    take(events.sunrise, date, p.sunrise_h);
+    take(events.transit, date, p.transit_h);
+    take(events.sunset, date, p.sunset_h);
+  }
+  return events;
+}
+
+nlohmann::json or_null(const std::optional<std::string>& text) {
+  return text ? nlohmann::json(*text) : nlohmann::json(nullptr);
 }
 
 void run_sun(const GlobalOptions& options, const SunArgs& args, bool has_slope) {
@@ -87,6 +117,7 @@ void run_sun(const GlobalOptions& options, const SunArgs& args, bool has_slope) 
     throw Error(std::move(context), error.description());
   }
   const Vec3 direction = sun::sun_direction_enu(position);
+  const LocalDayEvents day = local_day_events(time, input);
 
   nlohmann::json result = {
       {"time", args.time},
@@ -98,9 +129,9 @@ void run_sun(const GlobalOptions& options, const SunArgs& args, bool has_slope) 
       {"hour_angle_deg", position.hour_angle_deg},
       {"equation_of_time_min", position.equation_of_time_min},
       {"refraction_applied", position.refraction_applied},
-      {"sunrise", local_time_or_null(time, position.sunrise_h)},
-      {"transit", local_time_or_null(time, position.transit_h)},
-      {"sunset", local_time_or_null(time, position.sunset_h)},
+      {"sunrise", or_null(day.sunrise)},
+      {"transit", or_null(day.transit)},
+      {"sunset", or_null(day.sunset)},
       {"earth_sun_distance_au", position.earth_sun_distance_au},
       {"sun_angular_radius_deg", position.sun_angular_radius_deg},
       {"direction_enu", {direction.x, direction.y, direction.z}},
@@ -109,19 +140,19 @@ void run_sun(const GlobalOptions& options, const SunArgs& args, bool has_slope) 
   if (has_slope) result["incidence_deg"] = position.incidence_deg;
 
   print_result(options, result, [&] {
-    const auto clock = [&](const std::optional<double>& hours) -> std::string {
-      if (!hours) return "none";
-      const std::string text = event_time(time, *hours);
-      return text.substr(0, 10) == args.time.substr(0, 10) ? text.substr(11, 8)
-                                                           : text.substr(0, 19);
+    const auto clock = [](const std::optional<std::string>& text) -> std::string {
+      return text ? text->substr(11, 8) : std::string("none");
     };
     fmt::print("sun at {} ({:.6f}, {:.6f}, {} m): zenith {:.5f} deg, azimuth {:.5f} deg, "
                "elevation {:.5f} deg\n",
                args.time, input.latitude_deg, input.longitude_deg, input.elevation_m,
                position.zenith_deg, position.azimuth_deg, position.elevation_deg);
     if (has_slope) fmt::print("incidence on the surface {:.5f} deg\n", position.incidence_deg);
-    fmt::print("sunrise {}, transit {}, sunset {} (local standard time)\n",
-               clock(position.sunrise_h), clock(position.transit_h), clock(position.sunset_h));
+    const long offset_min = std::lround(std::abs(time.timezone_h) * 60.0);
+    fmt::print("sunrise {}, transit {}, sunset {} (local time, UTC{}{:02d}:{:02d}, on {})\n",
+               clock(day.sunrise), clock(day.transit), clock(day.sunset),
+               time.timezone_h < 0 ? '-' : '+', offset_min / 60, offset_min % 60,
+               sun::format_iso8601_local(time, 12.0).substr(0, 10));
     fmt::print("Earth-Sun distance {:.6f} AU, sun angular radius {:.5f} deg\n",
                position.earth_sun_distance_au, position.sun_angular_radius_deg);
   });

@@ -199,7 +199,14 @@ CaptureSummary CaptureCoordinator::run_capture(CaptureId id, const FiringResult&
       for (std::size_t extra = 1; extra < files.size(); ++extra)
         session_.log_event("camera_extra_file", {{"camera", camera_id}, {"name", files[extra].name}}, id);
     } catch (const Error& error) {
-      // add_file already marked the row failed; a download failure is recorded here.
+      // add_file marks its row failed itself; a camera that vanished before any file was
+      // written leaves its row pending, so it is marked failed here (the capture becomes
+      // incomplete, naming it).
+      try {
+        session_.set_download_state(id, camera_id, DownloadState::failed);
+      } catch (const Error&) {
+        // Already stored or no longer pending: nothing to correct.
+      }
       health_[i] = {false, error.what()};
       summary.flags.push_back("camera-failed:" + camera_id);
       session_.log_event("camera_failed", {{"camera", camera_id}, {"error", error.what()}}, id);

@@ -107,9 +107,10 @@ void Session::record_camera(CaptureId id, const CameraFire& fire) {
 
 void Session::set_download_state(CaptureId id, std::string_view camera_id, DownloadState state) {
   check_camera_id(camera_id);
-  if (state != DownloadState::on_card && state != DownloadState::absent) {
+  if (state != DownloadState::on_card && state != DownloadState::absent &&
+      state != DownloadState::failed) {
     throw Error({.field = "download state",
-                 .expected = "on_card or absent",
+                 .expected = "on_card, absent or failed",
                  .got = std::string(to_string(state))},
                 "set_download_state cannot set this state");
   }
@@ -253,6 +254,15 @@ CaptureState Session::finish_capture(CaptureId id, const CaptureOutcome& outcome
     }
   }
   if (!unfinished.empty()) {
+    // The skew and the flags stay with an incomplete capture: they say what went wrong.
+    db_->prepare(
+           "UPDATE captures SET skew_ms = ?2, verdict = ?3, flags = ?4 "
+           "WHERE id = ?1 AND state = 'pending'")
+        .bind(1, id)
+        .bind(2, outcome.skew_ms)
+        .bind(3, to_string(outcome.verdict))
+        .bind(4, nlohmann::json(outcome.flags).dump())
+        .run();
     set_incomplete(id, "image not stored for camera " + unfinished, nlohmann::json::object());
     return CaptureState::incomplete;
   }

@@ -366,6 +366,8 @@ TEST_CASE("the shipped rig files load") {
   CHECK(field.gpio.driver == fw::GpioDriver::gpiod);
   CHECK(field.gpio.chip == "gpiochip0");
   CHECK(field.camera(fw::CameraRole::up).driver == fw::CameraDriver::gphoto2);
+  CHECK(field.camera(fw::CameraRole::range).driver == fw::CameraDriver::card);  // the D1x
+  CHECK(field.camera(fw::CameraRole::range).serial == "5009213");
   CHECK(field.gnss.source == fw::GnssSource::gpsd);
   CHECK(field.gnss.port == 2947);
   CHECK(field.met.source == fw::MetSource::wxt_serial);

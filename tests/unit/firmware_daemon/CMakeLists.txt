@@ -33,3 +33,7 @@ add_test(NAME rigd.systemd_unit_verifies
          COMMAND ${CMAKE_COMMAND} -DUNIT=${PROJECT_BINARY_DIR}/firmware/systemd/rigd.service
                  -DRIGD=$<TARGET_FILE:rigd> -DOUT=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/verify_systemd_unit.cmake)
+add_test(NAME rigd.install_layout
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/verify_install.cmake)

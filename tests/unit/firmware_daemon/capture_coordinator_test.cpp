@@ -83,6 +83,15 @@ TEST_CASE("coordinator: a camera that vanishes flags the capture, the others are
   CHECK(summary.stored_files.size() == 2);
   const auto record = rig.session.capture(summary.id);
   CHECK(record.state == fw::CaptureState::incomplete);
+  // The store keeps what went wrong: the flags and the skew of the capture, and the vanished
+  // camera's row as failed (not pending), named in the reason.
+  CHECK(std::find(record.flags.begin(), record.flags.end(),
+                  "camera-failed:" + rig.config.cameras[1].id) != record.flags.end());
+  CHECK(record.skew_ms.has_value());
+  REQUIRE(record.incomplete_reason.has_value());
+  CHECK(record.incomplete_reason->find(rig.config.cameras[1].id + " (failed)") != std::string::npos);
+  for (const auto& c : record.cameras)
+    if (c.camera_id == rig.config.cameras[1].id) CHECK(c.download_state == fw::DownloadState::failed);
 }
 
 TEST_CASE("coordinator: a camera that never fires is reported missing") {

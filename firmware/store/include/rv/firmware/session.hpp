@@ -105,11 +105,13 @@ class Session {
   // The same, copying from `source` (e.g. a download) under its own file name.
   StoredFile add_file_from(CaptureId id, std::string_view camera_id,
                            const std::filesystem::path& source);
-  // A camera whose image is left on its card (on_card) or that did not fire (absent).
+  // A camera whose image is left on its card (on_card), that did not fire (absent), or whose
+  // download failed before any file was written (failed: it vanished mid-capture).
   void set_download_state(CaptureId id, std::string_view camera_id, DownloadState state);
   // Writes captures/<id>/capture.json durably, then marks the capture complete in one
   // transaction and returns complete. If a camera's file failed or is still pending, the
-  // capture is marked incomplete instead (and that is returned). Throws rv::Error if a step
+  // capture is marked incomplete instead (and that is returned), keeping the outcome's skew,
+  // verdict and flags. Throws rv::Error if a step
   // fails; the capture is then left pending or incomplete, never complete.
   CaptureState finish_capture(CaptureId id, const CaptureOutcome& outcome);
   // Gives up on a pending capture, recording why (in the row and in events).
