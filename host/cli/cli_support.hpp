@@ -54,6 +54,7 @@ void add_bundle_commands(CLI::App& app, const GlobalOptions& options);
 void add_render_commands(CLI::App& app, const GlobalOptions& options);
 // `rview report plot` (host/cli/report_plot_command.cpp).
 void add_report_commands(CLI::App& app, const GlobalOptions& options);
+void add_demo_commands(CLI::App& app, const GlobalOptions& options);
 // `rview report html` on the report group (host/cli/report_html_command.cpp).
 void add_report_html_command(CLI::App& report, const GlobalOptions& options);
 // `rview batch` (host/cli/batch_command.cpp).

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   rv::cli::add_bundle_commands(app, options);
   rv::cli::add_render_commands(app, options);
   rv::cli::add_report_commands(app, options);
+  rv::cli::add_demo_commands(app, options);
   rv::cli::add_report_html_command(*app.get_subcommand("report"), options);
   rv::cli::add_batch_command(app, options);
 

@@ -44,3 +44,6 @@ rv_cli_test(report_html_missing_folder 1 "nowhere.*no such folder"
 file(MAKE_DIRECTORY ${RV_COMPOSITE_OUT}/empty-run)
 rv_cli_test(report_html_empty_folder 0 "10 sections, 0 images, [0-9]+ inputs not produced"
   COMMAND ${RVIEW} report html ${RV_COMPOSITE_OUT}/empty-run -o ${RV_COMPOSITE_OUT}/empty-report.html)
+# rview demo runs the source tree's tools/demo.sh (the main job); --dry-run names it.
+rv_cli_test(demo_dry_run 0 "\"script\": \".*/tools/demo\\.sh\""
+  COMMAND ${RVIEW} --json demo --dry-run)
