@@ -79,7 +79,13 @@ LocalDayEvents local_day_events(const sun::CivilTime& time, const sun::SolarPosi
     input.year = date.year;
     input.month = date.month;
     input.day = date.day;
-    const sun::SolarPosition p = sun::solar_position(input);
+    sun::SolarPosition p;
+    try {
+      p = sun::solar_position(input);
+    } catch (const Error&) {
+      if (offset == 0) throw;
+      continue;  // a neighbouring day outside the algorithm's years (−2000 … 6000)
+    }
     take(events.sunrise, date, p.sunrise_h);
     take(events.transit, date, p.transit_h);
     take(events.sunset, date, p.sunset_h);
