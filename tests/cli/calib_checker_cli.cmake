@@ -5,7 +5,7 @@
 # corners.json, and `rview chart predict` images (exact patch values, no chart surround).
 set(RV_CC_OUT ${RV_CLI_OUT}/checker)
 add_test(NAME cli.validate_colorchecker_setup
-         COMMAND sh -c "rm -rf '${RV_CC_OUT}' && mkdir -p '${RV_CC_OUT}/report' && \
+         COMMAND sh -c "rm -rf '${RV_CC_OUT}' && mkdir -p '${RV_CC_OUT}/report' '${RV_CC_OUT}/report2' && \
 '$<TARGET_FILE:rview>' chart predict -o '${RV_CC_OUT}/pred.exr' > /dev/null && \
 '$<TARGET_FILE:rview>' chart predict -o '${RV_CC_OUT}/tiny.exr' --patch-px 1 --gap-px 1 > /dev/null && \
 echo '{\"corners_px\": [[7.5,7.5],[287.5,7.5],[287.5,191.5],[7.5,191.5]]}' > '${RV_CC_OUT}/pred-corners.json' && \
@@ -46,6 +46,12 @@ rv_cli_test(calib_checker_json 0 "\"schema\": \"rv\\.calib\\.colour/1\""
 rv_cli_test(validate_colorchecker_photo 0 "refined responses, weighted \\(ours\\) +[01]\\.[0-9]+ "
   COMMAND ${RVIEW} validate colorchecker --photo ${RV_CC_OUT}/sim/chart.exr --irradiance ${RV_CC_OUT}/sim/irradiance.csv
           --reflectances colorchecker-ohta --corners ${RV_CC_OUT}/sim/corners.json)
+# The report: the overlay, the per-patch table and (checked here) the ΔE00-per-patch plot.
+rv_cli_test(calib_checker_report_files 0 "wrote .*report2/checker-delta-e\\.png"
+  COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/sim/chart.exr --corners ${RV_CC_OUT}/sim/corners.json
+          --illuminant ${RV_CC_OUT}/sim/irradiance.csv --reflectances colorchecker-ohta
+          -o ${RV_CC_OUT}/colour-report.json --report-dir ${RV_CC_OUT}/report2)
+set_tests_properties(cli.calib_checker_report_files PROPERTIES FIXTURES_REQUIRED rv_checker_sim)
 # The responses refined on the chart, written for calib sphere --camera-response: the file is
 # reported, and it reads back as a band set (chart predict takes it as the camera).
 rv_cli_test(calib_checker_refined_responses 0 "wrote .*refined\\.csv"

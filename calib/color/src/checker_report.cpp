@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <spdlog/fmt/fmt.h>
@@ -10,6 +11,7 @@
 
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
+#include "rv/report/line_plot.hpp"
 
 namespace rv::calib {
 namespace {
@@ -119,6 +121,32 @@ std::vector<std::filesystem::path> write_checker_report(const CheckerCalibration
   }
   written.push_back(dir / "checker-patches.csv");
   write_file_atomically(written.back(), csv.str());
+
+  // Plot: ΔE00 per patch for the recommended model (training and leave-one-out) and the
+  // peer, over the 24 patches; patches left out of the fits have no point (the plot counts
+  // them as skipped).
+  const auto series_of = [&](std::string name, const std::vector<PatchFitError>& patches,
+                             bool loo) {
+    report::Series series{.name = std::move(name)};
+    for (std::size_t i = 0; i < patches.size(); ++i) {
+      const auto& p = patches[i];
+      const double value = loo ? p.loo_de_00.value_or(std::numeric_limits<double>::quiet_NaN())
+                               : (c.used.at(i) ? p.de_00 : std::numeric_limits<double>::quiet_NaN());
+      series.x.push_back(static_cast<double>(i + 1));
+      series.y.push_back(value);
+    }
+    return series;
+  };
+  const std::string model = to_string(fit.options.kind) + "/" + to_string(fit.options.objective);
+  std::vector<report::Series> series{series_of(model + " training", fit.patches, false),
+                                     series_of(model + " leave-one-out", fit.patches, true)};
+  if (c.peer) series.push_back(series_of(c.peer->name + " training", c.peer->patches, false));
+  written.push_back(dir / "checker-delta-e.png");
+  report::write_line_plot_png(
+      written.back(),
+      {.title = "ColorChecker: CIEDE2000 per patch (1 dark skin ... 24 black)",
+       .x_label = "patch", .y_label = "delta E00"},
+      series);
   return written;
 }
 

@@ -174,6 +174,8 @@ HtmlSection colour_calibration_section(const RunFolder& run) {
   HtmlSection section{.heading = "Calibration: colour (ColorChecker)", .id = "colour-calibration"};
   add_image(section, run, "colorchecker/report/checker-overlay.png",
             "The detected chart and its patch sampling areas");
+  add_image(section, run, "colorchecker/report/checker-delta-e.png",
+            "CIEDE2000 per patch: the recommended model (training and leave-one-out) and OpenCV's");
   if (const auto colour = run.load("colorchecker/colour.json")) {
     add_colour_tables(section, *colour);
   } else {
