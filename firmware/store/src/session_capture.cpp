@@ -253,16 +253,17 @@ CaptureState Session::finish_capture(CaptureId id, const CaptureOutcome& outcome
                     std::string(to_string(camera.download_state)) + ")";
     }
   }
+  // The outcome's skew, verdict and flags stay with the capture whether it completes or not:
+  // for an incomplete one they say what went wrong.
+  db_->prepare(
+         "UPDATE captures SET skew_ms = ?2, verdict = ?3, flags = ?4 "
+         "WHERE id = ?1 AND state = 'pending'")
+      .bind(1, id)
+      .bind(2, outcome.skew_ms)
+      .bind(3, to_string(outcome.verdict))
+      .bind(4, nlohmann::json(outcome.flags).dump())
+      .run();
   if (!unfinished.empty()) {
-    // The skew and the flags stay with an incomplete capture: they say what went wrong.
-    db_->prepare(
-           "UPDATE captures SET skew_ms = ?2, verdict = ?3, flags = ?4 "
-           "WHERE id = ?1 AND state = 'pending'")
-        .bind(1, id)
-        .bind(2, outcome.skew_ms)
-        .bind(3, to_string(outcome.verdict))
-        .bind(4, nlohmann::json(outcome.flags).dump())
-        .run();
     set_incomplete(id, "image not stored for camera " + unfinished, nlohmann::json::object());
     return CaptureState::incomplete;
   }
@@ -286,13 +287,8 @@ CaptureState Session::finish_capture(CaptureId id, const CaptureOutcome& outcome
     throw;
   }
   detail::Transaction transaction(*db_);
-  db_->prepare(
-         "UPDATE captures SET state = 'complete', skew_ms = ?2, verdict = ?3, flags = ?4 "
-         "WHERE id = ?1 AND state = 'pending'")
+  db_->prepare("UPDATE captures SET state = 'complete' WHERE id = ?1 AND state = 'pending'")
       .bind(1, id)
-      .bind(2, outcome.skew_ms)
-      .bind(3, to_string(outcome.verdict))
-      .bind(4, nlohmann::json(outcome.flags).dump())
       .run();
   log_event("capture_complete", nlohmann::json::object(), id);
   transaction.commit();
