@@ -70,8 +70,12 @@ struct ScannedFile {
 }  // namespace
 
 IngestReport ingest_session(const fs::path& session_dir, const IngestOptions& options) {
-  const SessionCatalogue s = read_session_catalogue(session_dir);
-  for (const auto& dir : options.card_dirs)
+  // Absolute paths in the report: rview bundle --ingest reads the card files and checks the
+  // session from wherever it runs.
+  const SessionCatalogue s = read_session_catalogue(fs::absolute(session_dir));
+  std::vector<fs::path> card_dirs;
+  for (const auto& dir : options.card_dirs) card_dirs.push_back(fs::absolute(dir));
+  for (const auto& dir : card_dirs)
     if (!fs::is_directory(dir))
       throw Error({.file = dir.string(), .field = "--card", .expected = "a directory (a mounted card or a copy)"},
                   "no such card directory");
@@ -90,7 +94,7 @@ IngestReport ingest_session(const fs::path& session_dir, const IngestOptions& op
   std::vector<ScannedFile> scanned;
   json unreadable = json::array();
   std::size_t skipped = 0;
-  for (const auto& dir : options.card_dirs) {
+  for (const auto& dir : card_dirs) {
     std::vector<fs::path> paths;
     for (const auto& e : fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied))
       if (e.is_regular_file()) paths.push_back(e.path());

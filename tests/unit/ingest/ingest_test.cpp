@@ -146,6 +146,21 @@ TEST_CASE("ingest: stored images verified, card images matched, missing and stra
   // Nothing altered: the database byte for byte, every card file's time.
   CHECK(fw::sha256_hex(read_all(session_dir / "session.sqlite")) == db_before);
   for (const auto& [p, t] : card_times) CHECK(fs::last_write_time(p) == t);
+
+  // Given relative paths, the report still names the session and the card files absolutely:
+  // rview bundle --ingest reads them from wherever it runs.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(tmp.path);
+  const IngestReport relative = ingest_session(fs::relative(session_dir, tmp.path), {.card_dirs = {"card"}});
+  fs::current_path(cwd);
+  CHECK(fs::path(relative.json["session"].get<std::string>()).is_absolute());
+  CHECK(fs::equivalent(relative.json["session"].get<std::string>(), session_dir));
+  REQUIRE(relative.json["on_card"].size() == 4);
+  for (const auto& j : relative.json["on_card"]) {
+    const fs::path file = j["file"].get<std::string>();
+    CHECK(file.is_absolute());
+    CHECK(fs::exists(file));
+  }
 }
 
 TEST_CASE("ingest refuses what is not a session, and a card directory that does not exist") {
