@@ -11,6 +11,7 @@ add_library(rv_sim_world
   src/hemisphere_quadrature.cpp
   src/ground_materials.cpp
   src/ground_texture.cpp
+  src/two_stream.cpp
   src/world_config.cpp
   src/world.cpp
   src/world_query.cpp

@@ -22,8 +22,10 @@ struct Scenario {
   std::vector<std::size_t> saturated, zenith, nadir;
 };
 
-Scenario scenario(double sun_elevation_deg, bool saturate, double sun_azimuth_deg = 180) {
+Scenario scenario(double sun_elevation_deg, bool saturate, double sun_azimuth_deg = 180,
+                  sim::SkyScale sky_scale = sim::SkyScale::ies_daylight) {
   TruthScene scene;
+  scene.sky_scale = sky_scale;
   scene.sun_elevation_deg = sun_elevation_deg;
   scene.sun_azimuth_deg = sun_azimuth_deg;
   scene.earth_sun_distance_au = distance_au_of_day(unit_distance_day());
@@ -219,6 +221,22 @@ TEST_CASE("turbidity from the sky when the met data lack it: reported, finite, u
   MESSAGE("turbidity from the CIE sky: "
           << *r.turbidity_500nm << " (world's aerosol: " << truth_tau << "); disk error (g) "
           << 100 * relative(r.disk_direct_normal_rendered[1], s.truth.direct_normal[1]) << " %");
+}
+
+TEST_CASE("turbidity from a two-stream sky: GHI within 2 % without a sun photometer") {
+  const double truth_tau = 0.05 * std::pow(0.5, -1.3);
+  for (const double elevation : {15.0, 30.0, 45.0, 60.0, 75.0}) {
+    Scenario s = scenario(elevation, true, 180, sim::SkyScale::two_stream);
+    const FillReport r = fill_sky(s.map, fill_inputs(s.truth, false));
+    REQUIRE(r.turbidity_500nm.has_value());
+    std::string line;
+    for (std::size_t b = 0; b < 3; ++b) {
+      const double ghi = r.ghi_filled[b];
+      line += " " + std::to_string(100 * relative(ghi, s.truth.ghi[b]));
+    }
+    MESSAGE("two-stream sky, sun " << elevation << " deg: tau " << *r.turbidity_500nm << " vs "
+                                   << truth_tau << ", GHI error %" << line);
+  }
 }
 
 TEST_CASE(

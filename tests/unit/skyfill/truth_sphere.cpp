@@ -22,6 +22,7 @@ sim::WorldConfig truth_world_config(const TruthScene& scene) {
   c.sun_direction_enu = sun_vector(scene);
   c.earth_sun_distance_au = scene.earth_sun_distance_au;
   c.cie_sky_type = 12;  // CIE standard clear sky, low turbidity
+  c.sky_scale = scene.sky_scale;
   c.uniform_ground_reflectance = spectral::Spectrum("grey", {300.0, 1200.0}, {0.2, 0.2});
   return c;
 }

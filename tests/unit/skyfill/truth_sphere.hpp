@@ -17,6 +17,7 @@ struct TruthScene {
   double sun_azimuth_deg = 180;
   double earth_sun_distance_au = 1.0;
   std::size_t height = 256;
+  sim::SkyScale sky_scale = sim::SkyScale::ies_daylight;
 };
 
 struct Truth {

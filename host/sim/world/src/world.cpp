@@ -13,6 +13,7 @@
 #include "rv/sim/atmosphere.hpp"
 #include "rv/sim/ground_materials.hpp"
 #include "rv/sim/hemisphere_quadrature.hpp"
+#include "rv/sim/two_stream.hpp"
 #include "rv/spectral/spectral_library.hpp"
 
 namespace rv::sim {
@@ -102,6 +103,12 @@ World::World(const WorldConfig& config)
     sun_centre_radiance_[k] = direct_normal_[k] / disk_integral_sr;
   }
 
+  if (config.uniform_ground_reflectance) {
+    ground_materials_.push_back(config.uniform_ground_reflectance->renamed("uniform"));
+  } else {
+    ground_materials_ = builtin_ground_materials();
+  }
+
   // --- Sky --------------------------------------------------------------------------------
   const HemisphereQuadrature quadrature(kPolarNodes, kAzimuthNodes);
   sky_background_.assign(n, 0.0);
@@ -160,7 +167,13 @@ World::World(const WorldConfig& config)
       sky_background_[k] = background[k] / background_luminance;
     }
 
-    switch (config.sky_scale) {
+    // The two-stream scale needs a sun above the horizon (a beam entering the layer);
+    // twilight keeps the IES regression and the colours above.
+    const bool two_stream = config.sky_scale == SkyScale::two_stream && sun_elevation_deg_ >= 0.0;
+    const SkyScale level_scale =
+        config.sky_scale == SkyScale::two_stream ? SkyScale::ies_daylight : config.sky_scale;
+    switch (level_scale) {
+      case SkyScale::two_stream:
       case SkyScale::ies_daylight:
         diffuse_illuminance_lx_ = ies_diffuse_illuminance_lx(config.cie_sky_type, sun_elevation_deg_);
         break;
@@ -175,6 +188,22 @@ World::World(const WorldConfig& config)
             direct_horizontal_lx * config.diffuse_fraction / (1.0 - config.diffuse_fraction);
         break;
       }
+    }
+    if (two_stream) {
+      // One spectrum for the whole sky (background and aureole alike), whose diffuse
+      // horizontal irradiance is the layer's: L(λ, ω) = D(λ) g(ω) / ∫ g cos Z dω.
+      const std::vector<double> diffuse = two_stream_diffuse_horizontal();
+      const double diffuse_luminance = luminance(grid_nm_, diffuse);
+      if (!(diffuse_luminance > 0.0) || !std::isfinite(diffuse_luminance)) {
+        throw Error({.field = "atmosphere", .expected = "a sky with a non-zero visible part",
+                     .got = "zero diffuse luminance"},
+                    "cannot scale the two-stream sky");
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        sky_background_[k] = diffuse[k] / diffuse_luminance;
+        sky_circumsolar_[k] = sky_background_[k];
+      }
+      diffuse_illuminance_lx_ = diffuse_luminance;
     }
     zenith_luminance_cd_m2_ = diffuse_illuminance_lx_ / total;
     for (std::size_t k = 0; k < n; ++k) {
@@ -195,12 +224,6 @@ World::World(const WorldConfig& config)
     global_horizontal_[k] =
         direct_normal_[k] * std::max(sun_direction_.z, 0.0) + diffuse_horizontal_[k];
   }
-  if (config.uniform_ground_reflectance) {
-    ground_materials_.push_back(config.uniform_ground_reflectance->renamed("uniform"));
-  } else {
-    ground_materials_ = builtin_ground_materials();
-  }
-
   require_finite(direct_normal_, "the direct-normal irradiance");
   require_finite(sun_centre_radiance_, "the sun's centre radiance");
   require_finite(diffuse_horizontal_, "the diffuse horizontal irradiance");
@@ -209,6 +232,57 @@ World::World(const WorldConfig& config)
     throw Error("world: the sky's zenith luminance is not finite");
   }
   build_components();
+}
+
+std::vector<double> World::mean_ground_albedo() const {
+  const std::size_t n = grid_nm_.size();
+  std::vector<double> albedo(n, 0.0);
+  if (config_.uniform_ground_reflectance) {
+    for (std::size_t k = 0; k < n; ++k) albedo[k] = ground_materials_[0].value_at(grid_nm_[k]);
+    return albedo;
+  }
+  // The texture's mean material weights over a 1 km square (64 × 64 samples at a pitch that
+  // is no multiple of the lattice): the regional albedo the sky sees, not the rig's patch.
+  std::array<double, kGroundMaterialCount> mean{};
+  constexpr int kSamples = 64;
+  constexpr double kPitchM = 15.7;
+  for (int i = 0; i < kSamples; ++i) {
+    for (int j = 0; j < kSamples; ++j) {
+      const auto w = texture_.material_weights(kPitchM * (i - kSamples / 2) + 0.31,
+                                               kPitchM * (j - kSamples / 2) + 0.77);
+      for (std::size_t m = 0; m < kGroundMaterialCount; ++m) mean[m] += w[m];
+    }
+  }
+  for (std::size_t m = 0; m < kGroundMaterialCount; ++m) mean[m] /= kSamples * kSamples;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t m = 0; m < kGroundMaterialCount; ++m) {
+      albedo[k] += mean[m] * ground_materials_[m].value_at(grid_nm_[k]);
+    }
+  }
+  return albedo;
+}
+
+std::vector<double> World::two_stream_diffuse_horizontal() const {
+  // Ozone lies above the scattering layer (its column peaks near 22 km): it dims the beam
+  // entering the layer, and the diffuse light made below it does not cross it again. The
+  // layer holds Rayleigh and aerosol; 1/μ0 is the Kasten–Young air mass (pseudo-spherical),
+  // so its beam at the surface is the world's direct beam.
+  const auto& atm = config_.atmosphere;
+  const std::vector<double> albedo = mean_ground_albedo();
+  const double mu0 = 1.0 / air_mass_;
+  std::vector<double> diffuse(grid_nm_.size());
+  for (std::size_t k = 0; k < grid_nm_.size(); ++k) {
+    const double lambda = grid_nm_[k];
+    const ScatteringLayer layer = mixed_layer(
+        rayleigh_optical_depth(lambda, atm.pressure_hpa),
+        aerosol_optical_depth(lambda, atm.angstrom_beta, atm.angstrom_alpha),
+        atm.aerosol_single_scattering_albedo, atm.aerosol_asymmetry);
+    const TwoStreamFluxes fluxes = delta_eddington(layer, mu0, std::clamp(albedo[k], 0.0, 1.0));
+    const double above_layer =
+        extraterrestrial_[k] * std::exp(-air_mass_ * ozone_optical_depth(lambda, atm.ozone_column_du));
+    diffuse[k] = above_layer * fluxes.diffuse_down_surface;
+  }
+  return diffuse;
 }
 
 void World::build_components() {

@@ -73,6 +73,9 @@ void validate(const WorldConfig& c) {
   require_range("atmosphere.angstrom_beta", c.atmosphere.angstrom_beta, 0.0, 1.0);
   require_range("atmosphere.angstrom_alpha", c.atmosphere.angstrom_alpha, 0.0, 4.0);
   require_range("atmosphere.ozone_column_du", c.atmosphere.ozone_column_du, 0.0, 1000.0);
+  require_range("atmosphere.aerosol_single_scattering_albedo",
+                c.atmosphere.aerosol_single_scattering_albedo, 0.0, 1.0);
+  require_range("atmosphere.aerosol_asymmetry", c.atmosphere.aerosol_asymmetry, 0.0, 0.95);
   if (c.cie_sky_type < 1 || c.cie_sky_type > 15) {
     throw Error({.field = "cie_sky_type", .expected = "a CIE standard sky type 1 to 15",
                  .got = std::to_string(c.cie_sky_type)},
@@ -111,6 +114,7 @@ const char* to_string(SkyScale scale) {
     case SkyScale::ies_daylight: return "ies_daylight";
     case SkyScale::diffuse_illuminance: return "diffuse_illuminance";
     case SkyScale::diffuse_fraction: return "diffuse_fraction";
+    case SkyScale::two_stream: return "two_stream";
   }
   return "?";
 }

@@ -43,7 +43,9 @@ nlohmann::json World::truth_json() const {
        {{"pressure_hpa", c.atmosphere.pressure_hpa},
         {"angstrom_beta", c.atmosphere.angstrom_beta},
         {"angstrom_alpha", c.atmosphere.angstrom_alpha},
-        {"ozone_column_du", c.atmosphere.ozone_column_du}}},
+        {"ozone_column_du", c.atmosphere.ozone_column_du},
+        {"aerosol_single_scattering_albedo", c.atmosphere.aerosol_single_scattering_albedo},
+        {"aerosol_asymmetry", c.atmosphere.aerosol_asymmetry}}},
       {"sky_kind", to_string(c.sky_kind)},
       {"cie_sky_type", c.cie_sky_type},
       {"sky_scale", to_string(c.sky_scale)},
@@ -113,7 +115,12 @@ nlohmann::json World::truth_json() const {
         {"ozone", "Serdyuchenko et al. 2014 cross-sections, 233 K, 10 nm bins"},
         {"limb_darkening", "Neckel 2005 analytical 5th-order polynomial in mu"},
         {"sky", "CIE general sky, ISO 15469:2004 / CIE S 011/E:2003"},
-        {"sky_scale", "IES RP-21 1984 diffuse illuminance, twilight 0.4 decades per degree"}}}};
+        {"sky_scale",
+         c.sky_scale == SkyScale::two_stream
+             ? "delta-Eddington two-stream (Joseph et al. 1976; Meador & Weaver 1980) of the "
+               "world's Rayleigh + aerosol layer under its ozone, over the ground's mean "
+               "albedo; twilight: IES RP-21 1984"
+             : "IES RP-21 1984 diffuse illuminance, twilight 0.4 decades per degree"}}}};
   require_finite_json(truth, "truth");
   return truth;
 }

@@ -20,6 +20,11 @@ struct AtmosphereParameters {
   double angstrom_beta = 0.05;     // aerosol optical depth at 1000 nm
   double angstrom_alpha = 1.3;     // Ångström exponent
   double ozone_column_du = 300.0;  // total ozone column, Dobson units
+  // The aerosol's scattering, used only by the two-stream sky (SkyScale::two_stream); the
+  // beam above depends on extinction alone. Assumed typical of continental aerosol in the
+  // visible (single-scattering albedo 0.9–0.95, asymmetry 0.6–0.75 in the literature).
+  double aerosol_single_scattering_albedo = 0.92;  // [0, 1]
+  double aerosol_asymmetry = 0.70;                 // [0, 0.95]
 };
 
 // Kasten & Young (1989) relative optical air mass for the (apparent) solar zenith angle in

@@ -86,6 +86,8 @@ class World {
   std::array<double, 2> sky_parts(const Vec3& unit_direction) const noexcept;
   double radiance_at_knot(const Geometry& g, std::size_t k) const;
   void build_components();
+  std::vector<double> mean_ground_albedo() const;             // on the grid
+  std::vector<double> two_stream_diffuse_horizontal() const;  // W m⁻² nm⁻¹ on the grid
 
   WorldConfig config_;
   std::vector<double> grid_nm_;
