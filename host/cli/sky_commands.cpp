@@ -27,8 +27,7 @@ namespace {
 
 struct SkyFillArgs {
   std::string input, output, report, time, latitude, longitude, elevation, bands;
-  std::string pressure, temperature, humidity, water, ozone, turbidity, angstrom = "1.14",
-                                                                        albedo = "0.2";
+  std::string pressure, temperature, humidity, water, ozone, turbidity, angstrom = "1.14", albedo;
   std::string pyranometer, pyrheliometer;
 };
 
@@ -51,7 +50,7 @@ void run_sky_fill(const GlobalOptions& options, const SkyFillArgs& args) {
   in.met.ozone_atm_cm = optional_number(args.ozone, "--ozone");
   in.met.aerosol_turbidity_500nm = optional_number(args.turbidity, "--turbidity");
   in.met.angstrom_alpha = number(args.angstrom, "--angstrom");
-  in.met.ground_albedo = number(args.albedo, "--albedo");
+  in.met.ground_albedo = optional_number(args.albedo, "--albedo");
   in.met.pyranometer_ghi_w_m2 = optional_number(args.pyranometer, "--pyranometer");
   in.met.pyrheliometer_dni_w_m2 = optional_number(args.pyrheliometer, "--pyrheliometer");
   const sun::CivilTime time = sun::parse_iso8601(args.time, ErrorContext{.field = "--time"});
@@ -127,7 +126,8 @@ void add_sky_commands(CLI::App& app, const GlobalOptions& options) {
                   "Aerosol optical depth at 500 nm (default: from the sky)");
   cmd->add_option("--angstrom", args->angstrom, "Angstrom exponent of the aerosol")
       ->capture_default_str();
-  cmd->add_option("--albedo", args->albedo, "Ground albedo for SPECTRL2")->capture_default_str();
+  cmd->add_option("--albedo", args->albedo,
+                  "Ground albedo for SPECTRL2 (default: measured from the sphere's ground, else 0.2)");
   cmd->add_option("--pyranometer", args->pyranometer, "Measured broadband GHI, W/m2 (closure)");
   cmd->add_option("--pyrheliometer", args->pyrheliometer,
                   "Measured broadband DNI, W/m2 (scales the beam)");

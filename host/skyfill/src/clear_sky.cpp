@@ -15,10 +15,24 @@ constexpr double kAssumedOzoneAtmCm = 0.3;  // mid-latitude column (300 DU), ass
 constexpr double kGoldenRatio = 0.6180339887498949;
 
 std::vector<double> model_diffuse(const atmosphere::Spectrl2Input& in,
-                                  const std::vector<spectral::Band>& bands) {
-  const atmosphere::Spectrl2Spectra s = atmosphere::spectrl2(in);
-  return band_averages(atmosphere::spectrl2_spectrum(s, s.diffuse_horizontal, "diffuse_horizontal"),
-                       bands);
+                                  const std::vector<spectral::Band>& bands,
+                                  const std::vector<double>& band_albedo) {
+  if (band_albedo.empty()) {
+    const atmosphere::Spectrl2Spectra s = atmosphere::spectrl2(in);
+    return band_averages(
+        atmosphere::spectrl2_spectrum(s, s.diffuse_horizontal, "diffuse_horizontal"), bands);
+  }
+  std::vector<double> out(bands.size());
+  atmosphere::Spectrl2Input per_band = in;
+  for (std::size_t k = 0; k < bands.size(); ++k) {
+    per_band.ground_albedo = band_albedo[k];
+    const atmosphere::Spectrl2Spectra s = atmosphere::spectrl2(per_band);
+    out[k] = spectral::band_average(
+                 atmosphere::spectrl2_spectrum(s, s.diffuse_horizontal, "diffuse_horizontal"),
+                 bands[k])
+                 .value;
+  }
+  return out;
 }
 
 double log_misfit(const std::vector<double>& model, const std::vector<double>& measured) {
@@ -46,10 +60,12 @@ atmosphere::Spectrl2Input spectrl2_input(const MetInputs& met, double apparent_z
   in.apparent_zenith_deg = apparent_zenith_deg;
   in.incidence_deg = apparent_zenith_deg;
   in.day_of_year = day_of_year;
-  in.ground_albedo = met.ground_albedo;
+  in.ground_albedo = met.ground_albedo.value_or(kAssumedGroundAlbedo);
   const auto source = [&](const char* name, double value, const char* from) {
     sources[name] = {{"value", value}, {"source", from}};
   };
+  if (!sources.contains("ground_albedo"))
+    source("ground_albedo", in.ground_albedo, met.ground_albedo ? "met" : "assumed");
   if (met.pressure_hpa) {
     in.pressure_pa = *met.pressure_hpa * 100.0;
     source("pressure_hpa", *met.pressure_hpa, "met");
@@ -90,7 +106,8 @@ std::vector<double> band_averages(const spectral::Spectrum& spectrum,
 TurbidityEstimate estimate_turbidity_from_diffuse(atmosphere::Spectrl2Input base,
                                                   const std::vector<spectral::Band>& bands,
                                                   const std::vector<double>& measured,
-                                                  double diffuse_model_relative_uncertainty) {
+                                                  double diffuse_model_relative_uncertainty,
+                                                  const std::vector<double>& band_albedo) {
   if (!(base.apparent_zenith_deg < 90.0))
     throw Error({.field = "apparent_zenith_deg",
                  .expected = "a sun above the horizon",
@@ -105,12 +122,15 @@ TurbidityEstimate estimate_turbidity_from_diffuse(atmosphere::Spectrl2Input base
                    .expected = "a positive measured diffuse irradiance",
                    .got = std::to_string(measured[k])},
                   "cannot estimate the turbidity from the sky");
+  if (!band_albedo.empty() && band_albedo.size() != bands.size())
+    throw Error({.field = "band_albedo", .expected = "none, or one value per band"},
+                "cannot estimate the turbidity");
   TurbidityEstimate e;
   e.measured_diffuse = measured;
   const auto misfit = [&](double tau) {
     base.aerosol_turbidity_500nm = tau;
     ++e.evaluations;
-    const auto d = model_diffuse(base, bands);
+    const auto d = model_diffuse(base, bands, band_albedo);
     for (const double v : d)
       if (!(v > 0.0))
         return 1e300;
@@ -139,16 +159,16 @@ TurbidityEstimate estimate_turbidity_from_diffuse(atmosphere::Spectrl2Input base
   e.turbidity_500nm = 0.5 * (lo + hi);
   e.at_bound = e.turbidity_500nm < 1e-3 || e.turbidity_500nm > kTurbidityMax - 1e-3;
   base.aerosol_turbidity_500nm = e.turbidity_500nm;
-  e.model_diffuse = model_diffuse(base, bands);
+  e.model_diffuse = model_diffuse(base, bands, band_albedo);
   e.rms_log_residual =
       std::sqrt(log_misfit(e.model_diffuse, measured) / static_cast<double>(measured.size()));
   // Sensitivity d ln D / dτ by a central difference (mean over bands).
   const double h = 0.01;
   base.aerosol_turbidity_500nm = std::max(e.turbidity_500nm - h, 0.0);
-  const auto d_lo = model_diffuse(base, bands);
+  const auto d_lo = model_diffuse(base, bands, band_albedo);
   const double t_lo = base.aerosol_turbidity_500nm;
   base.aerosol_turbidity_500nm = e.turbidity_500nm + h;
-  const auto d_hi = model_diffuse(base, bands);
+  const auto d_hi = model_diffuse(base, bands, band_albedo);
   double slope = 0;
   for (std::size_t k = 0; k < measured.size(); ++k)
     slope += std::log(d_hi[k] / d_lo[k]) / (base.aerosol_turbidity_500nm - t_lo);

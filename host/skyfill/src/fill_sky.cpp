@@ -70,6 +70,42 @@ std::vector<double> sky_horizontal_irradiance(const image::RadianceImage& map,
   return out;
 }
 
+// ∫ L |sin e| dΩ over the measured or filled ground (the irradiance it sends up a horizontal
+// plane), per band, and the share of the lower hemisphere's projected solid angle (π) that
+// was measured (not filled). Rows straddling the horizon count their part below it.
+struct GroundExitance {
+  std::vector<double> irradiance;
+  double covered_fraction = 0;
+};
+GroundExitance ground_upward_irradiance(const image::RadianceImage& map,
+                                        const sphere::LatLongGrid& grid) {
+  GroundExitance out{std::vector<double>(map.band_count(), 0.0), 0.0};
+  const double width = static_cast<double>(grid.width());
+  for (std::size_t y = 0; y < grid.height(); ++y) {
+    const double bottom = grid.elevation_bottom_rad(y);
+    if (bottom >= 0.0)
+      continue;
+    const double top = std::min(grid.elevation_top_rad(y), 0.0);
+    const double projected =
+        std::numbers::pi / width * (std::pow(std::sin(bottom), 2) - std::pow(std::sin(top), 2));
+    for (std::size_t x = 0; x < grid.width(); ++x) {
+      const std::size_t p = y * grid.width() + x;
+      if (map.is_invalid(p) || map.is_saturated(p))
+        continue;
+      if (sphere::provenance_at(map, p) == sphere::Provenance::measured)
+        out.covered_fraction += projected / std::numbers::pi;
+      for (std::size_t b = 0; b < map.band_count(); ++b)
+        out.irradiance[b] += static_cast<double>(map.plane(b)[p]) * projected;
+    }
+  }
+  return out;
+}
+
+// The ground must be this well seen (measured share of the lower hemisphere's projected
+// solid angle) for its albedo to be measured rather than assumed. The lower mirror's mount
+// hides the nadir cap below about −70° (12 % of it).
+constexpr double kAlbedoMinGroundCoverage = 0.75;
+
 void check_inputs(const FillInputs& in) {
   const Vec3& d = in.sun.direction_enu;
   const double length = norm(d);
@@ -282,8 +318,52 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
   }
   j["aureole"] = aureole_json;
 
-  // --- 5. turbidity -----------------------------------------------------------------------
+  // --- 5. ground albedo and turbidity -----------------------------------------------------
+  // The albedo (SPECTRL2's ground–sky reflection) is the met's, else the sphere's own ground:
+  // per band, its upward irradiance over the downward one (the measured sky plus the model's
+  // beam at the current turbidity, so it is refined with the turbidity below).
   nlohmann::json sources = nlohmann::json::object();
+  MetInputs met = inputs.met;
+  const GroundExitance ground = ground_upward_irradiance(map, grid);
+  const bool albedo_measured =
+      !met.ground_albedo && ground.covered_fraction >= kAlbedoMinGroundCoverage;
+  const std::vector<double> sky_diffuse_measured = sky_horizontal_irradiance(map, grid);
+  std::vector<double> band_albedo;
+  const auto measure_albedo = [&](double turbidity) {
+    std::vector<double> beam(nb, 0.0);
+    if (sun_up) {
+      nlohmann::json ignored = nlohmann::json::object();
+      MetInputs m = met;
+      m.ground_albedo = kAssumedGroundAlbedo;  // the beam does not depend on it
+      const atmosphere::Spectrl2Spectra sp = atmosphere::spectrl2(
+          spectrl2_input(m, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
+                         inputs.site_elevation_m, turbidity, ignored));
+      beam = band_averages(atmosphere::spectrl2_spectrum(sp, sp.direct_normal, "dn"), bands);
+      for (double& v : beam) v *= std::cos(inputs.sun.apparent_zenith_deg * kDeg);
+    }
+    band_albedo.assign(nb, 0.0);
+    double mean = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double down = sky_diffuse_measured[b] + beam[b];
+      band_albedo[b] = down > 0 ? std::clamp(ground.irradiance[b] / down, 0.0, 1.0) : 0.0;
+      mean += band_albedo[b] / static_cast<double>(nb);
+    }
+    met.ground_albedo = mean;
+    sources["ground_albedo"] = {{"value", mean},
+                                {"per_band", band_albedo},
+                                {"source", "measured: the sphere's ground over its sky"}};
+  };
+  if (albedo_measured) {
+    measure_albedo(inputs.met.aerosol_turbidity_500nm.value_or(opt.fallback_turbidity_500nm));
+  } else if (!met.ground_albedo) {
+    sources["ground_albedo"] = {
+        {"value", kAssumedGroundAlbedo},
+        {"source", "assumed: the sphere's ground is " +
+                       std::to_string(static_cast<int>(100 * ground.covered_fraction)) +
+                       " % seen (needs " +
+                       std::to_string(static_cast<int>(100 * kAlbedoMinGroundCoverage)) + " %)"}};
+  }
+
   double tau = opt.fallback_turbidity_500nm, tau_sigma = 0;
   nlohmann::json turbidity_json = nullptr;
   if (inputs.met.aerosol_turbidity_500nm) {
@@ -292,13 +372,25 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
     report.turbidity_source = "met";
     stage("turbidity", false, "given by the met data");
   } else if (sun_up) {
-    const atmosphere::Spectrl2Input base =
-        spectrl2_input(inputs.met, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
-                       inputs.site_elevation_m, tau, sources);
     try {
-      const std::vector<double> measured = sky_horizontal_irradiance(map, grid);
-      const TurbidityEstimate e = estimate_turbidity_from_diffuse(
-          base, bands, measured, opt.diffuse_model_relative_uncertainty);
+      const std::vector<double>& measured = sky_diffuse_measured;
+      const auto estimate = [&] {
+        nlohmann::json ignored = sources;
+        const atmosphere::Spectrl2Input base =
+            spectrl2_input(met, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
+                           inputs.site_elevation_m, tau, ignored);
+        return estimate_turbidity_from_diffuse(base, bands, measured,
+                                               opt.diffuse_model_relative_uncertainty,
+                                               albedo_measured ? band_albedo
+                                                               : std::vector<double>{});
+      };
+      TurbidityEstimate e = estimate();
+      // The albedo's beam used the fallback turbidity: measure it again with the estimate
+      // and re-estimate (the coupling is weak; two rounds move τ by < 1e-4 here).
+      for (int round = 0; albedo_measured && round < 2; ++round) {
+        measure_albedo(e.turbidity_500nm);
+        e = estimate();
+      }
       tau = e.turbidity_500nm;
       tau_sigma = e.sigma;
       report.turbidity_source = "estimated from the sky";
@@ -341,7 +433,7 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
   std::optional<spectral::Spectrum> dni_used;
   if (sun_up) {
     const atmosphere::Spectrl2Input in =
-        spectrl2_input(inputs.met, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
+        spectrl2_input(met, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
                        inputs.site_elevation_m, tau, sources);
     const atmosphere::Spectrl2Spectra s = atmosphere::spectrl2(in);
     spectral::Spectrum dni = atmosphere::spectrl2_spectrum(s, s.direct_normal, "direct_normal");

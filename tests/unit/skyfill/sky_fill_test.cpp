@@ -223,20 +223,62 @@ TEST_CASE("turbidity from the sky when the met data lack it: reported, finite, u
           << 100 * relative(r.disk_direct_normal_rendered[1], s.truth.direct_normal[1]) << " %");
 }
 
-TEST_CASE("turbidity from a two-stream sky: GHI within 2 % without a sun photometer") {
+TEST_CASE("turbidity from a sky that encodes it (two-stream): disk within 3 %, GHI within 2 %") {
+  // The world's sky from its own aerosol (delta-Eddington), the fill's estimate from
+  // SPECTRL2's empirical diffuse: two different models of the same atmosphere. No sun
+  // photometer, no albedo given (measured from the sphere's ground).
   const double truth_tau = 0.05 * std::pow(0.5, -1.3);
-  for (const double elevation : {15.0, 30.0, 45.0, 60.0, 75.0}) {
-    Scenario s = scenario(elevation, true, 180, sim::SkyScale::two_stream);
+  struct Row {
+    double elevation_deg, ghi_bound;
+  };
+  // Above 45° the issue's bounds hold; lower suns are the estimate's documented limit
+  // (the two models' multiple scattering part ways as the air mass grows), guarded here.
+  for (const Row row : {Row{75, 0.02}, Row{60, 0.02}, Row{45, 0.02}, Row{30, 0.03}, Row{15, 0.10}}) {
+    CAPTURE(row.elevation_deg);
+    Scenario s = scenario(row.elevation_deg, true, 180, sim::SkyScale::two_stream);
     const FillReport r = fill_sky(s.map, fill_inputs(s.truth, false));
+    check_finite_and_coded(s.map);
     REQUIRE(r.turbidity_500nm.has_value());
+    CHECK(r.turbidity_source == "estimated from the sky");
+    CHECK(r.json["atmosphere"]["inputs"]["ground_albedo"]["source"].get<std::string>().find(
+              "measured") == 0);
     std::string line;
     for (std::size_t b = 0; b < 3; ++b) {
-      const double ghi = r.ghi_filled[b];
-      line += " " + std::to_string(100 * relative(ghi, s.truth.ghi[b]));
+      const double ghi = relative(r.ghi_filled[b], s.truth.ghi[b]);
+      const double disk = relative(r.disk_direct_normal_rendered[b], s.truth.direct_normal[b]);
+      CHECK(std::abs(ghi) < row.ghi_bound);
+      if (row.elevation_deg >= 45)
+        CHECK(std::abs(disk) < 0.03);
+      line += " " + std::to_string(100 * ghi) + " (disk " + std::to_string(100 * disk) + ")";
     }
-    MESSAGE("two-stream sky, sun " << elevation << " deg: tau " << *r.turbidity_500nm << " vs "
-                                   << truth_tau << ", GHI error %" << line);
+    if (row.elevation_deg >= 45)
+      CHECK(*r.turbidity_500nm == doctest::Approx(truth_tau).epsilon(0.10));
+    MESSAGE("two-stream sky, sun " << row.elevation_deg << " deg: tau " << *r.turbidity_500nm
+                                   << " vs " << truth_tau << "; GHI error % (r g b)" << line);
   }
+}
+
+TEST_CASE("ground albedo: measured from the sphere's ground unless the met data give it") {
+  Scenario s = scenario(45.0, true, 180, sim::SkyScale::two_stream);  // grey ground 0.2
+  image::RadianceImage map = s.map;
+  const FillReport measured = fill_sky(map, fill_inputs(s.truth, false));
+  const auto& albedo = measured.json["atmosphere"]["inputs"]["ground_albedo"];
+  CHECK(albedo["source"].get<std::string>().find("measured") == 0);
+  for (const double a : albedo["per_band"].get<std::vector<double>>())
+    CHECK(a == doctest::Approx(0.2).epsilon(0.02));  // the beam at the estimated τ: ~1 %
+  FillInputs given = fill_inputs(s.truth, false);
+  given.met.ground_albedo = 0.35;
+  map = s.map;
+  const FillReport met = fill_sky(map, given);
+  CHECK(met.json["atmosphere"]["inputs"]["ground_albedo"]["source"] == "met");
+  CHECK(met.json["atmosphere"]["inputs"]["ground_albedo"]["value"] == 0.35);
+  // A ground too poorly seen: assumed, and the report says why.
+  map = s.map;
+  blank_cap(map, -30.0);  // 25 % of the ground's projected solid angle left
+  const FillReport assumed = fill_sky(map, fill_inputs(s.truth, false));
+  const auto& a = assumed.json["atmosphere"]["inputs"]["ground_albedo"];
+  CHECK(a["value"] == 0.2);
+  CHECK(a["source"].get<std::string>().find("assumed: the sphere's ground is 25 % seen") == 0);
 }
 
 TEST_CASE(

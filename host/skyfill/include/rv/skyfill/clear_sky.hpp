@@ -24,7 +24,9 @@ struct MetInputs {
   std::optional<double> ozone_atm_cm{};             // else 0.3 atm-cm (assumed, reported)
   std::optional<double> aerosol_turbidity_500nm{};  // τ_a(500 nm); else estimated from the sky
   double angstrom_alpha = 1.14;                     // SPECTRL2's rural aerosol
-  double ground_albedo = 0.2;
+  // The ground's broadband albedo for SPECTRL2's ground–sky reflection (eq. 3-7); empty:
+  // measured from the sphere's own ground (fill_sky), else 0.2 (assumed, reported).
+  std::optional<double> ground_albedo{};
   std::optional<double> pyranometer_ghi_w_m2{};    // broadband global horizontal, for closure
   std::optional<double> pyrheliometer_dni_w_m2{};  // broadband direct normal: scales the beam
 };
@@ -59,9 +61,15 @@ struct TurbidityEstimate {
 // (∫ L sin e dΩ over the sky without the direct beam). A grid of 61 values, then golden
 // section. σ_τ = u_D / |d ln D / dτ| with u_D = diffuse_model_relative_uncertainty.
 // rv::Error when the sun is at or below the horizon or a measured value is not positive.
+// `band_albedo` (empty, or one per band): each band's model diffuse is evaluated with its own
+// ground albedo (the sphere's measured ground), else with base.ground_albedo.
 TurbidityEstimate estimate_turbidity_from_diffuse(atmosphere::Spectrl2Input base,
                                                   const std::vector<spectral::Band>& bands,
                                                   const std::vector<double>& measured_diffuse,
-                                                  double diffuse_model_relative_uncertainty);
+                                                  double diffuse_model_relative_uncertainty,
+                                                  const std::vector<double>& band_albedo = {});
+
+// Assumed when neither the met data nor the sphere give the ground albedo.
+inline constexpr double kAssumedGroundAlbedo = 0.2;
 
 }  // namespace rv::skyfill
