@@ -26,6 +26,7 @@ struct SimulateArgs {
   unsigned threads = 2;
   bool no_previews = false;
   int sky_type = 12;
+  std::string sky_scale = "auto";
   // sphere
   std::vector<double> levels{0.002, 0.008, 0.032};
   std::vector<double> exposures{1.0 / 1000, 1.0 / 250, 1.0 / 60, 1.0 / 15, 1.0 / 4};
@@ -50,6 +51,8 @@ sim::SimulationSettings settings_from(const SimulateArgs& args) {
   settings.threads = args.threads;
   settings.previews = !args.no_previews;
   settings.cie_sky_type = args.sky_type;
+  if (args.sky_scale == "two-stream") settings.sky_scale = sim::SkyScale::two_stream;
+  if (args.sky_scale == "ies-daylight") settings.sky_scale = sim::SkyScale::ies_daylight;
   return settings;
 }
 
@@ -84,6 +87,12 @@ void add_common(CLI::App& command, SimulateArgs& args) {
   command.add_flag("--no-previews", args.no_previews, "Write no PNG previews");
   command.add_option("--sky-type", args.sky_type, "CIE standard general sky type 1–15")
       ->check(CLI::Range(1, 15))
+      ->capture_default_str();
+  command
+      .add_option("--sky-scale", args.sky_scale,
+                  "Sky level: two-stream (from the world's aerosol), ies-daylight (IES RP-21), "
+                  "auto (two-stream for clear types 11-15)")
+      ->check(CLI::IsMember({"auto", "two-stream", "ies-daylight"}))
       ->capture_default_str();
 }
 

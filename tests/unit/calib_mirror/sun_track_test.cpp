@@ -387,10 +387,17 @@ TEST_CASE("sun track end to end: a rendered day of DNG frames through the centro
   for (const RejectedView& v : r.rejected)
     MESSAGE(v.name << ": " << v.reason);
   // Before sunrise, after sunset and behind the mount arm: rejected with reasons, the rest used.
-  CHECK(r.used.size() >= 15);
+  // At zenith 70–78° the two-stream sky's hazy aureole clips around the disk even at 1/8000 s
+  // (four frames): the centroid search rightly refuses those, naming the cause.
+  CHECK(r.used.size() >= 14);
+  for (const RejectedView& v : r.rejected) {
+    CAPTURE(v.name);
+    CHECK((v.reason.find("no saturated photosite") != std::string::npos ||
+           v.reason.find("the sky around the sun saturates") != std::string::npos));
+  }
   CHECK(r.rejected.size() + r.used.size() == manifest["frames"].size());
   // The centroid's σ model holds on rendered frames (1-6 px regions): it does not claim better
-  // than the measured scatter, and the fit's reduced chi-square agrees (measured 0.71).
+  // than the measured scatter, and the fit's reduced chi-square agrees (measured 0.61).
   CHECK(std::sqrt(centroid_sum2 / static_cast<double>(obs.size())) <
         1.2 * std::sqrt(sigma_sum2 / static_cast<double>(obs.size())));
   CHECK(r.reduced_chi_square < 1.5);

@@ -162,6 +162,8 @@ WorldConfig world_for_instant(const VirtualRig& rig, const sun::CivilTime& time,
   world.sun_direction_enu = sun::sun_direction_enu(sun);
   world.earth_sun_distance_au = sun.earth_sun_distance_au;
   world.cie_sky_type = settings.cie_sky_type;
+  world.sky_scale = settings.sky_scale.value_or(
+      settings.cie_sky_type >= 11 ? SkyScale::two_stream : SkyScale::ies_daylight);
   world.rig_height_m = rig.rig_height_m;
   world.ground_seed = derived_seed(settings.seed, "ground");
   return world;

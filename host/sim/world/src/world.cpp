@@ -189,23 +189,30 @@ World::World(const WorldConfig& config)
         break;
       }
     }
-    if (two_stream) {
-      // One spectrum for the whole sky (background and aureole alike), whose diffuse
-      // horizontal irradiance is the layer's: L(λ, ω) = D(λ) g(ω) / ∫ g cos Z dω.
-      const std::vector<double> diffuse = two_stream_diffuse_horizontal();
-      const double diffuse_luminance = luminance(grid_nm_, diffuse);
-      if (!(diffuse_luminance > 0.0) || !std::isfinite(diffuse_luminance)) {
-        throw Error({.field = "atmosphere", .expected = "a sky with a non-zero visible part",
-                     .got = "zero diffuse luminance"},
-                    "cannot scale the two-stream sky");
-      }
-      for (std::size_t k = 0; k < n; ++k) {
-        sky_background_[k] = diffuse[k] / diffuse_luminance;
-        sky_circumsolar_[k] = sky_background_[k];
-      }
-      diffuse_illuminance_lx_ = diffuse_luminance;
-    }
     zenith_luminance_cd_m2_ = diffuse_illuminance_lx_ / total;
+    if (two_stream) {
+      // Each wavelength scaled so that the sky's diffuse horizontal irradiance is the
+      // layer's: the background keeps its bluer colour and the aureole its sun-like one, both
+      // tilted by the same smooth factor D_2s(λ) / D_parametric(λ). The luminance pattern
+      // stays CIE's as far as that factor is flat across ȳ; the true zenith luminance is
+      // reported.
+      const std::vector<double> diffuse = two_stream_diffuse_horizontal();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double parametric =
+            zenith_luminance_cd_m2_ * (background_integral_sr_ * sky_background_[k] +
+                                       circumsolar_integral_sr_ * sky_circumsolar_[k]);
+        const double factor = parametric > 0.0 ? diffuse[k] / parametric : 0.0;
+        sky_background_[k] *= factor;
+        sky_circumsolar_[k] *= factor;
+      }
+      diffuse_illuminance_lx_ = luminance(grid_nm_, diffuse);
+    }
+    {
+      const auto zenith = sky_parts({0.0, 0.0, 1.0});
+      zenith_luminance_reported_cd_m2_ =
+          zenith_luminance_cd_m2_ * (zenith[0] * luminance(grid_nm_, sky_background_) +
+                                     zenith[1] * luminance(grid_nm_, sky_circumsolar_));
+    }
     for (std::size_t k = 0; k < n; ++k) {
       diffuse_horizontal_[k] = zenith_luminance_cd_m2_ * (background_integral_sr_ * sky_background_[k] +
                                                           circumsolar_integral_sr_ * sky_circumsolar_[k]);
@@ -269,7 +276,7 @@ std::vector<double> World::two_stream_diffuse_horizontal() const {
   // so its beam at the surface is the world's direct beam.
   const auto& atm = config_.atmosphere;
   const std::vector<double> albedo = mean_ground_albedo();
-  const double mu0 = 1.0 / air_mass_;
+  const double mu0 = std::min(1.0, 1.0 / air_mass_);  // Kasten–Young gives 0.9997 overhead
   std::vector<double> diffuse(grid_nm_.size());
   for (std::size_t k = 0; k < grid_nm_.size(); ++k) {
     const double lambda = grid_nm_[k];

@@ -76,7 +76,7 @@ nlohmann::json World::truth_json() const {
     sky["luminance_sun_direction_enu"] = vec(sky_sun_direction_);
     sky["scale"] = to_string(c.sky_scale);
     sky["diffuse_horizontal_illuminance_lx"] = diffuse_illuminance_lx_;
-    sky["zenith_luminance_cd_m2"] = zenith_luminance_cd_m2_;
+    sky["zenith_luminance_cd_m2"] = zenith_luminance_reported_cd_m2_;
     sky["background_integral_sr"] = background_integral_sr_;
     sky["circumsolar_integral_sr"] = circumsolar_integral_sr_;
     sky["quadrature"] = {{"rule", "Gauss-Legendre in cos Z x uniform azimuth"},

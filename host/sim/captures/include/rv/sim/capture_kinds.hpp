@@ -8,6 +8,7 @@
 //   day      sky-mirror captures through a day (the sun track)
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,9 @@ struct SimulationSettings {
   unsigned threads = 2;
   bool previews = true;
   int cie_sky_type = 12;
+  // The sky's level: empty = two-stream for the clear CIE types (11–15, a sky that encodes
+  // the world's aerosol), the IES daylight regression for the cloudy ones (1–10).
+  std::optional<SkyScale> sky_scale{};
 };
 
 struct SphereSettings {
