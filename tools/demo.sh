@@ -155,6 +155,10 @@ rm -rf "$out/bundle"
 "$bin/host/cli/rview" bundle 1 --session "$session" --calib "$out/mirror-chain" --time "$scene_time" \
   --ingest "$run/ingest.json" --map-cache "$out/mirror-chain/map-cache" -o "$out/bundle"
 "$bin/host/cli/rview" bundle-check "$out/bundle"
+# The bundle against the virtual rig's truth (tools/demo/bundle_truth.py): the filled sphere's
+# GHI within 2 % and the disk within 3 % per band, the turbidity estimated from the sky.
+python3 tools/demo/bundle_truth.py "$out/bundle/bundle.json" "$field/capture/manifest.json" \
+  -o "$out/bundle/bundle-vs-truth.json"
 "$bin/host/cli/rview" sphere picture "$out/bundle/sky.exr" -o "$out/bundle/sky.png"
 
 stage "RAW decoding (LibRaw): the daemon's sky-mirror raw"

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """CI's check of the main job (tools/test.sh): the demo's report exists, has every section
 filled from this run, and its numbers are the run's — the composite's contrast and range
-(composite.json), every stage's name and time (stages.json), the batch's images, and the
-card camera's image found on its card and used by the bundle.
+(composite.json), every stage's name and time (stages.json), the batch's images, the
+card camera's image found on its card and used by the bundle, and the bundle within the
+issue's bounds of the virtual rig's truth (bundle/bundle-vs-truth.json).
 
 Usage: check_report.py RUN_DIR      (exit 1 with a message naming what is wrong)"""
 import html
@@ -28,6 +29,10 @@ def main():
     text = html.unescape(page)
     if "Not produced by this run" in text:
         problems.append("a section says its inputs were not produced by this run")
+    against_truth = os.path.join(run, "bundle", "bundle-vs-truth.json")
+    if not os.path.exists(against_truth) or not json.load(open(against_truth))["passed"]:
+        problems.append(f"{against_truth}: missing, or the bundle is not within 2 % (GHI) and 3 % "
+                        "(disk) of the virtual rig's truth")
     composite = json.load(open(os.path.join(run, "render", "insertion", "composite", "composite.json")))
     for band, c in composite["metrics"]["contrast"].items():
         shown = report_number(c["weber_contrast"])
