@@ -187,6 +187,13 @@ stage "sun and sky: clear-sky solar spectrum (SPECTRL2) and 8-12 um blackbody ra
 "$bin/host/cli/rview" clear-sky spectrum --zenith 40 --day-of-year 172 --ozone 0.3 --turbidity 0.1 \
   --temperature 20 --humidity 50 -o "$out/clear-sky-spectrum.csv"
 "$bin/host/cli/rview" thermal radiance --band 8:12um --temperature 300K
+# The sky fill's one discretisation, the disk's sub-pixels, against run time (a convergence
+# report the run report shows) on the mirror chain's merged sphere (Warren, 10:30 EDT).
+read -r rig_lat rig_lon rig_alt < <(python3 -c 'import tomllib,sys; g=tomllib.load(open(sys.argv[1],"rb"))["sensors"]["gnss"]; print(g["latitude_deg"], g["longitude_deg"], g["height_m"])' rigs/sim.toml)
+"$bin/host/cli/rview" sky fill "$out/mirror-chain/sphere.exr" --time 2026-06-21T10:30:00-04:00 \
+  --lat "$rig_lat" --lon "$rig_lon" --elevation "$rig_alt" --bands nikon-d70 \
+  -o "$out/mirror-chain/sphere-filled.exr" --convergence "$out/mirror-chain/sky-fill-convergence" \
+  | tail -n 2
 
 stage "the renderer: the built-in tank lit by the bundle, visible RGB and LWIR"
 # The scene: the tank 30 m north of the rig, wearing the demo's camouflage; LWIR under a

@@ -3,11 +3,14 @@
 //   rview sky fill SPHERE.exr --time ISO8601 --lat DEG --lon DEG --elevation M --bands REF
 //        [--pressure HPA] [--temperature C --humidity PCT | --water CM] [--ozone ATM_CM]
 //        [--turbidity TAU500] [--angstrom A] [--albedo A] [--pyranometer W_M2]
-//        [--pyrheliometer W_M2] -o FILLED.exr [--report REPORT.json]
+//        [--pyrheliometer W_M2] -o FILLED.exr [--report REPORT.json] [--convergence STEM]
 #include <spdlog/fmt/fmt.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -18,6 +21,7 @@
 #include "rv/core/error.hpp"
 #include "rv/core/parse.hpp"
 #include "rv/image/exr_io.hpp"
+#include "rv/report/convergence_report.hpp"
 #include "rv/skyfill/fill_sky.hpp"
 #include "rv/spectral/band.hpp"
 #include "rv/sun/iso8601.hpp"
@@ -29,6 +33,7 @@ struct SkyFillArgs {
   std::string input, output, report, time, latitude, longitude, elevation, bands;
   std::string pressure, temperature, humidity, water, ozone, turbidity, angstrom = "1.14", albedo;
   std::string pyranometer, pyrheliometer;
+  std::string convergence;  // STEM: the disk's conservation error against its sub-pixels
 };
 
 double number(const std::string& text, const char* option) {
@@ -39,6 +44,45 @@ std::optional<double> optional_number(const std::string& text, const char* optio
   if (text.empty())
     return std::nullopt;
   return number(text, option);
+}
+
+// The fill's one discretisation: the disk's sub-pixels. Its error is the rendering's
+// conservation, max over bands |∫ L_disk dΩ / E_dn,model − 1| (the model's own beam, so the
+// error is the rendering's alone), against the fill's wall time, at 4 … 256 sub-pixels per
+// side. Writes STEM.json/.csv/.png (docs/formats/convergence-report.md); returns the JSON.
+nlohmann::json disk_convergence(const image::RadianceImage& input,
+                                const skyfill::FillInputs& inputs, const std::string& stem) {
+  report::ConvergenceReport convergence{
+      .tool = "rview sky fill",
+      .error_measure = "max over bands |rendered disk integral / model direct normal - 1|",
+      .parameter_name = "disk sub-pixels per pixel side",
+      .points = {},
+      .extra = {{"automatic_sub_pixels", "max(16, ceil(24 pixel height / disk radius))"}}};
+  for (const int sub : {4, 8, 16, 32, 64, 128, 256}) {
+    skyfill::FillInputs run = inputs;
+    run.options.disk_supersampling = sub;
+    image::RadianceImage map = input;
+    const auto start = std::chrono::steady_clock::now();
+    const skyfill::FillReport r = skyfill::fill_sky(map, run);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (r.disk_direct_normal_rendered.empty())
+      throw Error({.field = "--convergence",
+                   .expected = "a sphere map whose sun is filled (saturated or invalid)",
+                   .got = r.stage("sun_disk").reason},
+                  "no disk to study");
+    double worst = 0;
+    for (std::size_t b = 0; b < r.disk_direct_normal_rendered.size(); ++b)
+      worst = std::max(worst, std::abs(r.disk_direct_normal_rendered[b] /
+                                           r.disk_direct_normal_model[b] -
+                                       1.0));
+    convergence.points.push_back({std::to_string(sub) + "x" + std::to_string(sub), static_cast<double>(sub), worst,
+                                  seconds});
+  }
+  const auto files = report::write_convergence_report(convergence, std::filesystem::path(stem));
+  nlohmann::json j = report::to_json(convergence);
+  j["files"] = {files.json.string(), files.csv.string(), files.png.string()};
+  return j;
 }
 
 void run_sky_fill(const GlobalOptions& options, const SkyFillArgs& args) {
@@ -62,6 +106,7 @@ void run_sky_fill(const GlobalOptions& options, const SkyFillArgs& args) {
   if (!std::filesystem::exists(args.input))
     throw Error({.file = args.input, .expected = "an existing sphere map (EXR)"}, "no such file");
   image::RadianceImage map = image::read_exr(args.input);
+  const image::RadianceImage input_map = args.convergence.empty() ? image::RadianceImage{} : map;
   skyfill::FillReport report = [&] {
     try {
       return skyfill::fill_sky(map, in);
@@ -72,6 +117,8 @@ void run_sky_fill(const GlobalOptions& options, const SkyFillArgs& args) {
       throw Error(std::move(c), e.description());
     }
   }();
+  if (!args.convergence.empty())
+    report.json["convergence"] = disk_convergence(input_map, in, args.convergence);
   report.json["input"] = args.input;
   report.json["output"] = args.output;
   report.json["time"] = args.time;
@@ -129,6 +176,9 @@ void add_sky_commands(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--albedo", args->albedo,
                   "Ground albedo for SPECTRL2 (default: measured from the sphere's ground, else 0.2)");
   cmd->add_option("--pyranometer", args->pyranometer, "Measured broadband GHI, W/m2 (closure)");
+  cmd->add_option("--convergence", args->convergence,
+                  "Also write STEM.json/.csv/.png: the disk's conservation error against its "
+                  "sub-pixels and the fill's run time");
   cmd->add_option("--pyrheliometer", args->pyrheliometer,
                   "Measured broadband DNI, W/m2 (scales the beam)");
   cmd->callback([&options, args] { run_sky_fill(options, *args); });

@@ -10,6 +10,7 @@
 #include "rv/skyfill/fill_sky.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -33,10 +34,23 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::vector<spectral::Band> bands_in_map_order(const image::RadianceImage& map,
                                                const std::vector<spectral::Band>& given) {
+  // A band matches by name, else by the one name equal ignoring case (the catalogue's r, g, b
+  // are a calibration's R, G, B); the response then takes the map's name.
+  const auto lower = [](std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+  };
   std::vector<spectral::Band> out;
   for (const auto& b : map.bands()) {
-    const auto it = std::find_if(given.begin(), given.end(),
-                                 [&](const spectral::Band& g) { return g.name == b.name; });
+    auto it = std::find_if(given.begin(), given.end(),
+                           [&](const spectral::Band& g) { return g.name == b.name; });
+    if (it == given.end() &&
+        std::count_if(given.begin(), given.end(), [&](const spectral::Band& g) {
+          return lower(g.name) == lower(b.name);
+        }) == 1)
+      it = std::find_if(given.begin(), given.end(),
+                        [&](const spectral::Band& g) { return lower(g.name) == lower(b.name); });
     if (it == given.end()) {
       std::string names;
       for (const auto& g : given)
@@ -47,6 +61,7 @@ std::vector<spectral::Band> bands_in_map_order(const image::RadianceImage& map,
                   "band '" + b.name + "' has no spectral response");
     }
     out.push_back(*it);
+    out.back().name = b.name;
   }
   return out;
 }

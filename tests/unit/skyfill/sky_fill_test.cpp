@@ -351,4 +351,29 @@ TEST_CASE("bad inputs: a band without a response, a map that is not a sphere map
 }
 
 }  // namespace
+TEST_CASE("band responses match the map's bands by name, else by the one name equal ignoring case") {
+  Scenario s = scenario(45.0, true);
+  FillInputs upper = fill_inputs(s.truth);
+  for (auto& b : upper.bands)
+    b.name = b.name == "r" ? "R" : b.name == "g" ? "G" : "B";  // a calibration's names
+  image::RadianceImage map = s.map;
+  const FillReport r = fill_sky(map, upper);
+  CHECK(r.stage("sun_disk").ran);
+  CHECK(r.json["closure"]["bands"].contains("r"));  // reported under the map's names
+  // Two responses equal ignoring case and none exact: ambiguous, refused.
+  FillInputs twice = fill_inputs(s.truth);
+  twice.bands[0].name = "R";
+  twice.bands.push_back(twice.bands[0]);
+  twice.bands.back().name = "R ";
+  twice.bands[1].name = "G";
+  twice.bands.push_back(twice.bands[1]);
+  twice.bands.back().name = "g ";
+  map = s.map;
+  CHECK_NOTHROW(fill_sky(map, twice));  // "R" matches "r" once ("R " is another name)
+  twice.bands.back().name = "G";
+  map = s.map;
+  CHECK_THROWS_WITH_AS(fill_sky(map, twice), doctest::Contains("band 'g' has no spectral response"),
+                       rv::Error);
+}
+
 }  // namespace rv::skyfill::test
