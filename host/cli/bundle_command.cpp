@@ -65,7 +65,7 @@ void run_bundle(const GlobalOptions& options, const BundleArgs& a) {
     for (const auto& c : card_images)
       fmt::print("  {} image from the card ({}): {}\n", c.role, c.camera, c.file.string());
     for (const bundle::BundleStage& s : r.stages)
-      fmt::print("  {:<14} {:<4} {}{}\n", s.stage, s.ran ? "ran" : "left", s.detail,
+      fmt::print("  {:<14} {:<4} {}{}\n", s.stage, s.ran ? "ran" : "--", s.detail,
                  s.ran && s.seconds > 0 ? fmt::format(" ({:.2f} s)", s.seconds) : "");
   });
 }

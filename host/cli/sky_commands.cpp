@@ -54,7 +54,7 @@ nlohmann::json disk_convergence(const image::RadianceImage& input,
                                 const skyfill::FillInputs& inputs, const std::string& stem) {
   report::ConvergenceReport convergence{
       .tool = "rview sky fill",
-      .error_measure = "max over bands |rendered disk integral / model direct normal - 1|",
+      .error_measure = "disk conservation error (worst band)",
       .parameter_name = "disk sub-pixels per pixel side",
       .points = {},
       .extra = {{"automatic_sub_pixels", "max(16, ceil(24 pixel height / disk radius))"}}};

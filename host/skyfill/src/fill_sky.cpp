@@ -401,7 +401,8 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
       };
       TurbidityEstimate e = estimate();
       // The albedo's beam used the fallback turbidity: measure it again with the estimate
-      // and re-estimate (the coupling is weak; two rounds move τ by < 1e-4 here).
+      // and re-estimate, twice (the albedo moves with the beam's share of the downward light,
+      // τ with the albedo's small share of the diffuse: a weak coupling).
       for (int round = 0; albedo_measured && round < 2; ++round) {
         measure_albedo(e.turbidity_500nm);
         e = estimate();
