@@ -1,13 +1,23 @@
 #include "rv/ingest/read_only_database.hpp"
 
+#include <array>
 #include <string>
+#include <system_error>
 
 #include "rv/core/error.hpp"
 
 namespace rv::ingest {
 
 ReadOnlyDatabase open_session_read_only(const std::filesystem::path& file) {
-  for (const char* query : {"?mode=ro", "?immutable=1"}) {
+  // A session rigd closed has no -wal file (SQLite checkpoints and removes it): read it as
+  // immutable, which takes no locks and creates no -shm or -wal beside it, so the session
+  // directory is left exactly as it was. While rigd still has it open (a -wal exists), read
+  // it with mode=ro, which sees the log's latest transactions (immutable would miss them).
+  std::error_code ec;
+  const bool open_elsewhere = std::filesystem::exists(file.string() + "-wal", ec);
+  const auto queries = open_elsewhere ? std::array<const char*, 2>{"?mode=ro", "?immutable=1"}
+                                      : std::array<const char*, 2>{"?immutable=1", "?mode=ro"};
+  for (const char* query : queries) {
     sqlite3* raw = nullptr;
     const std::string uri = "file:" + file.string() + query;
     const int rc = sqlite3_open_v2(uri.c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);

@@ -143,8 +143,11 @@ TEST_CASE("ingest: stored images verified, card images matched, missing and stra
   CHECK(range["camera"] == "range");
   CHECK(std::abs(range["clock_offset_s"].get<double>() - kRangeClockOffsetS) < 1.0);
 
-  // Nothing altered: the database byte for byte, every card file's time.
+  // Nothing altered: the database byte for byte, nothing added beside it (no -shm or -wal
+  // left by reading a closed session), every card file's time.
   CHECK(fw::sha256_hex(read_all(session_dir / "session.sqlite")) == db_before);
+  CHECK_FALSE(fs::exists(session_dir / "session.sqlite-shm"));
+  CHECK_FALSE(fs::exists(session_dir / "session.sqlite-wal"));
   for (const auto& [p, t] : card_times) CHECK(fs::last_write_time(p) == t);
 
   // Given relative paths, the report still names the session and the card files absolutely:
