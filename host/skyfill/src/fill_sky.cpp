@@ -353,8 +353,14 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
       const atmosphere::Spectrl2Spectra sp = atmosphere::spectrl2(
           spectrl2_input(m, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
                          inputs.site_elevation_m, turbidity, ignored));
-      beam = band_averages(atmosphere::spectrl2_spectrum(sp, sp.direct_normal, "dn"), bands);
-      for (double& v : beam) v *= std::cos(inputs.sun.apparent_zenith_deg * kDeg);
+      const spectral::Spectrum dni = atmosphere::spectrl2_spectrum(sp, sp.direct_normal, "dn");
+      // With a pyrheliometer the beam is its reading in the model's spectral shape (stage 6).
+      const double integral = dni.integral();
+      const double scale = met.pyrheliometer_dni_w_m2 && integral > 0
+                               ? std::max(*met.pyrheliometer_dni_w_m2, 0.0) / integral
+                               : 1.0;
+      beam = band_averages(dni, bands);
+      for (double& v : beam) v *= scale * std::cos(inputs.sun.apparent_zenith_deg * kDeg);
     }
     band_albedo.assign(nb, 0.0);
     double mean = 0;

@@ -376,4 +376,29 @@ TEST_CASE("band responses match the map's bands by name, else by the one name eq
                        rv::Error);
 }
 
+TEST_CASE("a pyrheliometer scales the disk, and the beam the ground albedo is measured against") {
+  Scenario s = scenario(45.0, true, 180, sim::SkyScale::two_stream);
+  FillInputs in = fill_inputs(s.truth);  // a met turbidity
+  image::RadianceImage first = s.map;
+  const FillReport model = fill_sky(first, in);
+  CHECK(model.json["atmosphere"]["beam_source"] == "model");
+  const double broadband = model.json["atmosphere"]["direct_normal_broadband_w_m2"];
+  in.met.pyrheliometer_dni_w_m2 = 1.1 * broadband;
+  image::RadianceImage second = s.map;
+  const FillReport read = fill_sky(second, in);
+  CHECK(read.json["atmosphere"]["beam_source"] == "pyrheliometer");
+  const auto a0 = model.json["atmosphere"]["inputs"]["ground_albedo"]["per_band"].get<std::vector<double>>();
+  const auto a1 = read.json["atmosphere"]["inputs"]["ground_albedo"]["per_band"].get<std::vector<double>>();
+  for (std::size_t b = 0; b < 3; ++b) {
+    CAPTURE(b);
+    // The disk carries the reading (float map: 1e-5).
+    CHECK(read.disk_direct_normal_rendered[b] ==
+          doctest::Approx(1.1 * model.disk_direct_normal_rendered[b]).epsilon(1e-5));
+    // a = U / (D + B): with the beam 10 % stronger, a0 (D + B) / (D + 1.1 B).
+    const double beam = model.direct_horizontal_model[b];
+    const double diffuse = model.ghi_filled[b] - model.direct_horizontal_filled[b];
+    CHECK(a1[b] == doctest::Approx(a0[b] * (diffuse + beam) / (diffuse + 1.1 * beam)).epsilon(1e-3));
+  }
+}
+
 }  // namespace rv::skyfill::test
