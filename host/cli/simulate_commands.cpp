@@ -51,8 +51,10 @@ sim::SimulationSettings settings_from(const SimulateArgs& args) {
   settings.threads = args.threads;
   settings.previews = !args.no_previews;
   settings.cie_sky_type = args.sky_type;
-  if (args.sky_scale == "two-stream") settings.sky_scale = sim::SkyScale::two_stream;
-  if (args.sky_scale == "ies-daylight") settings.sky_scale = sim::SkyScale::ies_daylight;
+  if (args.sky_scale == "two-stream")
+    settings.sky_scale = sim::SkyScale::two_stream;
+  if (args.sky_scale == "ies-daylight")
+    settings.sky_scale = sim::SkyScale::ies_daylight;
   return settings;
 }
 

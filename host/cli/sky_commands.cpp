@@ -73,11 +73,10 @@ nlohmann::json disk_convergence(const image::RadianceImage& input,
                   "no disk to study");
     double worst = 0;
     for (std::size_t b = 0; b < r.disk_direct_normal_rendered.size(); ++b)
-      worst = std::max(worst, std::abs(r.disk_direct_normal_rendered[b] /
-                                           r.disk_direct_normal_model[b] -
-                                       1.0));
-    convergence.points.push_back({std::to_string(sub) + "x" + std::to_string(sub), static_cast<double>(sub), worst,
-                                  seconds});
+      worst = std::max(
+          worst, std::abs(r.disk_direct_normal_rendered[b] / r.disk_direct_normal_model[b] - 1.0));
+    convergence.points.push_back({std::to_string(sub) + "x" + std::to_string(sub),
+                                  static_cast<double>(sub), worst, seconds});
   }
   const auto files = report::write_convergence_report(convergence, std::filesystem::path(stem));
   nlohmann::json j = report::to_json(convergence);
@@ -173,8 +172,9 @@ void add_sky_commands(CLI::App& app, const GlobalOptions& options) {
                   "Aerosol optical depth at 500 nm (default: from the sky)");
   cmd->add_option("--angstrom", args->angstrom, "Angstrom exponent of the aerosol")
       ->capture_default_str();
-  cmd->add_option("--albedo", args->albedo,
-                  "Ground albedo for SPECTRL2 (default: measured from the sphere's ground, else 0.2)");
+  cmd->add_option(
+      "--albedo", args->albedo,
+      "Ground albedo for SPECTRL2 (default: measured from the sphere's ground, else 0.2)");
   cmd->add_option("--pyranometer", args->pyranometer, "Measured broadband GHI, W/m2 (closure)");
   cmd->add_option("--convergence", args->convergence,
                   "Also write STEM.json/.csv/.png: the disk's conservation error against its "

@@ -27,10 +27,10 @@ std::vector<double> model_diffuse(const atmosphere::Spectrl2Input& in,
   for (std::size_t k = 0; k < bands.size(); ++k) {
     per_band.ground_albedo = band_albedo[k];
     const atmosphere::Spectrl2Spectra s = atmosphere::spectrl2(per_band);
-    out[k] = spectral::band_average(
-                 atmosphere::spectrl2_spectrum(s, s.diffuse_horizontal, "diffuse_horizontal"),
-                 bands[k])
-                 .value;
+    out[k] =
+        spectral::band_average(
+            atmosphere::spectrl2_spectrum(s, s.diffuse_horizontal, "diffuse_horizontal"), bands[k])
+            .value;
   }
   return out;
 }

@@ -46,9 +46,8 @@ std::vector<spectral::Band> bands_in_map_order(const image::RadianceImage& map,
     auto it = std::find_if(given.begin(), given.end(),
                            [&](const spectral::Band& g) { return g.name == b.name; });
     if (it == given.end() &&
-        std::count_if(given.begin(), given.end(), [&](const spectral::Band& g) {
-          return lower(g.name) == lower(b.name);
-        }) == 1)
+        std::count_if(given.begin(), given.end(),
+                      [&](const spectral::Band& g) { return lower(g.name) == lower(b.name); }) == 1)
       it = std::find_if(given.begin(), given.end(),
                         [&](const spectral::Band& g) { return lower(g.name) == lower(b.name); });
     if (it == given.end()) {
@@ -360,7 +359,8 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
                                ? std::max(*met.pyrheliometer_dni_w_m2, 0.0) / integral
                                : 1.0;
       beam = band_averages(dni, bands);
-      for (double& v : beam) v *= scale * std::cos(inputs.sun.apparent_zenith_deg * kDeg);
+      for (double& v : beam)
+        v *= scale * std::cos(inputs.sun.apparent_zenith_deg * kDeg);
     }
     band_albedo.assign(nb, 0.0);
     double mean = 0;
@@ -400,10 +400,9 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
         const atmosphere::Spectrl2Input base =
             spectrl2_input(met, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
                            inputs.site_elevation_m, tau, ignored);
-        return estimate_turbidity_from_diffuse(base, bands, measured,
-                                               opt.diffuse_model_relative_uncertainty,
-                                               albedo_measured ? band_albedo
-                                                               : std::vector<double>{});
+        return estimate_turbidity_from_diffuse(
+            base, bands, measured, opt.diffuse_model_relative_uncertainty,
+            albedo_measured ? band_albedo : std::vector<double>{});
       };
       TurbidityEstimate e = estimate();
       // The albedo's beam used the fallback turbidity: measure it again with the estimate

@@ -233,7 +233,8 @@ TEST_CASE("turbidity from a sky that encodes it (two-stream): disk within 3 %, G
   };
   // Above 45° the issue's bounds hold; lower suns are the estimate's documented limit
   // (the two models' multiple scattering part ways as the air mass grows), guarded here.
-  for (const Row row : {Row{75, 0.02}, Row{60, 0.02}, Row{45, 0.02}, Row{30, 0.03}, Row{15, 0.10}}) {
+  for (const Row row :
+       {Row{75, 0.02}, Row{60, 0.02}, Row{45, 0.02}, Row{30, 0.03}, Row{15, 0.10}}) {
     CAPTURE(row.elevation_deg);
     Scenario s = scenario(row.elevation_deg, true, 180, sim::SkyScale::two_stream);
     const FillReport r = fill_sky(s.map, fill_inputs(s.truth, false));
@@ -351,7 +352,8 @@ TEST_CASE("bad inputs: a band without a response, a map that is not a sphere map
 }
 
 }  // namespace
-TEST_CASE("band responses match the map's bands by name, else by the one name equal ignoring case") {
+TEST_CASE(
+    "band responses match the map's bands by name, else by the one name equal ignoring case") {
   Scenario s = scenario(45.0, true);
   FillInputs upper = fill_inputs(s.truth);
   for (auto& b : upper.bands)
@@ -387,8 +389,10 @@ TEST_CASE("a pyrheliometer scales the disk, and the beam the ground albedo is me
   image::RadianceImage second = s.map;
   const FillReport read = fill_sky(second, in);
   CHECK(read.json["atmosphere"]["beam_source"] == "pyrheliometer");
-  const auto a0 = model.json["atmosphere"]["inputs"]["ground_albedo"]["per_band"].get<std::vector<double>>();
-  const auto a1 = read.json["atmosphere"]["inputs"]["ground_albedo"]["per_band"].get<std::vector<double>>();
+  const auto a0 =
+      model.json["atmosphere"]["inputs"]["ground_albedo"]["per_band"].get<std::vector<double>>();
+  const auto a1 =
+      read.json["atmosphere"]["inputs"]["ground_albedo"]["per_band"].get<std::vector<double>>();
   for (std::size_t b = 0; b < 3; ++b) {
     CAPTURE(b);
     // The disk carries the reading (float map: 1e-5).
@@ -397,7 +401,8 @@ TEST_CASE("a pyrheliometer scales the disk, and the beam the ground albedo is me
     // a = U / (D + B): with the beam 10 % stronger, a0 (D + B) / (D + 1.1 B).
     const double beam = model.direct_horizontal_model[b];
     const double diffuse = model.ghi_filled[b] - model.direct_horizontal_filled[b];
-    CHECK(a1[b] == doctest::Approx(a0[b] * (diffuse + beam) / (diffuse + 1.1 * beam)).epsilon(1e-3));
+    CHECK(a1[b] ==
+          doctest::Approx(a0[b] * (diffuse + beam) / (diffuse + 1.1 * beam)).epsilon(1e-3));
   }
 }
 

@@ -38,9 +38,8 @@ ScatteringLayer mixed_layer(double rayleigh_optical_depth, double aerosol_optica
       rayleigh_optical_depth + aerosol_single_scattering_albedo * aerosol_optical_depth;
   if (layer.optical_depth > 0.0) {
     layer.single_scattering_albedo = scattering / layer.optical_depth;
-    layer.asymmetry = scattering > 0.0 ? aerosol_single_scattering_albedo *
-                                             aerosol_optical_depth * aerosol_asymmetry /
-                                             scattering
+    layer.asymmetry = scattering > 0.0 ? aerosol_single_scattering_albedo * aerosol_optical_depth *
+                                             aerosol_asymmetry / scattering
                                        : 0.0;
   }
   return layer;
@@ -76,7 +75,8 @@ TwoStreamFluxes delta_eddington(const ScatteringLayer& layer, double mu0, double
   const double g1 = (7.0 - ws * (4.0 + 3.0 * gs)) / 4.0;
   const double g2 = -(1.0 - ws * (4.0 - 3.0 * gs)) / 4.0;
   const double k = std::sqrt(std::max(g1 * g1 - g2 * g2, 0.0));
-  if (std::abs(1.0 / mu - k) < 1e-6 * k) mu *= 1.0 + 1e-7;
+  if (std::abs(1.0 / mu - k) < 1e-6 * k)
+    mu *= 1.0 + 1e-7;
   const double g3 = (2.0 - 3.0 * gs * mu) / 4.0;
   const double g4 = 1.0 - g3;
 
@@ -98,8 +98,8 @@ TwoStreamFluxes delta_eddington(const ScatteringLayer& layer, double mu0, double
   const double r2 = e_beam * (a * (c_down + mu) - c_up);
   const double d = m11 * m22 - m12 * m21;
   if (!(std::abs(d) > 0.0) || !std::isfinite(d)) {
-    throw Error("two-stream layer: the boundary conditions are singular (τ " +
-                std::to_string(tau) + ", ω " + std::to_string(w) + ")");
+    throw Error("two-stream layer: the boundary conditions are singular (τ " + std::to_string(tau) +
+                ", ω " + std::to_string(w) + ")");
   }
   const double alpha = (r1 * m22 - m12 * r2) / d;
   const double beta = (m11 * r2 - r1 * m21) / d;

@@ -167,12 +167,11 @@ World::World(const WorldConfig& config)
       sky_background_[k] = background[k] / background_luminance;
     }
 
-    // The two-stream scale needs a sun above the horizon (a beam entering the layer);
-    // twilight keeps the IES regression and the colours above.
+    // The two-stream scale needs a sun above the horizon (a beam entering the layer); it
+    // starts from the IES level, which the per-wavelength factor below replaces (twilight
+    // keeps it, with the colours above).
     const bool two_stream = config.sky_scale == SkyScale::two_stream && sun_elevation_deg_ >= 0.0;
-    const SkyScale level_scale =
-        config.sky_scale == SkyScale::two_stream ? SkyScale::ies_daylight : config.sky_scale;
-    switch (level_scale) {
+    switch (config.sky_scale) {
       case SkyScale::two_stream:
       case SkyScale::ies_daylight:
         diffuse_illuminance_lx_ = ies_diffuse_illuminance_lx(config.cie_sky_type, sun_elevation_deg_);
@@ -245,7 +244,8 @@ std::vector<double> World::mean_ground_albedo() const {
   const std::size_t n = grid_nm_.size();
   std::vector<double> albedo(n, 0.0);
   if (config_.uniform_ground_reflectance) {
-    for (std::size_t k = 0; k < n; ++k) albedo[k] = ground_materials_[0].value_at(grid_nm_[k]);
+    for (std::size_t k = 0; k < n; ++k)
+      albedo[k] = ground_materials_[0].value_at(grid_nm_[k]);
     return albedo;
   }
   // The texture's mean material weights over a 1 km square (64 × 64 samples at a pitch that
@@ -257,10 +257,12 @@ std::vector<double> World::mean_ground_albedo() const {
     for (int j = 0; j < kSamples; ++j) {
       const auto w = texture_.material_weights(kPitchM * (i - kSamples / 2) + 0.31,
                                                kPitchM * (j - kSamples / 2) + 0.77);
-      for (std::size_t m = 0; m < kGroundMaterialCount; ++m) mean[m] += w[m];
+      for (std::size_t m = 0; m < kGroundMaterialCount; ++m)
+        mean[m] += w[m];
     }
   }
-  for (std::size_t m = 0; m < kGroundMaterialCount; ++m) mean[m] /= kSamples * kSamples;
+  for (std::size_t m = 0; m < kGroundMaterialCount; ++m)
+    mean[m] /= kSamples * kSamples;
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t m = 0; m < kGroundMaterialCount; ++m) {
       albedo[k] += mean[m] * ground_materials_[m].value_at(grid_nm_[k]);
@@ -280,13 +282,14 @@ std::vector<double> World::two_stream_diffuse_horizontal() const {
   std::vector<double> diffuse(grid_nm_.size());
   for (std::size_t k = 0; k < grid_nm_.size(); ++k) {
     const double lambda = grid_nm_[k];
-    const ScatteringLayer layer = mixed_layer(
-        rayleigh_optical_depth(lambda, atm.pressure_hpa),
-        aerosol_optical_depth(lambda, atm.angstrom_beta, atm.angstrom_alpha),
-        atm.aerosol_single_scattering_albedo, atm.aerosol_asymmetry);
+    const ScatteringLayer layer =
+        mixed_layer(rayleigh_optical_depth(lambda, atm.pressure_hpa),
+                    aerosol_optical_depth(lambda, atm.angstrom_beta, atm.angstrom_alpha),
+                    atm.aerosol_single_scattering_albedo, atm.aerosol_asymmetry);
     const TwoStreamFluxes fluxes = delta_eddington(layer, mu0, std::clamp(albedo[k], 0.0, 1.0));
     const double above_layer =
-        extraterrestrial_[k] * std::exp(-air_mass_ * ozone_optical_depth(lambda, atm.ozone_column_du));
+        extraterrestrial_[k] *
+        std::exp(-air_mass_ * ozone_optical_depth(lambda, atm.ozone_column_du));
     diffuse[k] = above_layer * fluxes.diffuse_down_surface;
   }
   return diffuse;

@@ -42,7 +42,8 @@ TwoStreamFluxes shoot(const ScatteringLayer& layer, double mu0, double albedo) {
       const auto k2 = rhs(t + h / 2, {y[0] + h / 2 * k1[0], y[1] + h / 2 * k1[1]});
       const auto k3 = rhs(t + h / 2, {y[0] + h / 2 * k2[0], y[1] + h / 2 * k2[1]});
       const auto k4 = rhs(t + h, {y[0] + h * k3[0], y[1] + h * k3[1]});
-      for (std::size_t j = 0; j < 2; ++j) y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+      for (std::size_t j = 0; j < 2; ++j)
+        y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     }
     return y;
   };
@@ -53,8 +54,7 @@ TwoStreamFluxes shoot(const ScatteringLayer& layer, double mu0, double albedo) {
   const R u0 = (albedo * (p[1] + beam) - p[0]) / (h[0] - albedo * h[1]);
   TwoStreamFluxes out;
   out.direct_down_surface = static_cast<double>(mu * std::exp(-layer.optical_depth / mu));
-  out.diffuse_down_surface =
-      static_cast<double>(p[1] + u0 * h[1] + beam) - out.direct_down_surface;
+  out.diffuse_down_surface = static_cast<double>(p[1] + u0 * h[1] + beam) - out.direct_down_surface;
   out.up_top = static_cast<double>(u0);
   return out;
 }
@@ -65,8 +65,8 @@ TEST_CASE("two-stream: the closed form agrees with a numerical integration of th
   struct Case {
     double tau, omega, g, mu0, albedo;
   };
-  const Case cases[] = {{0.3, 1.0, 0.0, 0.8, 0.0},   {0.2, 0.97, 0.35, 0.5, 0.15},
-                        {0.05, 0.9, 0.7, 0.2, 0.3},  {1.5, 0.95, 0.7, 0.7, 0.8},
+  const Case cases[] = {{0.3, 1.0, 0.0, 0.8, 0.0},  {0.2, 0.97, 0.35, 0.5, 0.15},
+                        {0.05, 0.9, 0.7, 0.2, 0.3}, {1.5, 0.95, 0.7, 0.7, 0.8},
                         {0.4, 0.5, 0.6, 0.05, 0.1}, {0.15, 0.99, 0.2, 1.0, 1.0}};
   for (const Case& c : cases) {
     CAPTURE(c.tau);
@@ -133,11 +133,12 @@ TEST_CASE("two-stream: stiff ends and the resonance stay finite; bad input is re
   CHECK_THROWS_WITH_AS(delta_eddington({0.1, 1, 0}, 0.0, 0.2), doctest::Contains("mu0"), rv::Error);
   CHECK_THROWS_WITH_AS(delta_eddington({0.1, 1.1, 0}, 0.5, 0.2),
                        doctest::Contains("single_scattering_albedo"), rv::Error);
-  CHECK_THROWS_WITH_AS(delta_eddington({0.1, 1, 0}, 0.5, -0.1),
-                       doctest::Contains("surface_albedo"), rv::Error);
+  CHECK_THROWS_WITH_AS(delta_eddington({0.1, 1, 0}, 0.5, -0.1), doctest::Contains("surface_albedo"),
+                       rv::Error);
 }
 
-TEST_CASE("world: the two-stream sky is tied to the aerosol, blue, and near the IES daylight level") {
+TEST_CASE(
+    "world: the two-stream sky is tied to the aerosol, blue, and near the IES daylight level") {
   WorldConfig c;
   c.sky_scale = SkyScale::two_stream;
   const World clear(c);

@@ -113,7 +113,7 @@ class World {
   double circumsolar_integral_sr_ = 0.0;  // ∫ g_aur cos Z dω
   double quadrature_relative_change_ = 0.0;
   double diffuse_illuminance_lx_ = 0.0;
-  double zenith_luminance_cd_m2_ = 0.0;  // the multiplier of the unit-luminance colours
+  double zenith_luminance_cd_m2_ = 0.0;           // the multiplier of the unit-luminance colours
   double zenith_luminance_reported_cd_m2_ = 0.0;  // the sky's luminance at the zenith
   std::vector<double> sky_background_;  // per unit zenith luminance (cd m⁻²)
   std::vector<double> sky_circumsolar_;

@@ -18,13 +18,13 @@ enum class SkyKind {
 
 // How the CIE sky's absolute level is set (it only gives relative luminance).
 enum class SkyScale {
-  ies_daylight,             // IES RP-21 (1984) diffuse horizontal illuminance for the sky type
-  diffuse_illuminance,      // diffuse_horizontal_illuminance_lx, whatever the sun does
-  diffuse_fraction,         // D / (D + B_h) = diffuse_fraction (B_h: direct horizontal)
-  two_stream,               // per wavelength, the diffuse horizontal irradiance of the
-                            // world's own atmosphere (Rayleigh + aerosol + ozone, ground
-                            // albedo) by delta-Eddington (two_stream.hpp); the CIE type
-                            // gives only the angular distribution. Twilight: ies_daylight.
+  ies_daylight,         // IES RP-21 (1984) diffuse horizontal illuminance for the sky type
+  diffuse_illuminance,  // diffuse_horizontal_illuminance_lx, whatever the sun does
+  diffuse_fraction,     // D / (D + B_h) = diffuse_fraction (B_h: direct horizontal)
+  two_stream,           // per wavelength, the diffuse horizontal irradiance of the
+                        // world's own atmosphere (Rayleigh + aerosol + ozone, ground
+                        // albedo) by delta-Eddington (two_stream.hpp); the CIE type
+                        // gives only the angular distribution. Twilight: ies_daylight.
 };
 
 struct WorldConfig {
