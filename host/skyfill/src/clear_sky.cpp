@@ -64,6 +64,7 @@ atmosphere::Spectrl2Input spectrl2_input(const MetInputs& met, double apparent_z
   const auto source = [&](const char* name, double value, const char* from) {
     sources[name] = {{"value", value}, {"source", from}};
   };
+  // fill_sky records a measured or assumed albedo's source before calling; keep it.
   if (!sources.contains("ground_albedo"))
     source("ground_albedo", in.ground_albedo, met.ground_albedo ? "met" : "assumed");
   if (met.pressure_hpa) {

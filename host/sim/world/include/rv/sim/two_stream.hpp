@@ -5,11 +5,11 @@
 //     forward peak (fraction f = g²) is treated as unscattered: τ' = (1 − ω f) τ,
 //     ω' = (1 − f) ω / (1 − ω f), g' = g / (1 + g).
 //   Two-stream equations and the Eddington coefficients γ1…γ4: Meador & Weaver (1980),
-//     J. Atmos. Sci. 37, 630–643, eqs. (6)–(7) and Table 1:
+//     J. Atmos. Sci. 37, 630–643 (its Table 1, Eddington row):
 //       dF↑/dτ = γ1 F↑ − γ2 F↓ − ω F₀ γ3 e^{−τ/μ0},  dF↓/dτ = γ2 F↑ − γ1 F↓ + ω F₀ γ4 e^{−τ/μ0},
 //       γ1 = [7 − ω(4 + 3g)]/4, γ2 = −[1 − ω(4 − 3g)]/4, γ3 = (2 − 3 g μ0)/4, γ4 = 1 − γ3.
 // This is deliberately NOT the pipeline's diffuse model (SPECTRL2's empirical Rayleigh and
-// aerosol diffuse terms, Bird & Riordan 1986, eqs. 3-3 to 3-7): the sky fill that estimates
+// aerosol diffuse terms, Bird & Riordan 1986, eqs. 3-1, 3-5 … 3-7): the sky fill that estimates
 // the turbidity from the sky must meet a sky it does not describe exactly.
 namespace rv::sim {
 
