@@ -46,7 +46,8 @@ void apply_overrides(render::SceneDescription& d, const RenderArgs& a) {
   if (a.target_error > 0) d.settings.target_error = a.target_error;
   // Asked for a time or an error, the user wants that to decide, not the scene's (or the
   // default 64) samples per pixel: the cap is lifted unless --spp is given too.
-  if ((a.time_s > 0 || a.target_error > 0) && a.spp == 0) d.settings.max_spp = 1 << 16;
+  if ((a.time_s > 0 || a.target_error > 0) && a.spp == 0)
+    d.settings.max_spp = render::kLiftedSampleCap;
   if (!a.mode.empty()) d.settings.mode = a.mode == "reference" ? render::RenderMode::reference : render::RenderMode::sampled;
   if (a.threads_given) d.settings.threads = a.threads;
   if (a.seed >= 0) d.settings.seed = static_cast<std::uint64_t>(a.seed);

@@ -1,10 +1,13 @@
 // rview validate furnace [--samples N] [-o FILE.json] [--json]
 // rview validate thermal [--samples N] [-o FILE.json] [--json]
+// rview validate error-estimate [--seeds N] [--spp N,N] [-o DIR] [--json]
 // Issue 10: the renderer's built-in validations (rv/render/validation.hpp): the seed's
 // section 2.5 furnace and a Table 1 analogue, printed as tables; exit status 1 on failure.
 #include <spdlog/fmt/fmt.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -12,6 +15,7 @@
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
 #include "rv/render/validation.hpp"
+#include "rv/report/line_plot.hpp"
 
 namespace rv::cli {
 namespace {
@@ -29,6 +33,55 @@ void report(const GlobalOptions& options, const ValidationArgs& a, const Validat
     if (!a.output.empty()) fmt::print("wrote {}\n", a.output);
   });
   if (!v.passed) throw Error("validate " + name + ": failed (see the table above)");
+}
+struct ErrorEstimateArgs {
+  std::size_t seeds = 8;
+  std::vector<std::size_t> spp{8, 32};
+  std::string output;
+};
+
+// DIR/error-estimate.json, .csv and .png: predicted against measured, log–log, one series per
+// scene, with the line of equality and the ±tolerance band.
+void write_error_estimate(const std::filesystem::path& dir, const render::ErrorCalibration& v) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "error-estimate.json", v.to_json().dump(2) + "\n");
+  write_file_atomically(dir / "error-estimate.csv", v.to_csv());
+  std::vector<report::Series> series;
+  double lo = 1e300, hi = 0;
+  for (const auto& r : v.rows) {
+    auto it = std::find_if(series.begin(), series.end(),
+                           [&](const auto& s) { return s.name == r.scene; });
+    if (it == series.end())
+      it = series.insert(series.end(), report::Series{.name = r.scene});
+    it->x.push_back(r.measured);
+    it->y.push_back(r.predicted);
+    it->point_labels.push_back(std::to_string(r.spp) + " spp");
+    lo = std::min({lo, r.measured, r.predicted});
+    hi = std::max({hi, r.measured, r.predicted});
+  }
+  report::Series before{.name = "s²/n (samples taken as independent)"};
+  for (const auto& r : v.rows) {
+    before.x.push_back(r.measured);
+    before.y.push_back(r.independent_predicted);
+    hi = std::max(hi, r.independent_predicted);
+  }
+  series.push_back(std::move(before));
+  lo *= 0.7, hi *= 1.4;
+  series.push_back({.name = "predicted = measured", .x = {lo, hi}, .y = {lo, hi}});
+  series.push_back({.name = "+" + std::to_string(int(100 * v.tolerance)) + " %",
+                    .x = {lo, hi},
+                    .y = {lo * (1 + v.tolerance), hi * (1 + v.tolerance)}});
+  series.push_back({.name = "-" + std::to_string(int(100 * v.tolerance)) + " %",
+                    .x = {lo, hi},
+                    .y = {lo * (1 - v.tolerance), hi * (1 - v.tolerance)}});
+  report::write_line_plot_png(
+      dir / "error-estimate.png",
+      {.title = "rview render: stated relative error against the seeds' scatter",
+       .x_label = "measured (independent seeds)",
+       .y_label = "predicted (two stratified halves)",
+       .log_x = true,
+       .log_y = true},
+      series);
 }
 }  // namespace
 
@@ -53,6 +106,33 @@ void add_render_validation_commands(CLI::App& validate, const GlobalOptions& opt
     render::ThermalOptions o;
     if (thermal->samples > 0) o.samples = thermal->samples;
     report(options, *thermal, render::validate_thermal(o), "thermal");
+  });
+  auto estimate = std::make_shared<ErrorEstimateArgs>();
+  CLI::App* e = validate.add_subcommand(
+      "error-estimate",
+      "Issue 21: the render's stated error against the scatter of independent seeds (four scenes)");
+  e->add_option("--seeds", estimate->seeds,
+                "Independent renders per scene and sample count (default 8)")
+      ->check(CLI::Range(3, 1000));
+  e->add_option("--spp", estimate->spp, "Sample counts (default 8,32)")
+      ->delimiter(',')
+      ->check(CLI::Range(4, 1 << 16));
+  e->add_option("-o,--output", estimate->output,
+                "Write error-estimate.json, .csv and .png into this folder");
+  e->callback([&options, estimate] {
+    render::ErrorCalibrationOptions o;
+    o.seeds = estimate->seeds;
+    o.spp = estimate->spp;
+    const render::ErrorCalibration v = render::validate_error_estimate(o);
+    if (!estimate->output.empty())
+      write_error_estimate(estimate->output, v);
+    print_result(options, v.to_json(), [&] {
+      fmt::print("{}", v.to_table());
+      if (!estimate->output.empty())
+        fmt::print("wrote {}/error-estimate.json, .csv, .png\n", estimate->output);
+    });
+    if (!v.passed)
+      throw Error("validate error-estimate: failed (see the table above)");
   });
 }
 

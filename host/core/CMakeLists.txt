@@ -10,6 +10,7 @@ add_library(rv_core
   src/parse.cpp
   src/data_path.cpp
   src/toml_reader.cpp
+  src/parallel_for.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 target_include_directories(rv_core PUBLIC include)
 target_link_libraries(rv_core PUBLIC spdlog::spdlog nlohmann_json::nlohmann_json

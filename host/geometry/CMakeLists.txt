@@ -7,6 +7,7 @@ add_library(rv_geometry STATIC
   src/mesh_io.cpp
   src/ply_binary.cpp
   src/ray_scene.cpp
+  src/rigid_transform.cpp
   src/coating_map.cpp
   src/tank_model.cpp
   src/camouflage_map.cpp)

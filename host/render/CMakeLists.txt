@@ -28,11 +28,13 @@ target_link_libraries(rv_render_scene PUBLIC rv_render rv_calib_color nlohmann_j
                       PRIVATE rv_bundle rv_color rv_report rv_image rv_sphere rv_thermal)
 rv_set_warnings(rv_render_scene)
 
-# rv_render_validation: `rview validate furnace|thermal` (seed §2.5 and Table 1).
+# rv_render_validation: `rview validate furnace|thermal` (seed §2.5 and Table 1) and
+# `rview validate error-estimate` (the stated error against independent seeds, issue 21).
 add_library(rv_render_validation STATIC
   src/validation_scenes.cpp
   src/furnace_validation.cpp
-  src/thermal_validation.cpp)
+  src/thermal_validation.cpp
+  src/error_calibration.cpp)
 target_include_directories(rv_render_validation PUBLIC include PRIVATE src)
 target_link_libraries(rv_render_validation PUBLIC rv_render nlohmann_json::nlohmann_json PRIVATE rv_brdf spdlog::spdlog)
 rv_set_warnings(rv_render_validation)

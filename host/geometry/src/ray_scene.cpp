@@ -22,6 +22,7 @@
 #include <cstring>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,9 @@ bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 
 struct RayScene::State {
   const Mesh* mesh = nullptr;
+  RigidTransform to_world{};
+  Bounds local_bounds{};
+  double vertex_spacing = 0;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<std::uint32_t> embree_to_mesh;  // empty when no triangle was left out
@@ -88,24 +92,36 @@ struct RayScene::State {
   }
 };
 
-RayScene::RayScene(const Mesh& mesh) : state_(std::make_unique<State>()) {
+RayScene::RayScene(const Mesh& mesh, const RigidTransform& to_world)
+    : state_(std::make_unique<State>()) {
   validate_mesh(mesh, "ray scene");
   if (mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max() - 1U ||
       mesh.positions_m.size() > std::numeric_limits<std::uint32_t>::max() - 1U)
     throw rv::Error("ray scene: more than 2^32 - 2 triangles or vertices, Embree's index limit");
   State& s = *state_;
   s.mesh = &mesh;
+  s.to_world = to_world;
+  for (const Vec3& v :
+       {to_world.translation_m, to_world.axes[0], to_world.axes[1], to_world.axes[2]})
+    if (!finite(v))
+      throw rv::Error(rv::ErrorContext{.field = "placement", .expected = "finite"},
+                      "ray scene: bad placement");
 
-  // Bounds from the mesh in double (all vertices, as Bounds documents the mesh's extent).
-  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-          std::numeric_limits<double>::infinity()};
-  Vec3 hi = -lo;
+  // Bounds in double (all vertices, as Bounds documents the mesh's extent), in both frames.
+  const double inf = std::numeric_limits<double>::infinity();
+  Vec3 lo{inf, inf, inf}, hi = -lo, wlo = lo, whi = hi;
   for (std::uint32_t i = 0; i < mesh.positions_m.size(); ++i) {
     const Vec3 p = vertex(mesh, i);
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    const Vec3 w = to_world.point_to_world(p);
+    wlo = {std::min(wlo.x, w.x), std::min(wlo.y, w.y), std::min(wlo.z, w.z)};
+    whi = {std::max(whi.x, w.x), std::max(whi.y, w.y), std::max(whi.z, w.z)};
   }
-  s.bounds = {lo, hi};
+  s.local_bounds = {lo, hi};
+  s.bounds = {wlo, whi};
+  s.vertex_spacing = float_spacing_m(std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z),
+                                               std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)}));
 
   // Degenerate: the cross product of the edges is exactly zero in double (the edges of float
   // vertices are exact in double, so this is zero area up to one rounding of the products).
@@ -210,17 +226,75 @@ void fill_ray(RTCRay& ray, const Vec3& origin, const Vec3& direction, double t_n
 
 }  // namespace
 
+namespace {
+// The ray's entry into the (slightly enlarged) local box, as a distance along it: Embree then
+// starts there, so a camera 3 km away does not put its float rounding (~2e-4 m) into the
+// hit. Empty when the ray misses the box within [t_near, t_far] (slab test, Kay & Kajiya
+// 1986).
+std::optional<double> box_entry(const Vec3& o, const Vec3& d, const Bounds& box, double t_near,
+                                double t_far) {
+  const Vec3 margin = (box.upper_m - box.lower_m) * 1e-6 + Vec3{1e-6, 1e-6, 1e-6};
+  const double ov[3] = {o.x, o.y, o.z}, dv[3] = {d.x, d.y, d.z};
+  const double lo[3] = {box.lower_m.x - margin.x, box.lower_m.y - margin.y,
+                        box.lower_m.z - margin.z};
+  const double hi[3] = {box.upper_m.x + margin.x, box.upper_m.y + margin.y,
+                        box.upper_m.z + margin.z};
+  double t0 = t_near, t1 = t_far;
+  for (int a = 0; a < 3; ++a) {
+    if (dv[a] == 0.0) {
+      if (ov[a] < lo[a] || ov[a] > hi[a])
+        return std::nullopt;
+      continue;
+    }
+    double ta = (lo[a] - ov[a]) / dv[a], tb = (hi[a] - ov[a]) / dv[a];
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1)
+      return std::nullopt;
+  }
+  return t0;
+}
+
+// Where Embree's float ray starts: at the box entry, backed off by a little more than the
+// box's float rounding so the entry face itself is never skipped.
+struct LocalRay {
+  Vec3 origin, direction;
+  double shift = 0;  // world t = shift + local t
+  double t_near = 0, t_far = 0;
+};
+std::optional<LocalRay> local_ray(const RigidTransform& to_world, const Bounds& box,
+                                  const Vec3& origin, const Vec3& direction, double t_near,
+                                  double t_far) {
+  LocalRay r{to_world.point_to_local(origin), to_world.direction_to_local(direction)};
+  const auto entry = box_entry(r.origin, r.direction, box, t_near, t_far);
+  if (!entry)
+    return std::nullopt;
+  const double size = norm(box.upper_m - box.lower_m);
+  r.shift = std::max(0.0, *entry - (1e-3 * size + 1e-3));
+  r.origin = r.origin + r.direction * r.shift;
+  r.t_near = std::max(0.0, t_near - r.shift);
+  r.t_far = t_far - r.shift;
+  return r;
+}
+}  // namespace
+
 RayHit RayScene::intersect(const Vec3& origin, const Vec3& direction, double t_near, double t_far) const {
   check_ray(origin, direction, t_near, t_far);
+  RayHit hit;
+  const auto ray =
+      local_ray(state_->to_world, state_->local_bounds, origin, direction, t_near, t_far);
+  if (!ray)
+    return hit;
   RTCRayHit rh{};
-  fill_ray(rh.ray, origin, direction, t_near, t_far);
+  fill_ray(rh.ray, ray->origin, ray->direction, ray->t_near, ray->t_far);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcIntersect1(state_->scene, &context, &rh);
-  RayHit hit;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
   const Mesh& mesh = *state_->mesh;
   hit.hit = true;
@@ -230,20 +304,27 @@ RayHit RayScene::intersect(const Vec3& origin, const Vec3& direction, double t_n
   const auto& tri = mesh.triangles[hit.triangle];
   const Vec3 p0 = vertex(mesh, tri[0]);
   const Vec3 n = normalized(cross(vertex(mesh, tri[1]) - p0, vertex(mesh, tri[2]) - p0));
-  hit.geometric_normal = n;
-  // Embree's t is float (relative error ~6e-8, 0.6 µm at 10 m); the ray-plane distance in
-  // double, t = (p0 − o)·n / (d·n), is exact to ~1e-15 relative and keeps shadow-ray offsets
-  // small. Near grazing incidence (|d·n| < 1e-3) the plane solve loses more than float does,
-  // so Embree's value is kept there.
-  const double dn = dot(direction, n);
-  hit.t = std::abs(dn) >= 1e-3 ? dot(p0 - origin, n) / dn : static_cast<double>(rh.ray.tfar);
+  hit.geometric_normal = state_->to_world.direction_to_world(n);
+  // Embree's t is float (relative error ~6e-8 of the distance from its origin, which is the
+  // box entry); the ray-plane distance in double, t = (p0 − o)·n / (d·n) in the mesh's frame
+  // from the ray's own origin, is exact to ~1e-15 relative and keeps shadow-ray offsets
+  // small. Near grazing incidence (|d·n| < 1e-3) the plane solve loses more than float
+  // does, so Embree's value is kept there.
+  const Vec3 o = state_->to_world.point_to_local(origin);
+  const double dn = dot(ray->direction, n);
+  hit.t =
+      std::abs(dn) >= 1e-3 ? dot(p0 - o, n) / dn : ray->shift + static_cast<double>(rh.ray.tfar);
   return hit;
 }
 
 bool RayScene::occluded(const Vec3& origin, const Vec3& direction, double t_near, double t_far) const {
   check_ray(origin, direction, t_near, t_far);
+  const auto local =
+      local_ray(state_->to_world, state_->local_bounds, origin, direction, t_near, t_far);
+  if (!local)
+    return false;
   RTCRay ray{};
-  fill_ray(ray, origin, direction, t_near, t_far);
+  fill_ray(ray, local->origin, local->direction, local->t_near, local->t_far);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcOccluded1(state_->scene, &context, &ray);
@@ -252,7 +333,16 @@ bool RayScene::occluded(const Vec3& origin, const Vec3& direction, double t_near
 }
 
 const Mesh& RayScene::mesh() const noexcept { return *state_->mesh; }
+const RigidTransform& RayScene::to_world() const noexcept {
+  return state_->to_world;
+}
 Bounds RayScene::bounds_m() const noexcept { return state_->bounds; }
+Bounds RayScene::local_bounds_m() const noexcept {
+  return state_->local_bounds;
+}
+double RayScene::vertex_spacing_m() const noexcept {
+  return state_->vertex_spacing;
+}
 std::size_t RayScene::degenerate_triangle_count() const noexcept { return state_->degenerate; }
 
 }  // namespace rv::geometry

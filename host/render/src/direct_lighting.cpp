@@ -21,8 +21,8 @@ double sun_pdf_sr(const BandGroup& group) { return group.sun ? 1.0 / group.sun->
 LightUniforms stratified_light_uniforms(const StratifiedIndex& index) {
   LightUniforms out{};
   for (std::uint64_t pair = 0; pair < 3; ++pair) {
-    // One sequence per pixel and pair, independent of the jitter's (integrator.cpp).
-    RandomStream seeds(index.pixel, index.seed, 0xC0FFEE00ull + pair);
+    // One sequence per pixel, half and pair, independent of the jitter's (integrator.cpp).
+    RandomStream seeds(index.pixel, index.seed, 0xC0FFEE00ull + pair + 16ull * index.half);
     const Point2 p = stratified_point(index.sample, static_cast<std::uint64_t>(seeds.uniform() * 0x1.0p53));
     out.u[2 * pair] = p.x;
     out.u[2 * pair + 1] = p.y;
@@ -48,7 +48,7 @@ void add_direct_light(const RenderScene& scene, std::size_t group_index, const S
   const double* exact = nullptr;
   if (cv != nullptr && environment != nullptr)
     if (const auto* lambert = dynamic_cast<const brdf::LambertianBrdf*>(&coating)) {
-      exact = cv->irradiance(group_index, point.normal);
+      exact = cv->irradiance(group_index, point.triangle, point.normal);
       if (exact != nullptr)
         for (std::size_t k = 0; k < bands.size(); ++k)
           out[bands[k]] += lambert->reflectance()[bands[k]] * std::numbers::inv_pi * exact[k];

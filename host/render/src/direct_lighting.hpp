@@ -33,9 +33,12 @@ struct LightUniforms {
 // Which stratified sample a camera ray is: its pixel, the render's seed and the sample's
 // index in the pixel. The light uniforms of the hit are each pair's own scrambled
 // (0, 2)-sequence at that index (stratified_point, one seed per pixel and pair).
+// `half` is which of the pixel's two independently scrambled halves the sample belongs to
+// (integrator.cpp's error estimate), `sample` its index within that half.
 struct StratifiedIndex {
   std::uint64_t pixel, seed;
   std::uint32_t sample;
+  std::uint32_t half = 0;
 };
 LightUniforms stratified_light_uniforms(const StratifiedIndex& index);
 

@@ -3,6 +3,18 @@
 // error-against-time record after each pass. Rows are handed to threads through an atomic
 // counter; every pixel sample draws from its own counter-based stream, so the image does not
 // depend on the thread count.
+//
+// The error estimate (issue 21). A pixel's samples are stratified ((0, 2)-sequences), so the
+// variance of its mean is well below s²/n, the independent-sample formula: that formula
+// overstated the error measured against another seed 1.9–2.6×. The samples of a pixel are
+// therefore dealt alternately into two halves, each its own independently scrambled
+// stratified sequence, and the image's error is estimated from the difference of the two
+// half-means: E[(m_A − m_B)² / 4] = Var((m_A + m_B) / 2) for independent, identically
+// distributed halves, summed over the covered pixels (the "dual buffer" of Rousselle, Knaus &
+// Zwicker 2012, "Adaptive rendering with non-local means filtering", §3; the replicate
+// variance of randomised quasi-Monte Carlo, Owen 2013, §17.2). Each pixel's σ is its own
+// s²/n scaled by the band's ratio of that estimate to Σ s²/n (the stratification gain), so
+// the σ plane stays smooth and sums to the honest image error.
 #include "rv/render/integrator.hpp"
 
 #include <algorithm>
@@ -14,6 +26,7 @@
 
 #include "direct_lighting.hpp"
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
 #include "rv/core/progress.hpp"
 
 namespace rv::render {
@@ -40,8 +53,7 @@ void check_scene(const RenderScene& scene) {
 }
 
 unsigned thread_count(const RenderSettings& settings) {
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  return settings.threads == 0 ? hardware : settings.threads;
+  return resolve_threads(settings.threads);
 }
 
 // Runs body(row) for every row on `threads` threads.
@@ -64,54 +76,94 @@ void parallel_rows(std::size_t rows, unsigned threads, ProgressReporter* progres
   if (progress != nullptr) progress->update(progress_base + rows);
 }
 
-// Per-pixel running sums of the sample values (0 for samples that miss the vehicle).
+// Per-pixel running sums of the sample values (0 for samples that miss the vehicle), for the
+// whole pixel and for its first half (samples 0, 2, 4, …; the second half is the rest).
 struct Accumulator {
   Accumulator(std::size_t pixels, std::size_t band_count)
-      : bands(band_count), sum(pixels * band_count, 0.0), sum_squares(pixels * band_count, 0.0), hits(pixels, 0),
-        samples(pixels, 0) {}
+      : bands(band_count),
+        sum(pixels * band_count, 0.0),
+        sum_squares(pixels * band_count, 0.0),
+        sum_a(pixels * band_count, 0.0),
+        hits(pixels, 0),
+        samples(pixels, 0),
+        samples_a(pixels, 0) {}
   std::size_t bands;
-  std::vector<double> sum, sum_squares;
-  std::vector<std::size_t> hits, samples;
+  std::vector<double> sum, sum_squares, sum_a;
+  std::vector<std::size_t> hits, samples, samples_a;
 
-  void add(std::size_t pixel, std::span<const double> value, bool hit) {
+  void add(std::size_t pixel, std::span<const double> value, bool hit, bool first_half) {
     ++samples[pixel];
+    if (first_half)
+      ++samples_a[pixel];
     if (!hit) return;
     ++hits[pixel];
     for (std::size_t b = 0; b < bands; ++b) {
       sum[pixel * bands + b] += value[b];
       sum_squares[pixel * bands + b] += value[b] * value[b];
+      if (first_half)
+        sum_a[pixel * bands + b] += value[b];
     }
   }
   double mean(std::size_t pixel, std::size_t band) const {
     return samples[pixel] > 0 ? sum[pixel * bands + band] / static_cast<double>(samples[pixel]) : 0.0;
   }
-  // Variance of the pixel mean: s² / n with s² the unbiased sample variance.
-  double variance_of_mean(std::size_t pixel, std::size_t band) const {
+  // Variance of the pixel mean as if its samples were independent: s² / n.
+  double independent_variance_of_mean(std::size_t pixel, std::size_t band) const {
     const double n = static_cast<double>(samples[pixel]);
     if (n < 2) return 0.0;
     const double m = sum[pixel * bands + band] / n;
     const double s2 = std::max(0.0, (sum_squares[pixel * bands + band] - n * m * m) / (n - 1.0));
     return s2 / n;
   }
+  // (m_A − m_B)² / 4, or empty while a half has no sample or the halves differ in size.
+  std::optional<double> half_difference_variance(std::size_t pixel, std::size_t band) const {
+    const std::size_t na = samples_a[pixel], nb = samples[pixel] - samples_a[pixel];
+    if (na == 0 || na != nb)
+      return std::nullopt;
+    const double a = sum_a[pixel * bands + band], all = sum[pixel * bands + band];
+    const double d = a / static_cast<double>(na) - (all - a) / static_cast<double>(nb);
+    return 0.25 * d * d;
+  }
 };
 
-std::vector<double> relative_errors(const Accumulator& acc) {
-  std::vector<double> errors(acc.bands, 0.0);
+// Per band: the image's relative RMS error from the two halves, sqrt(Σ (m_A − m_B)²/4 / Σ μ²)
+// over covered pixels, and the stratification gain Σ (m_A − m_B)²/4 / Σ s²/n (1 when s²/n
+// sums to zero). Without two equal halves (one sample per pixel) the error is unknown: NaN.
+struct ErrorEstimate {
+  std::vector<double> relative_error, independent_relative_error, gain;
+};
+ErrorEstimate estimate_errors(const Accumulator& acc) {
+  ErrorEstimate e{std::vector<double>(acc.bands, 0.0), std::vector<double>(acc.bands, 0.0),
+                  std::vector<double>(acc.bands, 1.0)};
   for (std::size_t b = 0; b < acc.bands; ++b) {
-    double signal = 0, noise = 0;
+    double signal = 0, independent = 0, halves = 0;
+    bool known = true;
     for (std::size_t p = 0; p < acc.samples.size(); ++p) {
       if (acc.hits[p] == 0) continue;
       const double m = acc.mean(p, b);
       signal += m * m;
-      noise += acc.variance_of_mean(p, b);
+      independent += acc.independent_variance_of_mean(p, b);
+      const auto h = acc.half_difference_variance(p, b);
+      if (!h)
+        known = false;
+      else
+        halves += *h;
     }
-    errors[b] = signal > 0 ? std::sqrt(noise / signal) : 0.0;
+    e.relative_error[b] = !known       ? std::numeric_limits<double>::quiet_NaN()
+                          : signal > 0 ? std::sqrt(halves / signal)
+                                       : 0.0;
+    e.independent_relative_error[b] = signal > 0 ? std::sqrt(independent / signal) : 0.0;
+    e.gain[b] = known && independent > 0 ? halves / independent : 1.0;
   }
-  return errors;
+  return e;
 }
 
-image::RadianceImage make_image(const RenderScene& scene, const PinholeCamera& camera, const Accumulator& acc,
-                                bool with_sigma) {
+// The image: per band the pixel means, negative ones (the control variate subtracts the light
+// the vehicle blocks, and a noisy estimate can exceed the exact term) clamped to zero and
+// counted, and σ = sqrt(gain · s²/n) per pixel.
+image::RadianceImage make_image(const RenderScene& scene, const PinholeCamera& camera,
+                                const Accumulator& acc, const std::vector<double>* gain,
+                                std::size_t& clamped) {
   std::vector<image::BandInfo> bands;
   for (std::size_t b = 0; b < scene.band_names.size(); ++b)
     bands.push_back({.name = scene.band_names[b],
@@ -121,14 +173,21 @@ image::RadianceImage make_image(const RenderScene& scene, const PinholeCamera& c
   std::vector<float> coverage(image.pixel_count());
   for (std::size_t p = 0; p < image.pixel_count(); ++p)
     coverage[p] = acc.samples[p] > 0 ? static_cast<float>(double(acc.hits[p]) / double(acc.samples[p])) : 0.0f;
+  clamped = 0;
   for (std::size_t b = 0; b < bands.size(); ++b) {
     auto& plane = image.plane(b);
     std::vector<float> sigma(image.pixel_count());
     for (std::size_t p = 0; p < image.pixel_count(); ++p) {
-      plane[p] = static_cast<float>(acc.mean(p, b));
-      sigma[p] = static_cast<float>(std::sqrt(acc.variance_of_mean(p, b)));
+      const double mean = acc.mean(p, b);
+      if (mean < 0.0)
+        ++clamped;
+      plane[p] = static_cast<float>(std::max(0.0, mean));
+      if (gain != nullptr)
+        sigma[p] =
+            static_cast<float>(std::sqrt((*gain)[b] * acc.independent_variance_of_mean(p, b)));
     }
-    if (with_sigma) image.set_extra_plane("sigma." + bands[b].name, std::move(sigma));
+    if (gain != nullptr)
+      image.set_extra_plane("sigma." + bands[b].name, std::move(sigma));
   }
   image.set_extra_plane("coverage", std::move(coverage));
   return image;
@@ -164,38 +223,54 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
   std::atomic<std::size_t> rays{0};
   std::size_t done_spp = 0;
   const std::optional<detail::LambertianControlVariate> cv =
-      settings.control_variate ? std::optional<detail::LambertianControlVariate>(std::in_place, scene, threads)
-                               : std::nullopt;
+      settings.control_variate
+          ? std::optional<detail::LambertianControlVariate>(std::in_place, scene, &camera, threads)
+          : std::nullopt;
   const detail::LambertianControlVariate* cv_ptr = cv ? &*cv : nullptr;
+  if (cv) {
+    const auto& st = cv->stats();
+    result.control_variate = ControlVariateReport{.triangles = st.triangles,
+                                                  .distinct_normals = st.distinct_normals,
+                                                  .table_entries = st.table_entries,
+                                                  .covered_weight = st.covered_weight,
+                                                  .setup_s = st.setup_s};
+  }
   // The vehicle's box, a little enlarged so that rounding never loses a grazing hit.
   geometry::Bounds box = scene.rays->bounds_m();
   const Vec3 margin = (box.upper_m - box.lower_m) * 1e-6 + Vec3{1e-6, 1e-6, 1e-6};
   box.lower_m = box.lower_m - margin;
   box.upper_m = box.upper_m + margin;
+  result.setup_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const auto sampling_start = Clock::now();
   std::optional<ProgressReporter> progress;
   if (settings.progress) progress.emplace("render", settings.max_spp * height);
+  std::vector<double> gain(bands, 1.0);
   while (done_spp < settings.max_spp) {
-    const std::size_t target = std::min(settings.max_spp, std::max<std::size_t>(1, 2 * done_spp));
+    // Passes of 2, 4, 8, … samples: both halves of a pixel always hold as many.
+    const std::size_t target = std::min(settings.max_spp, std::max<std::size_t>(2, 2 * done_spp));
     parallel_rows(height, threads, progress ? &*progress : nullptr, done_spp * height, [&](std::size_t y) {
       detail::Scratch scratch(bands);
       std::vector<double> value(bands);
       std::size_t local_rays = 0;
       for (std::size_t x = 0; x < width; ++x) {
         const std::size_t pixel = y * width + x;
-        // The pixel's own scrambled sequence for the jitter (fixed across passes).
-        const std::uint64_t jitter_seed = mix_seed(pixel, settings.seed, 0);
+        // Each half's own scrambled sequence for the jitter (fixed across passes).
+        const std::uint64_t jitter_seed[2] = {mix_seed(pixel, settings.seed, 0),
+                                              mix_seed(pixel, settings.seed, 1)};
         for (std::size_t s = done_spp; s < target; ++s) {
+          const std::uint32_t half = static_cast<std::uint32_t>(s & 1u);
+          const auto index = static_cast<std::uint32_t>(s >> 1u);
           RandomStream random(pixel, s, settings.seed);
-          const Point2 jitter = stratified_point(static_cast<std::uint32_t>(s), jitter_seed);
+          const Point2 jitter = stratified_point(index, jitter_seed[half]);
           const Vec3 d = camera.ray_direction(static_cast<double>(x) + jitter.x, static_cast<double>(y) + jitter.y);
           if (!meets_box(camera.position_m(), d, box)) {
-            acc.add(pixel, value, false);
+            acc.add(pixel, value, false, half == 0);
             continue;
           }
-          const detail::StratifiedIndex strata{pixel, settings.seed, static_cast<std::uint32_t>(s)};
+          const detail::StratifiedIndex strata{pixel, settings.seed, index, half};
           const bool hit = detail::estimate_camera_ray(scene, camera.position_m(), d, random, scratch, value,
                                                        local_rays, cv_ptr, &strata);
-          acc.add(pixel, value, hit);
+          acc.add(pixel, value, hit, half == 0);
         }
       }
       rays += local_rays;
@@ -203,8 +278,11 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
     if (progress) progress->update(target * height);
     done_spp = target;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    result.convergence.push_back({done_spp, elapsed, relative_errors(acc)});
-    const auto& errors = result.convergence.back().relative_error;
+    const ErrorEstimate estimate = estimate_errors(acc);
+    gain = estimate.gain;
+    result.convergence.push_back(
+        {done_spp, elapsed, estimate.relative_error, estimate.independent_relative_error});
+    const auto& errors = estimate.relative_error;
     if (settings.target_error && done_spp >= 4 &&
         std::all_of(errors.begin(), errors.end(), [&](double e) { return e <= *settings.target_error; })) {
       result.stop_reason = "target error reached";
@@ -218,9 +296,11 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
   if (result.stop_reason.empty()) result.stop_reason = "sample count reached";
   if (progress) progress->finish();
   result.spp = done_spp;
+  result.sampling_s = std::chrono::duration<double>(Clock::now() - sampling_start).count();
   result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.rays_traced = rays;
-  result.image = make_image(scene, camera, acc, true);
+  result.stratification_gain = gain;
+  result.image = make_image(scene, camera, acc, &gain, result.negative_means_clamped);
   return result;
 }
 
@@ -242,8 +322,9 @@ RenderResult render_reference(const RenderScene& scene, const PinholeCamera& cam
           const double sx = static_cast<double>(x) + (static_cast<double>(i) + 0.5) / static_cast<double>(g);
           const double sy = static_cast<double>(y) + (static_cast<double>(j) + 0.5) / static_cast<double>(g);
           const auto value = quadrature.radiance(camera.position_m(), camera.ray_direction(sx, sy), local_rays);
-          acc.add(y * width + x, value ? std::span<const double>(*value) : std::span<const double>(zero),
-                  value.has_value());
+          acc.add(y * width + x,
+                  value ? std::span<const double>(*value) : std::span<const double>(zero),
+                  value.has_value(), false);
         }
     rays += local_rays;
   });
@@ -251,10 +332,12 @@ RenderResult render_reference(const RenderScene& scene, const PinholeCamera& cam
   RenderResult result;
   result.spp = g * g;
   result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-  result.convergence.push_back({result.spp, result.elapsed_s, std::vector<double>(bands, 0.0)});
+  result.sampling_s = result.elapsed_s;
+  result.convergence.push_back({result.spp, result.elapsed_s, std::vector<double>(bands, 0.0),
+                                std::vector<double>(bands, 0.0)});
   result.stop_reason = "deterministic quadrature";
   result.rays_traced = rays;
-  result.image = make_image(scene, camera, acc, false);
+  result.image = make_image(scene, camera, acc, nullptr, result.negative_means_clamped);
   return result;
 }
 }  // namespace
@@ -274,7 +357,9 @@ std::optional<RayEstimate> sampled_radiance(const RenderScene& scene, const Vec3
   std::vector<double> value(bands), sum(bands, 0.0), sum_squares(bands, 0.0);
   std::size_t rays = 0;
   const std::optional<detail::LambertianControlVariate> cv =
-      control_variate ? std::optional<detail::LambertianControlVariate>(std::in_place, scene, 1u) : std::nullopt;
+      control_variate
+          ? std::optional<detail::LambertianControlVariate>(std::in_place, scene, nullptr, 1u)
+          : std::nullopt;
   for (std::size_t s = 0; s < samples; ++s) {
     RandomStream random(seed, s, 1);
     if (!detail::estimate_camera_ray(scene, origin, direction, random, scratch, value, rays, cv ? &*cv : nullptr))

@@ -7,43 +7,67 @@
 // that sees the whole field unobstructed gets its map term with no noise at all (the
 // classical control variate, e.g. Owen, "Monte Carlo theory, methods and examples", §8.9;
 // its use for known irradiance in rendering: Lafortune & Willems 1994, "The ambient term as
-// a variance reducing technique for Monte Carlo ray tracing"). E is precomputed for the
-// mesh's distinct facet normals (both sides), keyed by the normal rounded to 2⁻¹³ (1.2e-4:
-// the float vertices of a finely subdivided flat face scatter its triangles' normals by
-// ~1e-5, and they must share one entry). A normal within that of a table entry uses the
-// entry's E — an error of at most ~1e-4 of the map term, far below the sampling error
-// (docs/reference/renderer.md). A normal not in the table (a curved mesh with more than
-// kMaxNormals distinct ones: the most frequent are kept) is estimated without the control
-// variate, which stays unbiased.
+// a variance reducing technique for Monte Carlo ray tracing").
+//
+// The table (issue 21). Normals are taken in the mesh's own frame (RayScene's placement
+// rotates them into the world in double), so a flat face's triangles share one normal
+// wherever and however the vehicle is placed; they are merged when they round to the same
+// point of a 2⁻¹³ grid (1.2e-4: a finely subdivided flat face's float vertices scatter its
+// normals by ~1e-7 in its own frame), the entry's E then being used for all of them — an
+// error of at most ~1e-4 of the map term, far below the sampling error
+// (docs/reference/renderer.md). Each distinct normal and side is weighted by the solid angle
+// its triangles subtend at the camera (zero outside the image or facing away), and E is
+// computed for the heaviest ones until they hold all but `uncovered` of the total weight or
+// `max_entries` is reached: a curved mesh with more distinct normals than that keeps the
+// control variate where most of the image is, and the rest of its facets are estimated
+// without it, which stays unbiased (more noise, no bias: the bound degrades gracefully).
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
+#include "rv/render/pinhole_camera.hpp"
 #include "rv/render/render_scene.hpp"
 
 namespace rv::render::detail {
 
+struct ControlVariateOptions {
+  std::size_t max_entries = 4096;  // normals × sides with an exact E
+  double uncovered = 1e-4;         // stop once this share of the camera-weighted facets is left
+};
+
+struct ControlVariateStats {
+  std::size_t triangles = 0;
+  std::size_t distinct_normals = 0;  // after merging, one per side seen
+  std::size_t table_entries = 0;     // normals × sides with an exact E
+  double covered_weight = 0;         // share of the camera's facet solid angle the table holds
+  double setup_s = 0;
+};
+
 class LambertianControlVariate {
  public:
-  static constexpr std::size_t kMaxNormals = 1024;
-  LambertianControlVariate(const RenderScene& scene, unsigned threads);
+  // camera null: every normal and both sides weighted by area (single-ray validations).
+  LambertianControlVariate(const RenderScene& scene, const PinholeCamera* camera, unsigned threads,
+                           const ControlVariateOptions& options = {});
 
-  // E(n) per band of the group (in the group's band order), or null.
-  const double* irradiance(std::size_t group, const Vec3& normal) const noexcept;
-  std::size_t normal_count() const noexcept { return normals_; }
+  // E(n) per band of the group (in the group's band order) for the side of `triangle` that
+  // `facing_normal` (world frame) points out of, or null when the table has no entry for it.
+  const double* irradiance(std::size_t group, std::uint32_t triangle,
+                           const Vec3& facing_normal) const noexcept;
+  const ControlVariateStats& stats() const noexcept { return stats_; }
 
  private:
-  struct Key {
-    std::int32_t x, y, z;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const noexcept;
-  };
-  static Key key_of(const Vec3& n) noexcept;
-  std::vector<std::unordered_map<Key, std::vector<double>, KeyHash>> groups_;
-  std::size_t normals_ = 0;
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  // Per triangle: its merged normal (index into normals_), or kNone for a degenerate one.
+  std::vector<std::uint32_t> normal_of_triangle_;
+  std::vector<Vec3> normals_;  // world frame, the winding side
+  // Per normal and side (2 k: along the normal, 2 k + 1: against it): index into values_, or kNone.
+  std::vector<std::uint32_t> entry_;
+  std::size_t groups_ = 0;
+  std::vector<std::size_t> group_offset_;  // per group: first value of an entry's block
+  std::size_t values_per_entry_ = 0;
+  std::vector<double> values_;  // per entry: every group's bands
+  std::vector<bool> group_has_field_;
+  ControlVariateStats stats_;
 };
 
 }  // namespace rv::render::detail

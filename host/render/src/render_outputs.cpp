@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <unistd.h>
 
@@ -38,6 +39,21 @@ image::RadianceImage calibrated_srgb(const image::RadianceImage& render, const c
 
 namespace {
 
+// The camera's horizontal field of view: the scene's, or for a window of intrinsics (a
+// composite's render) the angle its columns span, atan(cx / fx) + atan((w − cx) / fx).
+double horizontal_fov_deg(const CameraSpec& camera) {
+  if (!camera.intrinsics)
+    return camera.fov_deg;
+  const auto& k = *camera.intrinsics;
+  const double w = static_cast<double>(camera.width_px);
+  return (std::atan(k.cx_px / k.fx_px) + std::atan((w - k.cx_px) / k.fx_px)) * 180.0 /
+         std::numbers::pi;
+}
+
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json band_statistics(const RenderResult& result) {
   nlohmann::json bands = nlohmann::json::object();
   const auto& coverage = result.image.extra_plane("coverage");
@@ -49,7 +65,15 @@ nlohmann::json band_statistics(const RenderResult& result) {
     bands[result.image.bands()[b].name] = {
         {"unit", result.image.bands()[b].unit},
         {"mean_radiance_on_vehicle", covered > 0 ? sum / covered : 0.0},
-        {"relative_rms_error", result.convergence.empty() ? 0.0 : result.convergence.back().relative_error[b]}};
+        {"relative_rms_error", result.convergence.empty()
+                                   ? nlohmann::json(0.0)
+                                   : finite_or_null(result.convergence.back().relative_error[b])},
+        {"independent_samples_relative_rms_error",
+         result.convergence.empty()
+             ? nlohmann::json(0.0)
+             : finite_or_null(result.convergence.back().independent_relative_error[b])}};
+    if (b < result.stratification_gain.size())
+      bands[result.image.bands()[b].name]["stratification_gain"] = result.stratification_gain[b];
   }
   return {{"covered_pixels", covered}, {"bands", bands}};
 }
@@ -126,20 +150,39 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
   j["bundle"] = d.bundle.string();
   j["plan"] = scene.plan().to_json();
   j["facts"] = scene.facts();
-  j["camera"] = {{"position_m", {d.camera.position_m.x, d.camera.position_m.y, d.camera.position_m.z}},
-                 {"look_at_m", {d.camera.look_at_m.x, d.camera.look_at_m.y, d.camera.look_at_m.z}},
-                 {"fov_deg", d.camera.fov_deg},
-                 {"width_px", d.camera.width_px},
-                 {"height_px", d.camera.height_px}};
+  j["camera"] = {
+      {"position_m", {d.camera.position_m.x, d.camera.position_m.y, d.camera.position_m.z}},
+      {"look_at_m", {d.camera.look_at_m.x, d.camera.look_at_m.y, d.camera.look_at_m.z}},
+      {"fov_deg", horizontal_fov_deg(d.camera)},
+      {"width_px", d.camera.width_px},
+      {"height_px", d.camera.height_px}};
   if (d.camera.intrinsics)
     j["camera"]["intrinsics_px"] = {{"fx", d.camera.intrinsics->fx_px}, {"fy", d.camera.intrinsics->fy_px},
                                     {"cx", d.camera.intrinsics->cx_px}, {"cy", d.camera.intrinsics->cy_px}};
-  j["run"] = {{"mode", d.settings.mode == RenderMode::reference ? "reference" : "sampled"},
-              {"spp", result.spp},
-              {"stop_reason", result.stop_reason},
-              {"elapsed_s", result.elapsed_s},
-              {"rays_traced", result.rays_traced},
-              {"rays_per_s", result.elapsed_s > 0 ? double(result.rays_traced) / result.elapsed_s : 0.0}};
+  j["run"] = {
+      {"mode", d.settings.mode == RenderMode::reference ? "reference" : "sampled"},
+      {"spp", result.spp},
+      {"stop_reason", result.stop_reason},
+      {"elapsed_s", result.elapsed_s},
+      {"setup_s", result.setup_s},
+      {"sampling_s", result.sampling_s},
+      {"rays_traced", result.rays_traced},
+      // Over the sample passes only: the setup traces no ray.
+      {"rays_per_s", result.sampling_s > 0 ? double(result.rays_traced) / result.sampling_s : 0.0},
+      {"negative_means_clamped", result.negative_means_clamped}};
+  if (d.settings.mode == RenderMode::sampled)
+    j["run"]["error_estimate"] =
+        "two independently stratified halves per pixel: Σ (m_A − m_B)² / 4 over Σ μ²";
+  if (result.control_variate) {
+    const ControlVariateReport& cv = *result.control_variate;
+    j["run"]["control_variate"] = {{"triangles", cv.triangles},
+                                   {"distinct_normals_seen", cv.distinct_normals},
+                                   {"table_entries", cv.table_entries},
+                                   {"covered_weight", cv.covered_weight},
+                                   {"setup_s", cv.setup_s}};
+  } else {
+    j["run"]["control_variate"] = nullptr;
+  }
   j["image"] = band_statistics(result);
   nlohmann::json written = nlohmann::json::object();
 
@@ -210,6 +253,10 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
     nlohmann::json per_band = nlohmann::json::object();
     for (std::size_t b = 0; b < names.size(); ++b) curves[b].name = names[b];
     for (const auto& c : result.convergence) {
+      // A pass with one sample per pixel has no error estimate (two halves are needed).
+      if (!std::all_of(c.relative_error.begin(), c.relative_error.end(),
+                       [](double e) { return std::isfinite(e); }))
+        continue;
       const double worst = *std::max_element(c.relative_error.begin(), c.relative_error.end());
       report.points.push_back({"spp=" + std::to_string(c.spp), double(c.spp), worst, c.elapsed_s});
       for (std::size_t b = 0; b < names.size(); ++b) {

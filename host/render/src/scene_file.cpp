@@ -113,9 +113,14 @@ RenderSettings read_settings(const TomlTable& t, bool& interreflection) {
   RenderSettings s;
   s.mode = t.optional_choice("mode", "sampled", {"sampled", "reference"}) == "reference" ? RenderMode::reference
                                                                                          : RenderMode::sampled;
-  s.max_spp = static_cast<std::size_t>(t.optional_int("spp", 64, 1, 1 << 20));
+  const std::optional<std::int64_t> spp = t.optional_int("spp", 1, 1 << 20);
   s.time_limit_s = t.optional_double("time_s", NumberRange::positive(1e7, "s"));
   s.target_error = t.optional_double("target_error", NumberRange{0.0, 1.0, true, false, ""});
+  // A time or an error asked for decides, not the default sample count: the cap is lifted
+  // unless spp is given too (as on the command line).
+  s.max_spp =
+      spp ? static_cast<std::size_t>(*spp)
+          : (s.time_limit_s || s.target_error ? kLiftedSampleCap : RenderSettings{}.max_spp);
   s.threads = static_cast<unsigned>(t.optional_int("threads", 0, 0, 1024));
   s.seed = static_cast<std::uint64_t>(t.optional_int("seed", 0, 0, 1'000'000'000));
   s.control_variate = t.optional<bool>("control_variate", true);

@@ -14,6 +14,7 @@
 #include "rv/geometry/coating_map.hpp"
 #include "rv/geometry/mesh_io.hpp"
 #include "rv/geometry/ray_scene.hpp"
+#include "rv/geometry/rigid_transform.hpp"
 #include "rv/geometry/tank_model.hpp"
 #include "rv/image/exr_io.hpp"
 #include "rv/image/sidecar.hpp"
@@ -27,17 +28,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr const char* kLwirBand = "LWIR";
 constexpr const char* kLwirUnit = "W m-2 sr-1";
 constexpr std::size_t kUniformFieldHeight = 32;
-
-// Vehicle frame (x forward, y left, z up) to ENU for a heading ψ clockwise from north:
-// forward = (sin ψ, cos ψ, 0), left = (−cos ψ, sin ψ, 0).
-void place_in_world(geometry::Mesh& mesh, const Vec3& position_m, double heading_deg) {
-  const double s = std::sin(heading_deg * kDeg), c = std::cos(heading_deg * kDeg);
-  for (auto& p : mesh.positions_m) {
-    const double x = p[0], y = p[1], z = p[2];
-    p = {static_cast<float>(position_m.x + x * s - y * c), static_cast<float>(position_m.y + x * c + y * s),
-         static_cast<float>(position_m.z + z)};
-  }
-}
 
 // Per-triangle or per-vertex temperatures: a CSV with a header line "temperature_k" and one
 // value per line.
@@ -170,7 +160,8 @@ struct LoadedScene::State {
   SceneDescription description;
   ScenePlan plan;
   nlohmann::json facts = nlohmann::json::object();
-  geometry::Mesh mesh;
+  geometry::Mesh mesh;  // in the vehicle's own frame
+  geometry::RigidTransform to_world;
   std::unique_ptr<geometry::RayScene> rays;
   std::vector<std::unique_ptr<brdf::Brdf>> coatings;
   std::vector<const brdf::Brdf*> triangle_coating;  // null where the camouflage map decides
@@ -265,7 +256,11 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   } else {
     s.mesh = geometry::load_mesh(d.vehicle.mesh);
   }
-  place_in_world(s.mesh, d.vehicle.position_m, d.vehicle.heading_deg);
+  // The mesh keeps its own frame (its float vertices as precise as at the origin); the
+  // placement in the world is a rigid transform in double that the ray queries apply
+  // (rigid_transform.hpp): a vehicle kilometres out renders as one at the origin.
+  s.to_world =
+      geometry::RigidTransform::heading_placement(d.vehicle.position_m, d.vehicle.heading_deg);
   std::size_t facing_ground = 0;
   for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t) {
     const auto& tri = s.mesh.triangles[t];
@@ -273,7 +268,7 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
       const auto& v = s.mesh.positions_m[tri[static_cast<std::size_t>(k)]];
       return Vec3{v[0], v[1], v[2]};
     };
-    const Vec3 n = cross(p(1) - p(0), p(2) - p(0));
+    const Vec3 n = s.to_world.direction_to_world(cross(p(1) - p(0), p(2) - p(0)));
     const double length = norm(n);
     // A facet's hemisphere reaches below the horizon unless it faces straight up.
     if (length > 0 && n.z / length < 1.0 - 1e-9) ++facing_ground;
@@ -281,8 +276,9 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   {
     Vec3 lower{1e300, 1e300, 1e300}, upper{-1e300, -1e300, -1e300};
     for (const auto& v : s.mesh.positions_m) {
-      lower = {std::min(lower.x, double(v[0])), std::min(lower.y, double(v[1])), std::min(lower.z, double(v[2]))};
-      upper = {std::max(upper.x, double(v[0])), std::max(upper.y, double(v[1])), std::max(upper.z, double(v[2]))};
+      const Vec3 w = s.to_world.point_to_world({v[0], v[1], v[2]});
+      lower = {std::min(lower.x, w.x), std::min(lower.y, w.y), std::min(lower.z, w.z)};
+      upper = {std::max(upper.x, w.x), std::max(upper.y, w.y), std::max(upper.z, w.z)};
     }
     s.facts["bounds_m"] = {{"lower", {lower.x, lower.y, lower.z}}, {"upper", {upper.x, upper.y, upper.z}}};
   }
@@ -465,7 +461,7 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   }
 
   // The scene.
-  s.rays = std::make_unique<geometry::RayScene>(s.mesh);
+  s.rays = std::make_unique<geometry::RayScene>(s.mesh, s.to_world);
   RenderScene& scene = s.scene;
   scene.mesh = &s.mesh;
   scene.rays = s.rays.get();
@@ -488,8 +484,12 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
     scene.groups.push_back({.name = "lwir", .bands = {visible.size()}, .environment = &*s.lwir_field, .sun = std::nullopt,
                             .emission = s.emission ? &*s.emission : nullptr});
   scene.interreflection = d.interreflection;
+  // Secondary rays start off the surface by 1e-6 of the vehicle's size (at least 10 µm) and
+  // by at least 16 float spacings of its vertices (rigid_transform.hpp), which in the
+  // vehicle's own frame stays ~1e-4 m for a vehicle of 100 m.
   const auto bounds = s.rays->bounds_m();
-  scene.ray_offset_m = std::max(1e-5, 1e-6 * norm(bounds.upper_m - bounds.lower_m));
+  scene.ray_offset_m = std::max(
+      {1e-5, 1e-6 * norm(bounds.upper_m - bounds.lower_m), 16.0 * s.rays->vertex_spacing_m()});
   scene.clip_below_z_m = d.clip_below_z_m;
   if (d.camera.intrinsics)
     s.camera.emplace(d.camera.position_m, d.camera.look_at_m - d.camera.position_m, d.camera.up, *d.camera.intrinsics,

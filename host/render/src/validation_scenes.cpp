@@ -47,12 +47,16 @@ geometry::Mesh corner_mesh() {
   return mesh;
 }
 
-std::unique_ptr<OwnedScene> make_owned_scene(geometry::Mesh mesh, std::shared_ptr<const brdf::Brdf> coating,
-                                             std::unique_ptr<EnvironmentLight> field, std::vector<std::string> bands,
-                                             std::vector<std::string> units, std::unique_ptr<ThermalEmission> emission) {
+std::unique_ptr<OwnedScene> make_owned_scene(geometry::Mesh mesh,
+                                             std::shared_ptr<const brdf::Brdf> coating,
+                                             std::unique_ptr<EnvironmentLight> field,
+                                             std::vector<std::string> bands,
+                                             std::vector<std::string> units,
+                                             std::unique_ptr<ThermalEmission> emission,
+                                             const geometry::RigidTransform& to_world) {
   auto owned = std::make_unique<OwnedScene>();
   owned->mesh = std::move(mesh);
-  owned->rays = std::make_unique<geometry::RayScene>(owned->mesh);
+  owned->rays = std::make_unique<geometry::RayScene>(owned->mesh, to_world);
   owned->coating = std::move(coating);
   owned->field = std::move(field);
   owned->emission = std::move(emission);

@@ -18,7 +18,7 @@ geometry::Mesh facet_mesh(const Vec3& centre_m, const Vec3& normal, double size_
 // −y (4 triangles), for tests of self-shadowing and interreflection.
 geometry::Mesh corner_mesh();
 
-// A one-coating, one-group scene that owns its pieces.
+// A one-coating, one-group scene that owns its pieces; `to_world` places the mesh.
 struct OwnedScene {
   geometry::Mesh mesh;
   std::unique_ptr<geometry::RayScene> rays;
@@ -27,9 +27,12 @@ struct OwnedScene {
   std::unique_ptr<ThermalEmission> emission;
   RenderScene scene;
 };
-std::unique_ptr<OwnedScene> make_owned_scene(geometry::Mesh mesh, std::shared_ptr<const brdf::Brdf> coating,
-                                             std::unique_ptr<EnvironmentLight> field, std::vector<std::string> bands,
+std::unique_ptr<OwnedScene> make_owned_scene(geometry::Mesh mesh,
+                                             std::shared_ptr<const brdf::Brdf> coating,
+                                             std::unique_ptr<EnvironmentLight> field,
+                                             std::vector<std::string> bands,
                                              std::vector<std::string> units,
-                                             std::unique_ptr<ThermalEmission> emission = nullptr);
+                                             std::unique_ptr<ThermalEmission> emission = nullptr,
+                                             const geometry::RigidTransform& to_world = {});
 
 }  // namespace rv::render::detail

@@ -206,17 +206,34 @@ TEST_CASE("the image does not depend on the thread count, and the convergence re
   settings.threads = 2;
   const auto two = render::render(owned->scene, camera, settings);
   CHECK(one.image.plane(std::size_t{0}) == two.image.plane(std::size_t{0}));
-  REQUIRE(one.convergence.size() == 5);  // 1, 2, 4, 8, 16
+  REQUIRE(one.convergence.size() == 4);  // 2, 4, 8, 16: both halves of a pixel always full
   CHECK(one.convergence.back().spp == 16);
   CHECK(one.stop_reason == "sample count reached");
   // Error ∝ 1/√spp: from 4 to 16 samples it halves (within the estimate's own scatter).
-  const double ratio = one.convergence[4].relative_error[0] / one.convergence[2].relative_error[0];
+  const double ratio = one.convergence[3].relative_error[0] / one.convergence[1].relative_error[0];
   CHECK(ratio > 0.35);
   CHECK(ratio < 0.7);
-  settings.target_error = one.convergence[3].relative_error[0] * 1.0001;
+  settings.target_error = one.convergence[2].relative_error[0] * 1.0001;
   const auto stopped = render::render(owned->scene, camera, settings);
   CHECK(stopped.stop_reason == "target error reached");
   CHECK(stopped.spp == 8);
+}
+
+TEST_CASE("the stated error matches the scatter of independent seeds within ±20 % (issue 21)") {
+  // Diffuse (the control variate), Sandford–Robertson, GGX α = 0.005 under the tiny bright
+  // sun, and LWIR, at 8 and 32 spp: 8 seeds each (the jackknife puts the measurement itself
+  // within ~2–5 %).
+  const render::ErrorCalibration v = render::validate_error_estimate();
+  REQUIRE(v.rows.size() == 8);
+  for (const auto& r : v.rows) {
+    INFO(r.scene << " at " << r.spp << " spp: predicted " << r.predicted << ", measured "
+                 << r.measured << " ± " << r.measured_sigma);
+    CHECK(r.ratio >= 0.8);
+    CHECK(r.ratio <= 1.2);
+    // The independent-sample formula overstated it (the issue's 1.9–2.6×) on these scenes too.
+    CHECK(r.independent_predicted > 1.1 * r.measured);
+  }
+  CHECK(v.passed);
 }
 
 TEST_CASE("interreflection adds light in a concave corner and never more than the field allows") {

@@ -25,11 +25,15 @@ namespace rv::render {
 
 enum class RenderMode { sampled, reference };
 
+// The samples per pixel allowed when a time or a target error decides when to stop.
+inline constexpr std::size_t kLiftedSampleCap = std::size_t{1} << 16;
+
 struct RenderSettings {
   RenderMode mode = RenderMode::sampled;
   std::size_t max_spp = 64;                    // samples per pixel at most
   std::optional<double> time_limit_s{};        // stop after the pass that crosses it
-  std::optional<double> target_error{};        // stop when every band's estimate is below
+  std::optional<double> target_error{};        // stop when every band's estimate is at most this
+                                               // (from 4 spp: two in each stratified half)
   std::size_t reference_map_height = 64;       // rows of the reference quadrature's map
   std::size_t reference_sun_rings = 32;        // polar grid on the disk: rings × 4 rings sectors
   std::size_t reference_pixel_grid = 1;        // reference mode: g × g camera rays per pixel
@@ -44,10 +48,25 @@ struct RenderSettings {
 // One point of the error-against-time record: after `spp` samples per pixel.
 struct ConvergenceSample {
   std::size_t spp = 0;
-  double elapsed_s = 0;
-  // Per band: the estimated relative RMS error of the image, sqrt(Σ σ²/n) / sqrt(Σ μ²) over
-  // covered pixels, σ² the per-pixel sample variance (0 in the reference mode).
+  double elapsed_s = 0;  // since the render began, its setup included
+  // Per band: the estimated relative RMS error of the image, sqrt(Σ (m_A − m_B)²/4) / sqrt(Σ μ²)
+  // over covered pixels, from the pixel's two independently stratified halves (integrator.cpp;
+  // 0 in the reference mode; NaN, unknown, with one sample per pixel).
   std::vector<double> relative_error{};
+  // The same from the per-pixel sample variances as if the samples were independent,
+  // sqrt(Σ s²/n) / sqrt(Σ μ²): what stratification gains over it (for the report).
+  std::vector<double> independent_relative_error{};
+};
+
+// The Lambertian control variate's table (issue 21): how many distinct facet normals the
+// camera sees, how many got an exact irradiance, the share of the camera-weighted facets they
+// hold, and the time it took.
+struct ControlVariateReport {
+  std::size_t triangles = 0;
+  std::size_t distinct_normals = 0;
+  std::size_t table_entries = 0;
+  double covered_weight = 0;
+  double setup_s = 0;
 };
 
 struct RenderResult {
@@ -58,8 +77,15 @@ struct RenderResult {
   std::vector<ConvergenceSample> convergence;
   std::string stop_reason;
   std::size_t spp = 0;
-  double elapsed_s = 0;
+  double elapsed_s = 0;   // setup and sampling
+  double setup_s = 0;     // before the first sample (the control variate's table)
+  double sampling_s = 0;  // the sample passes (rays_traced / sampling_s is the ray rate)
   std::size_t rays_traced = 0;
+  std::optional<ControlVariateReport> control_variate{};
+  // Per band: the variance of the stratified pixel means over s²/n (sampled mode).
+  std::vector<double> stratification_gain{};
+  // Pixel means (over all bands) below zero, clamped to zero in the image.
+  std::size_t negative_means_clamped = 0;
 };
 
 RenderResult render(const RenderScene& scene, const PinholeCamera& camera, const RenderSettings& settings);

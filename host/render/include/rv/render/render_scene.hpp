@@ -1,6 +1,7 @@
 #pragma once
 // Everything one render integrates, resolved and loaded (issue 10): the vehicle's triangles
-// in the world frame with their ray queries, the coating of every surface point, the bands
+// in their own frame with their ray queries in the world frame (the RayScene's rigid
+// placement, issue 21), the coating of every surface point, the bands
 // and, per group of bands that share a light field, the environment, the sun and the
 // thermal emission. Built from a scene file by scene_loader.hpp, or directly by tests and
 // validations.
@@ -38,7 +39,8 @@ struct BandGroup {
 };
 
 struct RenderScene {
-  const geometry::Mesh* mesh = nullptr;  // world frame (ENU, metres)
+  const geometry::Mesh* mesh =
+      nullptr;  // the mesh's own frame; rays->to_world() places it (ENU, m)
   const geometry::RayScene* rays = nullptr;
   // The coating at a surface point: triangle and Embree barycentrics (u, v of vertices 1, 2).
   std::function<const brdf::Brdf&(std::uint32_t triangle, float u, float v)> coating_at{};

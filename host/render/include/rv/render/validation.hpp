@@ -99,4 +99,45 @@ struct ThermalOptions {
 };
 ThermalValidation validate_thermal(const ThermalOptions& options = {});
 
+// The error estimate against the error (issue 21; `rview validate error-estimate`): per
+// scene and sample count, a set of renders with independent seeds; the error each states
+// (integrator.cpp: the two stratified halves of every pixel) against the error measured as
+// their scatter, sqrt(Σ_p s_p² / Σ_p m̄_p²) with s_p² pixel p's variance over the seeds and m̄_p
+// its mean. The scenes: the built-in tank under a sky-and-ground field and a 40° sun, coated
+// Lambertian (the control variate's case), Sandford–Robertson (the demo's camouflage paint),
+// GGX at α = 0.005 with the tiny bright sun (the stiff case), and in the LWIR band (emission
+// at 300 K under a 240 K sky).
+struct ErrorCalibrationRow {
+  std::string scene{};
+  std::size_t spp = 0;
+  std::size_t seeds = 0;
+  double covered_pixels = 0;
+  double predicted = 0;              // RMS over the seeds of each render's stated relative error
+  double independent_predicted = 0;  // the same from s²/n, as if the samples were independent
+  double measured = 0;               // the seeds' scatter, as above
+  double measured_sigma = 0;         // its standard error (jackknife over the seeds)
+  double ratio = 0;                  // predicted / measured
+  double seconds = 0;                // per render
+  bool passed = false;               // |ratio − 1| ≤ tolerance
+};
+
+struct ErrorCalibration {
+  double tolerance = 0.2;
+  std::vector<ErrorCalibrationRow> rows{};
+  bool passed = false;
+  nlohmann::json to_json() const;
+  std::string to_table() const;
+  // predicted.csv-style rows for the plot: scene, spp, predicted, measured, ratio.
+  std::string to_csv() const;
+};
+
+struct ErrorCalibrationOptions {
+  std::size_t seeds = 8;
+  std::vector<std::size_t> spp{8, 32};
+  std::size_t width_px = 64, height_px = 48;
+  double tolerance = 0.2;
+  unsigned threads = 0;
+};
+ErrorCalibration validate_error_estimate(const ErrorCalibrationOptions& options = {});
+
 }  // namespace rv::render
