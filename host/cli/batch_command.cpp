@@ -1,18 +1,23 @@
-// rview batch BATCH.toml -o DIR [--spp N] [--time S] [--threads N] [--seed S] [--json]
+// rview batch BATCH.toml -o DIR [--spp N] [--time S] [--target-error E] [--jobs N] [--threads N]
+//   [--seed S] [--json]
 // Issue 11: one scene expanded over coatings × ranges × bundles (docs/formats/batch-file.md)
 // into a numbered image set: DIR/<id>_<names>/ holds each item's scene.toml and its render
 // (render/, with composite/ when the scene inserts into the at-range photograph),
 // DIR/images/<id>.png the item's picture, and DIR/manifest.{json,csv} every item with its
 // settings, status, files and numbers. The manifest is rewritten after every item, so a
 // stopped batch still has a whole one; a failed item is recorded with its message and the
-// batch goes on (exit status 1 if any failed).
+// batch goes on (exit status 1 if any failed). Items run --jobs at a time (default: one per CPU
+// the process may use, issue 21), each with --threads threads (default: the CPUs shared out);
+// every image depends only on its scene and seed, so the outputs are the same for any split.
 #include <spdlog/fmt/fmt.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "cli_support.hpp"
@@ -24,6 +29,9 @@
 #include "rv/batch/rebase_paths.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
+#include "rv/render/integrator.hpp"
+#include "rv/report/stopwatch.hpp"
 #include "rv/render/scene_file.hpp"
 
 namespace rv::cli {
@@ -38,8 +46,8 @@ const std::vector<std::string> kPathKeys{"bundle", "coatings", "colour_calibrati
 struct BatchArgs {
   std::string batch, output;
   std::size_t spp = 0;
-  double time_s = 0;
-  unsigned threads = 0;
+  double time_s = 0, target_error = 0;
+  unsigned threads = 0, jobs = 0;
   bool threads_given = false;
   std::int64_t seed = -1;
 };
@@ -62,6 +70,10 @@ nlohmann::json item_numbers(const nlohmann::json& summary) {
     if (c.contains("atmosphere") && c["atmosphere"].contains("at_vehicle_range"))
       for (const auto& [band, v] : c["atmosphere"]["at_vehicle_range"].items()) n["transmittance"][band] = v["transmittance"];
   }
+  // Where the item's time went, by stage (render_scene's timings_s).
+  if (summary.contains("timings_s"))
+    for (const auto& [stage, seconds] : summary["timings_s"].items())
+      if (seconds.is_number() && std::isfinite(seconds.get<double>())) n["seconds"][stage] = seconds;
   return n;
 }
 
@@ -75,13 +87,24 @@ void run_batch(const GlobalOptions& options, const BatchArgs& a) {
   fs::create_directories(out / "images");
   std::vector<batch::ItemResult> results(items.size());
   batch::write_manifest(out, file, items, results);
-  const bool progress = !options.json && isatty(fileno(stderr)) != 0;
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < items.size(); ++i) {
+  // Items in parallel, one per CPU by default; each item's threads share the rest out.
+  const unsigned cpus = available_cpus();
+  const unsigned jobs = std::max(1u, std::min<unsigned>(a.jobs > 0 ? a.jobs : cpus, static_cast<unsigned>(items.size())));
+  const unsigned item_threads = a.threads_given ? a.threads : std::max(1u, cpus / jobs);
+  // A progress bar only when one item runs at a time (bars of parallel items would interleave).
+  const bool progress = jobs == 1 && !options.json && isatty(fileno(stderr)) != 0;
+  std::mutex mutex;  // the manifest, `results`, the counters and stderr
+  std::size_t failed = 0, started = 0;
+  const report::Stopwatch clock;
+  parallel_for(items.size(), jobs, [&](std::size_t i) {
     const batch::BatchItem& item = items[i];
-    batch::ItemResult& r = results[i];
     const fs::path folder = out / item.folder;
-    if (!options.json) fmt::print(stderr, "[{}/{}] {}\n", i + 1, items.size(), item.folder);
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++started;
+      if (!options.json) fmt::print(stderr, "[{}/{}] {}\n", started, items.size(), item.folder);
+    }
+    batch::ItemResult r;
     try {
       fs::create_directories(folder);
       batch::BatchItem anchored = item;
@@ -90,7 +113,10 @@ void run_batch(const GlobalOptions& options, const BatchArgs& a) {
       render::SceneDescription d = render::read_scene_file(folder / "scene.toml");
       if (a.spp > 0) d.settings.max_spp = a.spp;
       if (a.time_s > 0) d.settings.time_limit_s = a.time_s;
-      if (a.threads_given) d.settings.threads = a.threads;
+      if (a.target_error > 0) d.settings.target_error = a.target_error;
+      // Asked for a time or an error, that decides (as `rview render`): the cap is lifted.
+      if ((a.time_s > 0 || a.target_error > 0) && a.spp == 0) d.settings.max_spp = render::kLiftedSampleCap;
+      d.settings.threads = item_threads;
       if (a.seed >= 0) d.settings.seed = static_cast<std::uint64_t>(a.seed);
       const nlohmann::json summary = render_scene(d, folder / "render", progress);
       r.outputs["scene"] = item.folder + "/scene.toml";
@@ -113,19 +139,27 @@ void run_batch(const GlobalOptions& options, const BatchArgs& a) {
       batch::check_item_result(r, item.id);
     } catch (const std::exception& e) {
       r = batch::ItemResult{.status = batch::ItemStatus::failed, .message = e.what()};
+      const std::lock_guard<std::mutex> lock(mutex);
       ++failed;
       if (!options.json) fmt::print(stderr, "  item {} failed: {}\n", item.id, e.what());
     }
+    const std::lock_guard<std::mutex> lock(mutex);
+    results[i] = std::move(r);
     batch::write_manifest(out, file, items, results);
-  }
+  });
+  const double wall_s = clock.elapsed_s();
   const nlohmann::json report{{"batch", a.batch},
                               {"output", a.output},
                               {"items", items.size()},
                               {"failed", failed},
+                              {"jobs", jobs},
+                              {"threads_per_item", item_threads},
+                              {"wall_s", wall_s},
                               {"manifest", {(out / "manifest.json").string(), (out / "manifest.csv").string()}}};
   print_result(options, report, [&] {
-    fmt::print("batch '{}': {} items, {} failed; manifest {}/manifest.csv (and .json), images in {}/images\n", file.name,
-               items.size(), failed, a.output, a.output);
+    fmt::print("batch '{}': {} items ({} at a time, {} thread(s) each) in {:.1f} s, {} failed; manifest {}/manifest.csv "
+               "(and .json), images in {}/images\n",
+               file.name, items.size(), jobs, item_threads, wall_s, failed, a.output, a.output);
   });
   if (failed > 0) throw Error({.file = (out / "manifest.csv").string()}, std::to_string(failed) + " item(s) failed (see the manifest)");
 }
@@ -138,9 +172,15 @@ void add_batch_command(CLI::App& app, const GlobalOptions& options) {
   b->add_option("batch", a->batch, "Batch file (TOML, docs/formats/batch-file.md)")->required();
   b->add_option("-o,--output", a->output, "Output directory to create")->required();
   b->add_option("--spp", a->spp, "Samples per pixel at most, for every item")->check(CLI::Range(1, 1 << 20));
-  b->add_option("--time", a->time_s, "Per item: stop after the pass that crosses this many seconds")->check(CLI::PositiveNumber);
+  b->add_option("--time", a->time_s, "Per item: stop after the pass that crosses this many seconds (lifts the spp cap unless --spp)")
+      ->check(CLI::PositiveNumber);
+  b->add_option("--target-error", a->target_error,
+                "Per item: stop when every band's relative RMS error is below this (lifts the spp cap unless --spp)")
+      ->check(CLI::Range(1e-9, 1.0));
+  b->add_option("--jobs", a->jobs, "Items rendered at once (default: one per CPU this process may use)")
+      ->check(CLI::Range(1, 1024));
   b->add_option("--seed", a->seed, "Random seed for every item")->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000}));
-  b->add_option("--threads", a->threads, "Worker threads (0: all cores)")->each([a](const std::string&) { a->threads_given = true; });
+  b->add_option("--threads", a->threads, "Threads per item (default: the CPUs shared out among the jobs)")->each([a](const std::string&) { a->threads_given = true; });
   b->callback([&options, a] { run_batch(options, *a); });
 }
 

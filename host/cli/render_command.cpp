@@ -157,9 +157,10 @@ nlohmann::json render_scene(render::SceneDescription d, const fs::path& output, 
     job.emplace(composite::CompositeJob::prepare(d));
     d = job->render_description();
   }
+  const double prepare_s = clock.elapsed_s();
   render::check_output_dir(output);  // before the work: a full folder is refused at once
   const auto loaded = render::LoadedScene::load(d, false);
-  const double load_s = clock.elapsed_s();
+  const double load_s = clock.elapsed_s() - prepare_s;
   render::RenderSettings settings = d.settings;
   settings.progress = progress;
   const render::RenderResult result = render::render(loaded->scene(), loaded->camera(), settings);
@@ -173,10 +174,22 @@ nlohmann::json render_scene(render::SceneDescription d, const fs::path& output, 
       summary["composite"] = job->finish(*loaded, result, staging, d.settings.threads);
       composite_s = composite_clock.elapsed_s();
     };
+  const double before_write_s = clock.elapsed_s();
   render::OutputFiles files = render::write_render_outputs_staged(output, *loaded, result, extra);
   nlohmann::json out = files.summary;
   out["output"] = output.string();
-  out["timings_s"] = {{"load", load_s}, {"render", result.elapsed_s}, {"composite", composite_s}, {"total", clock.elapsed_s()}};
+  const double total_s = clock.elapsed_s();
+  // By stage: the compositing job's placement (reads the bundle's header and the at-range
+  // frame), loading (bundle map, mesh, BVH, coatings), the render's setup (the control
+  // variate's table) and its sample passes, the compositing after the render, and writing.
+  out["timings_s"] = {{"prepare", prepare_s},
+                      {"load", load_s},
+                      {"render_setup", result.setup_s},
+                      {"render_sampling", result.sampling_s},
+                      {"render", result.elapsed_s},
+                      {"composite", composite_s},
+                      {"write", total_s - before_write_s - composite_s},
+                      {"total", total_s}};
   std::string text = loaded->plan().to_text();
   if (job) {
     render::ScenePlan composite_plan;

@@ -20,6 +20,7 @@
 
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
 
 namespace rv::image {
 namespace {
@@ -220,10 +221,10 @@ std::uint8_t mask_value(std::uint32_t value, std::string_view channel, std::size
 }
 
 // OpenEXR compresses and decompresses blocks of scan lines on its own thread pool, sized
-// once to the machine's cores.
+// once to the CPUs this process may use.
 void use_exr_threads() {
   static const bool once = [] {
-    Imf::setGlobalThreadCount(static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
+    Imf::setGlobalThreadCount(static_cast<int>(std::max(1U, rv::available_cpus())));
     return true;
   }();
   (void)once;
