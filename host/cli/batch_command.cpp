@@ -67,6 +67,23 @@ nlohmann::json item_numbers(const nlohmann::json& summary) {
     if (m.contains("contrast"))
       for (const auto& [band, v] : m["contrast"].items())
         if (v["weber_contrast"].is_number()) n["contrast"][band] = v["weber_contrast"];
+    // The error budget (error_budget.hpp): per band and the luminance Y, the contrast's σ and
+    // each term's (terms not evaluated are left out: the manifest holds numbers only).
+    if (c.contains("error_budget"))
+      for (const auto& [band, budget] : c["error_budget"].items()) {
+        if (!budget.is_object() || !budget.contains("contrast"))
+          continue;
+        const nlohmann::json& contrast = budget["contrast"];
+        if (band == "Y" && contrast["value"].is_number())
+          n["contrast"]["Y"] = contrast["value"];
+        if (contrast["sigma"].is_number())
+          n["contrast_sigma"][band] = contrast["sigma"];
+        if (contrast.contains("terms"))
+          for (const auto& [term, sigma] : contrast["terms"].items())
+            if (sigma.is_number())
+              n["contrast_budget"][band][term] = sigma;
+        n["error_budget_complete"][band] = budget.value("complete", false);
+      }
     if (c.contains("atmosphere") && c["atmosphere"].contains("at_vehicle_range"))
       for (const auto& [band, v] : c["atmosphere"]["at_vehicle_range"].items()) n["transmittance"][band] = v["transmittance"];
   }

@@ -21,6 +21,7 @@ add_library(rv_composite
   src/compositor.cpp
   src/sensor_noise.cpp
   src/composite_metrics.cpp
+  src/error_budget.cpp
   src/composite_stages.cpp
   src/composite_job.cpp)
 target_include_directories(rv_composite PUBLIC include)

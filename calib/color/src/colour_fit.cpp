@@ -292,6 +292,27 @@ ColourFit fit_colour_model(const std::vector<std::array<double, 3>>& measured,
   const Problem all = problem_of(train);
   fit.model = fit_model(all, options, scale, &fit);
   fit.condition_number = scaled_condition_number(all, t);
+  if (options.kind == ColourModelKind::linear3x3 &&
+      options.objective == FitObjective::xyz_least_squares && all.terms.size() > 3) {
+    Eigen::Matrix3d xtx = Eigen::Matrix3d::Zero();
+    double rss = 0.0;
+    for (std::size_t i = 0; i < all.terms.size(); ++i) {
+      const Eigen::Vector3d x(all.terms[i][0], all.terms[i][1], all.terms[i][2]);
+      xtx += x * x.transpose();
+      const double predicted = fit.model.columns[0][1] * x[0] + fit.model.columns[1][1] * x[1] +
+                               fit.model.columns[2][1] * x[2];
+      rss += (all.targets[i].Y - predicted) * (all.targets[i].Y - predicted);
+    }
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(xtx);
+    if (lu.isInvertible()) {
+      const Eigen::Matrix3d cov = rss / static_cast<double>(all.terms.size() - 3) * lu.inverse();
+      std::array<std::array<double, 3>, 3> c{};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = cov(i, j);
+      fit.model.y_row_covariance = c;
+    }
+  }
 
   std::vector<double> ab, e00, loo_ab, loo_00, half;
   for (std::size_t i = 0; i < n; ++i) {

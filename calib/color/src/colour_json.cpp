@@ -54,6 +54,8 @@ nlohmann::json to_json(const ColourFit& fit) {
       {"terms", term_names(fit.options.kind)},
       {"input_scale", fit.model.input_scale},
       {"matrix", matrix},
+      {"y_row_covariance", fit.model.y_row_covariance ? nlohmann::json(*fit.model.y_row_covariance)
+                                                      : nlohmann::json(nullptr)},
       {"training",
        {{"delta_e_ab", summary_json(fit.train_ab)}, {"delta_e_00", summary_json(fit.train_00)}}},
       {"leave_one_out",
@@ -196,6 +198,25 @@ ColourModel read_colour_model(const std::filesystem::path& path, const std::stri
     if (!(model.input_scale > 0) || !std::isfinite(model.input_scale))
       throw Error({.file = path.string(), .field = "input_scale", .expected = "> 0"},
                   "malformed colour model");
+    if (m.contains("y_row_covariance") && !m["y_row_covariance"].is_null()) {
+      const auto& c = m["y_row_covariance"];
+      std::array<std::array<double, 3>, 3> cov{};
+      bool ok = c.is_array() && c.size() == 3;
+      for (std::size_t i = 0; ok && i < 3; ++i) {
+        ok = c[i].is_array() && c[i].size() == 3;
+        for (std::size_t j = 0; ok && j < 3; ++j) {
+          ok = c[i][j].is_number() && std::isfinite(c[i][j].get<double>());
+          if (ok)
+            cov[i][j] = c[i][j].get<double>();
+        }
+      }
+      if (!ok || cov[0][0] < 0 || cov[1][1] < 0 || cov[2][2] < 0)
+        throw Error({.file = path.string(),
+                     .field = "models[].y_row_covariance",
+                     .expected = "a 3 × 3 array of finite numbers with a non-negative diagonal"},
+                    "malformed colour model");
+      model.y_row_covariance = cov;
+    }
     return model;
   }
   throw Error({.file = path.string(),

@@ -70,11 +70,45 @@ nlohmann::json noise_model_json(const calib::SphereFitResult& calibration, doubl
           {"bands", bands}};
 }
 
-image::RadianceImage radiance_of(const fs::path& raw, const fs::path& calib_file, nlohmann::json* noise = nullptr) {
+// The calibration's own scale uncertainty at the frame's exposure (issue 21: the composite's
+// error budget): per band the relative σ of the responsivity and of the shutter ratio, in
+// quadrature. The integrating source's certificate states none, and a source common to the
+// cameras calibrated against it would cancel in a contrast anyway; the note says so.
+nlohmann::json calibration_uncertainty_json(const calib::SphereFitResult& calibration,
+                                            double exposure_s) {
+  double tau_rel = 0.0;
+  for (const auto& s : calibration.shutter)
+    if (std::abs(s.nominal_s - exposure_s) <= 1e-4 * exposure_s && s.ratio.value &&
+        *s.ratio.value > 0)
+      tau_rel = s.ratio.sigma / *s.ratio.value;
+  nlohmann::json bands = nlohmann::json::object();
+  const std::array<std::pair<const char*, std::size_t>, 4> order{
+      {{"R", 0}, {"G1", 1}, {"G2", 1}, {"B", 2}}};
+  for (const auto& [band, c] : order) {
+    const calib::ChannelCalibration& ch = calibration.channels[c];
+    if (!ch.responsivity.value || !(*ch.responsivity.value > 0))
+      return nullptr;
+    const double r_rel = ch.responsivity.sigma / *ch.responsivity.value;
+    bands[band] = std::sqrt(r_rel * r_rel + tau_rel * tau_rel);
+  }
+  return {
+      {"relative_sigma", bands},
+      {"source", "the responsivity's and the shutter ratio's fit σ of the radiometric calibration"},
+      {"note",
+       "the integrating source's certificate states no uncertainty; a scale common to the cameras "
+       "calibrated "
+       "against one source cancels in a contrast"}};
+}
+
+image::RadianceImage radiance_of(const fs::path& raw, const fs::path& calib_file,
+                                 nlohmann::json* noise = nullptr,
+                                 nlohmann::json* uncertainty = nullptr) {
   const calib::SphereFitResult calibration =
       calib::sphere_fit_from_json(image::read_json_file(calib_file), calib_file.string());
   const raw::DecodedRaw decoded = raw::decode_raw_file_isolated(raw);
   if (noise != nullptr) *noise = noise_model_json(calibration, decoded.metadata.exposure_s, calib_file);
+  if (uncertainty != nullptr)
+    *uncertainty = calibration_uncertainty_json(calibration, decoded.metadata.exposure_s);
   image::RadianceImage img = calib::apply_radiometric_calibration(
       calibration, {.mosaic = &decoded.mosaic, .nominal_exposure_s = decoded.metadata.exposure_s, .name = raw.string()});
   img.metadata()["raw"] = raw::raw_metadata_to_json(decoded.metadata);
@@ -244,17 +278,19 @@ BundleResult build_bundle(const CaptureContext& capture, const CalibrationSet& c
   if (range_image_present && calibrations.range_radiometric) {
     t0 = Clock::now();
     const fs::path raw = capture.images_by_role.at("range");
-    nlohmann::json noise;
-    range_image = radiance_of(raw, *calibrations.range_radiometric, &noise);
+    nlohmann::json noise, uncertainty;
+    range_image = radiance_of(raw, *calibrations.range_radiometric, &noise, &uncertainty);
     const firmware::CameraConfig& cam = rig.camera(firmware::CameraRole::range);
-    range_camera = {{"schema", "rv.camera/1"},
-                    {"model", "pinhole (rig file optics; no at-range geometric calibration yet)"},
-                    {"camera", cam.id},
-                    {"image", file_reference(raw)},
-                    {"width_px", range_image.width() * 2},
-                    {"height_px", range_image.height() * 2},
-                    {"pixel_convention", "OpenCV: pixel centres at integers, full-resolution photosites"},
-                    {"noise", noise}};
+    range_camera = {
+        {"schema", "rv.camera/1"},
+        {"model", "pinhole (rig file optics; no at-range geometric calibration yet)"},
+        {"camera", cam.id},
+        {"image", file_reference(raw)},
+        {"width_px", range_image.width() * 2},
+        {"height_px", range_image.height() * 2},
+        {"pixel_convention", "OpenCV: pixel centres at integers, full-resolution photosites"},
+        {"noise", noise},
+        {"calibration_uncertainty", uncertainty}};
     if (cam.optics) {
       // The photosite pitch of this frame: the rig file's sensor width over the frame's width
       // (a virtual-rig capture at a reduced scale keeps the field of view with fewer, larger

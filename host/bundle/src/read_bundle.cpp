@@ -1,4 +1,7 @@
 #include "rv/bundle/bundle.hpp"
+
+#include <cmath>
+
 #include "rv/core/error.hpp"
 #include "rv/image/exr_io.hpp"
 #include "rv/image/sidecar.hpp"
@@ -92,6 +95,28 @@ BundleSummary read_bundle(const fs::path& dir, image::RadianceImage* sky_map, Sk
       if (!fs::is_regular_file(p))
         throw Error({.file = p.string(), .field = "files.at_range", .expected = "a file of the bundle"},
                     "bundle file missing");
+  }
+  if (j.contains("closure") && j["closure"].is_object() &&
+      j["closure"].contains("horizontal_irradiance") &&
+      j["closure"].contains("horizontal_irradiance_sigma")) {
+    const nlohmann::json& e = j["closure"]["horizontal_irradiance"];
+    const nlohmann::json& u = j["closure"]["horizontal_irradiance_sigma"];
+    if (!e.is_array() || !u.is_array() || e.size() != s.bands.size() || u.size() != s.bands.size())
+      throw Error(
+          {.file = name,
+           .field = "closure.horizontal_irradiance",
+           .expected = "one value and one sigma per band (" + std::to_string(s.bands.size()) + ")"},
+          "bad bundle");
+    for (std::size_t k = 0; k < s.bands.size(); ++k) {
+      if (!e[k].is_number() || !u[k].is_number() || !std::isfinite(e[k].get<double>()) ||
+          !std::isfinite(u[k].get<double>()) || u[k].get<double>() < 0)
+        throw Error({.file = name,
+                     .field = "closure.horizontal_irradiance[" + std::to_string(k) + "]",
+                     .expected = "finite numbers, sigma >= 0"},
+                    "bad bundle");
+      s.horizontal_irradiance.push_back(e[k].get<double>());
+      s.horizontal_irradiance_sigma.push_back(u[k].get<double>());
+    }
   }
   if (sky_map != nullptr) *sky_map = std::move(map);
   return s;

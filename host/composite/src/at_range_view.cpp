@@ -96,6 +96,21 @@ AtRangeView AtRangeView::load(const fs::path& image_file, const fs::path& camera
     n[1].photosites = 2;  // G is the mean of the block's two green photosites
     v.noise_ = n;
   }
+  if (cam.contains("calibration_uncertainty") && cam["calibration_uncertainty"].is_object()) {
+    const nlohmann::json& rel =
+        cam["calibration_uncertainty"].value("relative_sigma", nlohmann::json::object());
+    std::array<double, 3> sigma{};
+    const char* bands[3] = {"R", "G1", "B"};  // G1 and G2 share the green channel's calibration
+    for (std::size_t k = 0; k < 3; ++k) {
+      sigma[k] = number(rel, bands[k], camera_file);
+      if (!(sigma[k] >= 0))
+        throw Error({.file = camera_file.string(),
+                     .field = std::string("calibration_uncertainty.relative_sigma.") + bands[k],
+                     .expected = ">= 0"},
+                    "bad at-range camera model");
+    }
+    v.calibration_sigma_ = sigma;
+  }
   return v;
 }
 

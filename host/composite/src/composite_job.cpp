@@ -3,18 +3,22 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <iomanip>
+#include <limits>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "composite_metrics.hpp"
+#include "composite_stages.hpp"
 #include "rv/bundle/bundle.hpp"
 #include "rv/composite/at_range_view.hpp"
 #include "rv/composite/atmosphere_fit.hpp"
 #include "rv/composite/compositor.hpp"
+#include "rv/composite/error_budget.hpp"
 #include "rv/composite/eye_sampling.hpp"
 #include "rv/composite/placement.hpp"
 #include "rv/composite/sensor_noise.hpp"
@@ -24,8 +28,6 @@
 #include "rv/image/exr_io.hpp"
 #include "rv/image/preview_io.hpp"
 #include "rv/render/render_outputs.hpp"
-#include "composite_metrics.hpp"
-#include "composite_stages.hpp"
 
 namespace rv::composite {
 namespace {
@@ -105,6 +107,9 @@ struct CompositeJob::State {
   Window window;
   Vec3 bounds_lo, bounds_hi;
   nlohmann::json placement_json;
+  // Per composite band: the bundle's radiometric scale's relative σ (its horizontal
+  // irradiance's), NaN when the bundle does not state it.
+  std::vector<double> lighting_relative_sigma;
 };
 
 CompositeJob::CompositeJob() : state_(std::make_unique<State>()) {}
@@ -130,6 +135,15 @@ CompositeJob CompositeJob::prepare(const render::SceneDescription& scene) {
   s.description = scene;
   // Its place and at-range files; the sky's pixels are read by the render's load.
   const bundle::BundleSummary bundle = bundle::read_bundle(scene.bundle, nullptr, bundle::SkyCheck::header);
+  for (const auto& band : kCompositeBands) {
+    const auto it = std::find(bundle.bands.begin(), bundle.bands.end(), band);
+    const auto k = static_cast<std::size_t>(it - bundle.bands.begin());
+    const bool known = it != bundle.bands.end() && k < bundle.horizontal_irradiance.size() &&
+                       bundle.horizontal_irradiance[k] > 0;
+    job.state_->lighting_relative_sigma.push_back(known ? bundle.horizontal_irradiance_sigma[k] /
+                                                              bundle.horizontal_irradiance[k]
+                                                        : std::numeric_limits<double>::quiet_NaN());
+  }
   s.view = AtRangeView::load(bundle.at_range, bundle.at_range_camera,
                              {.azimuth_deg = c.camera_azimuth_deg, .depression_deg = c.camera_depression_deg,
                               .height_m = c.camera_height_m});
@@ -219,6 +233,15 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
   image::RadianceImage vehicle(result.image.width(), result.image.height(), {{.name = "R"}, {.name = "G"}, {.name = "B"}});
   for (std::size_t b = 0; b < 3; ++b) vehicle.plane(b) = result.image.plane(bands[b]);
   vehicle.set_extra_plane("coverage", result.image.extra_plane("coverage"));
+  // The render's noise per pixel, for the error budget (sampled mode only).
+  const bool sampled = result.image.has_extra_plane("sigma.coverage");
+  if (sampled) {
+    vehicle.set_extra_plane("sigma.coverage", result.image.extra_plane("sigma.coverage"));
+    for (const auto& b : bands) {
+      vehicle.set_extra_plane("sigma." + b, result.image.extra_plane("sigma." + b));
+      vehicle.set_extra_plane("covariance." + b, result.image.extra_plane("covariance." + b));
+    }
+  }
 
   const image::RadianceImage background = resample_photo(view.photo(), s.grid);
   const render::PinholeCamera eye({0, 0, 0}, view.forward(), {0, 0, 1}, s.grid.intrinsics, s.grid.width, s.grid.height);
@@ -237,10 +260,11 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
     shadow = physical.field;
     j["shadow"]["physical"] = physical.json;
   }
-  std::vector<double> empirical;
+  std::vector<double> empirical, empirical_sigma;
   if (c.shadowed_patch) {
     const EmpiricalShadow e = empirical_shadow_stage(c, view, air_stage.path);
     empirical = e.ratio;
+    empirical_sigma = e.ratio_sigma;
     j["shadow"]["empirical"] = e.json;
   }
   j["shadow"]["applied"] = c.shadow == render::ShadowMethod::empirical ? "empirical" : "physical";
@@ -279,6 +303,67 @@ nlohmann::json CompositeJob::finish(const render::LoadedScene& loaded, const ren
   final_image.set_extra_plane("coverage", final_extra.plane(std::size_t{0}));
   const double final_px_per_deg = 0.5 * s.grid.pixels_per_degree;
   j["metrics"] = composite_metrics(noise_free, final_extra.plane(std::size_t{0}), final_px_per_deg, s.placement.slant_range_m);
+
+  // The error budget of the vehicle's radiance and contrast (error_budget.hpp).
+  BudgetInputs budget{.background = &background,
+                      .vehicle = sampled ? &vehicle : nullptr,
+                      .vehicle_x0 = s.window.x0,
+                      .vehicle_y0 = s.window.y0,
+                      .shadow = shadow ? &*shadow : nullptr,
+                      .empirical_ratio = c.shadow == render::ShadowMethod::empirical
+                                             ? empirical
+                                             : std::vector<double>{},
+                      .vegetation = vegetation.empty() ? nullptr : &vegetation,
+                      .air = air_stage.air,
+                      .bands = {},
+                      .blur_sigma_px = c.blur_sigma_px,
+                      .final_image = &noise_free,
+                      .final_coverage = &final_extra.plane(std::size_t{0}),
+                      .luminance = std::nullopt};
+  const nlohmann::json physical_shadow = j["shadow"].value("physical", nlohmann::json::object());
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    BandUncertainty u;
+    if (air_stage.path) {
+      const PathModel::AtRange at = air_stage.path->at_range(bands[b], s.placement.slant_range_m);
+      u.variance_transmittance = at.variance_transmittance;
+      u.variance_path_radiance = at.variance_path_radiance;
+      u.covariance = at.covariance;
+    }
+    // The physical shadow: the sky estimate's σ at full blockage over the umbra's depth.
+    u.shadow_relative_sigma = std::numeric_limits<double>::quiet_NaN();
+    if (shadow && physical_shadow.contains("sky_estimate_sigma")) {
+      const double depth =
+          1.0 - (shadow->umbra_points > 0 ? shadow->umbra_mean[b] : shadow->minimum[b]);
+      const double sky_sigma = physical_shadow["sky_estimate_sigma"][b].get<double>();
+      u.shadow_relative_sigma = depth > 1e-6 ? std::min(1.0, sky_sigma / depth) : 0.0;
+    }
+    u.empirical_ratio_sigma =
+        b < empirical_sigma.size() ? empirical_sigma[b] : std::numeric_limits<double>::quiet_NaN();
+    u.lighting_relative_sigma = s.lighting_relative_sigma[b];
+    u.photograph_relative_sigma = view.calibration_relative_sigma()
+                                      ? (*view.calibration_relative_sigma())[b]
+                                      : std::numeric_limits<double>::quiet_NaN();
+    budget.bands.push_back(u);
+  }
+  if (!s.description.colour_calibration.empty()) {
+    const calib::ColourModel model = calib::read_colour_model(s.description.colour_calibration);
+    if (model.kind == calib::ColourModelKind::linear3x3 && model.columns.size() == 3) {
+      LuminanceRow row;
+      for (std::size_t k = 0; k < 3; ++k)
+        row.y[k] = model.columns[k][1] / model.input_scale;
+      if (model.y_row_covariance) {
+        std::array<std::array<double, 3>, 3> cov = *model.y_row_covariance;
+        for (auto& r : cov)
+          for (double& v : r)
+            v /= model.input_scale * model.input_scale;
+        row.covariance = cov;
+      }
+      budget.luminance = row;
+    }
+  }
+  j["error_budget"] = error_budget(budget);
+  if (!sampled)
+    j["error_budget"]["render_noise_note"] = "reference mode: the render has no sampling error";
   j["eye_sampling"] = {{"eye_px_per_deg", s.grid.pixels_per_degree},
                        {"final_px_per_deg", final_px_per_deg},
                        {"blur_sigma_px", c.blur_sigma_px},

@@ -146,7 +146,15 @@ EmpiricalShadow empirical_shadow_stage(const render::CompositeSpec& c, const AtR
       throw Error({.field = "composite.shadow", .expected = "patches brighter than the path radiance in front of them"},
                   "the empirical shadow ratio is undefined in band " + band);
     out.ratio.push_back(std::clamp((sh.mean - p_sh) / (lit.mean - p_lit), 0.0, 1.0));
-    out.json[band] = {{"ratio", out.ratio.back()}, {"shadowed_mean", sh.mean}, {"lit_mean", lit.mean},
+    // σ of the ratio from the patches' standard errors (a lower bound: neighbouring pixels of a
+    // demosaiced frame are correlated, region_statistics.hpp).
+    const double rel_sh = sh.mean - p_sh > 0 ? sh.standard_error / (sh.mean - p_sh) : 0.0;
+    const double rel_lit = lit.standard_error / (lit.mean - p_lit);
+    out.ratio_sigma.push_back(out.ratio.back() * std::sqrt(rel_sh * rel_sh + rel_lit * rel_lit));
+    out.json[band] = {{"ratio", out.ratio.back()},
+                      {"ratio_sigma", out.ratio_sigma.back()},
+                      {"shadowed_mean", sh.mean},
+                      {"lit_mean", lit.mean},
                       {"path_radiance_removed", {{"shadowed", p_sh}, {"lit", p_lit}}}};
   }
   return out;

@@ -48,6 +48,7 @@ ShadowStage physical_shadow_stage(const render::CompositeSpec& spec, const AtRan
 
 struct EmpiricalShadow {
   std::vector<double> ratio{};  // per band
+  std::vector<double> ratio_sigma{};  // per band: from the patches' standard errors
   nlohmann::json json = nlohmann::json::object();
 };
 // The seed's ratio of the marked shadowed patch to the lit one, each patch's own path radiance

@@ -122,6 +122,31 @@ double PathModel::transmittance(std::string_view band_name, double range_m) cons
   return std::exp(range_m / b.reference_path_m * std::log(b.transmittance));
 }
 
+PathModel::AtRange PathModel::at_range(std::string_view band_name, double range_m) const {
+  const auto& b = band(band_name);
+  const double tau_s = transmittance(band_name, range_m);
+  const double r = range_m / b.reference_path_m, q = std::log(b.transmittance);
+  const double g = path_fraction(r, q);
+  // (τ_s, P_s) = (τ_ref^r, P_ref g(r, q)): J = [[r τ_s / τ_ref, 0], [P_ref ∂g/∂q / τ_ref, g]].
+  const double j11 = r * tau_s / b.transmittance,
+               j21 = b.path_radiance * path_fraction_derivative(r, q) / b.transmittance, j22 = g;
+  AtRange out;
+  out.transmittance = tau_s;
+  out.path_radiance = b.path_radiance * g;
+  out.variance_transmittance = j11 * j11 * b.variance_transmittance;
+  out.covariance = j11 * (j21 * b.variance_transmittance + j22 * b.covariance);
+  out.variance_path_radiance = j21 * j21 * b.variance_transmittance +
+                               2.0 * j21 * j22 * b.covariance +
+                               j22 * j22 * b.variance_path_radiance;
+  if (!std::isfinite(out.transmittance) || !std::isfinite(out.variance_path_radiance) ||
+      !std::isfinite(out.covariance))
+    throw Error({.field = "band '" + b.band + "'",
+                 .expected = "a range the model's transmittance stays finite over",
+                 .got = std::to_string(range_m) + " m"},
+                "the path model overflowed");
+  return out;
+}
+
 ApparentRadiance PathModel::apply(double radiance_zero_range, std::string_view band_name,
                                   double range_m, double sigma_zero_range) const {
   if (!std::isfinite(radiance_zero_range) || !std::isfinite(sigma_zero_range) ||

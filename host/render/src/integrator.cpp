@@ -85,11 +85,12 @@ struct Accumulator {
         sum_squares(pixels * band_count, 0.0),
         sum_a(pixels * band_count, 0.0),
         hits(pixels, 0),
+        hits_a(pixels, 0),
         samples(pixels, 0),
         samples_a(pixels, 0) {}
   std::size_t bands;
   std::vector<double> sum, sum_squares, sum_a;
-  std::vector<std::size_t> hits, samples, samples_a;
+  std::vector<std::size_t> hits, hits_a, samples, samples_a;
 
   void add(std::size_t pixel, std::span<const double> value, bool hit, bool first_half) {
     ++samples[pixel];
@@ -97,6 +98,8 @@ struct Accumulator {
       ++samples_a[pixel];
     if (!hit) return;
     ++hits[pixel];
+    if (first_half)
+      ++hits_a[pixel];
     for (std::size_t b = 0; b < bands; ++b) {
       sum[pixel * bands + b] += value[b];
       sum_squares[pixel * bands + b] += value[b] * value[b];
@@ -107,7 +110,15 @@ struct Accumulator {
   double mean(std::size_t pixel, std::size_t band) const {
     return samples[pixel] > 0 ? sum[pixel * bands + band] / static_cast<double>(samples[pixel]) : 0.0;
   }
-  // Variance of the pixel mean as if its samples were independent: s² / n.
+  double coverage(std::size_t pixel) const {
+    return samples[pixel] > 0
+               ? static_cast<double>(hits[pixel]) / static_cast<double>(samples[pixel])
+               : 0.0;
+  }
+  // An edge pixel: some of its samples missed the vehicle (its noise is mostly coverage noise).
+  bool edge(std::size_t pixel) const { return hits[pixel] > 0 && hits[pixel] < samples[pixel]; }
+  // Variances of the pixel means as if its samples were independent: s² / n of the value, of
+  // the hit indicator h (a miss's value is 0), and their covariance (Σ v h = Σ v).
   double independent_variance_of_mean(std::size_t pixel, std::size_t band) const {
     const double n = static_cast<double>(samples[pixel]);
     if (n < 2) return 0.0;
@@ -115,7 +126,21 @@ struct Accumulator {
     const double s2 = std::max(0.0, (sum_squares[pixel * bands + band] - n * m * m) / (n - 1.0));
     return s2 / n;
   }
-  // (m_A − m_B)² / 4, or empty while a half has no sample or the halves differ in size.
+  double independent_coverage_variance(std::size_t pixel) const {
+    const double n = static_cast<double>(samples[pixel]);
+    if (n < 2)
+      return 0.0;
+    const double a = coverage(pixel);
+    return a * (1.0 - a) / (n - 1.0);
+  }
+  double independent_covariance(std::size_t pixel, std::size_t band) const {
+    const double n = static_cast<double>(samples[pixel]);
+    if (n < 2)
+      return 0.0;
+    return mean(pixel, band) * (1.0 - coverage(pixel)) / (n - 1.0);
+  }
+  // (m_A − m_B)² / 4 (and the same of the coverage), or empty while a half has no sample or
+  // the halves differ in size.
   std::optional<double> half_difference_variance(std::size_t pixel, std::size_t band) const {
     const std::size_t na = samples_a[pixel], nb = samples[pixel] - samples_a[pixel];
     if (na == 0 || na != nb)
@@ -124,45 +149,97 @@ struct Accumulator {
     const double d = a / static_cast<double>(na) - (all - a) / static_cast<double>(nb);
     return 0.25 * d * d;
   }
+  std::optional<double> half_difference_coverage_variance(std::size_t pixel) const {
+    const std::size_t na = samples_a[pixel], nb = samples[pixel] - samples_a[pixel];
+    if (na == 0 || na != nb)
+      return std::nullopt;
+    const double d = static_cast<double>(hits_a[pixel]) / static_cast<double>(na) -
+                     static_cast<double>(hits[pixel] - hits_a[pixel]) / static_cast<double>(nb);
+    return 0.25 * d * d;
+  }
+};
+
+// The stratification gain of one class of pixels: Σ (m_A − m_B)²/4 over Σ s²/n, or `fallback`
+// with fewer than kMinGainPixels pixels in the class (too few for the ratio to mean much).
+constexpr std::size_t kMinGainPixels = 32;
+struct GainSum {
+  double halves = 0, independent = 0;
+  std::size_t pixels = 0;
+  double gain(double fallback) const {
+    return pixels >= kMinGainPixels && independent > 0 ? halves / independent : fallback;
+  }
 };
 
 // Per band: the image's relative RMS error from the two halves, sqrt(Σ (m_A − m_B)²/4 / Σ μ²)
-// over covered pixels, and the stratification gain Σ (m_A − m_B)²/4 / Σ s²/n (1 when s²/n
-// sums to zero). Without two equal halves (one sample per pixel) the error is unknown: NaN.
+// over covered pixels, and the stratification gains Σ (m_A − m_B)²/4 / Σ s²/n — over all
+// covered pixels, over the interior ones (every sample hit) and over the edge ones — and the
+// coverage's over the edge pixels. Without two equal halves (one sample per pixel) the error
+// is unknown (NaN) and the gains 1.
 struct ErrorEstimate {
-  std::vector<double> relative_error, independent_relative_error, gain;
+  std::vector<double> relative_error, independent_relative_error, gain, interior_gain, edge_gain;
+  double coverage_gain = 1.0;
 };
 ErrorEstimate estimate_errors(const Accumulator& acc) {
-  ErrorEstimate e{std::vector<double>(acc.bands, 0.0), std::vector<double>(acc.bands, 0.0),
-                  std::vector<double>(acc.bands, 1.0)};
+  const std::vector<double> zeros(acc.bands, 0.0), ones(acc.bands, 1.0);
+  ErrorEstimate e{zeros, zeros, ones, ones, ones};
+  bool known = true;
   for (std::size_t b = 0; b < acc.bands; ++b) {
-    double signal = 0, independent = 0, halves = 0;
-    bool known = true;
+    double signal = 0;
+    GainSum all, interior, edge;
     for (std::size_t p = 0; p < acc.samples.size(); ++p) {
       if (acc.hits[p] == 0) continue;
       const double m = acc.mean(p, b);
       signal += m * m;
-      independent += acc.independent_variance_of_mean(p, b);
+      const double independent = acc.independent_variance_of_mean(p, b);
       const auto h = acc.half_difference_variance(p, b);
-      if (!h)
+      if (!h) {
         known = false;
-      else
-        halves += *h;
+        continue;
+      }
+      GainSum& part = acc.edge(p) ? edge : interior;
+      for (GainSum* g : {&all, &part}) {
+        g->halves += *h;
+        g->independent += independent;
+        ++g->pixels;
+      }
     }
     e.relative_error[b] = !known       ? std::numeric_limits<double>::quiet_NaN()
-                          : signal > 0 ? std::sqrt(halves / signal)
+                          : signal > 0 ? std::sqrt(all.halves / signal)
                                        : 0.0;
-    e.independent_relative_error[b] = signal > 0 ? std::sqrt(independent / signal) : 0.0;
-    e.gain[b] = known && independent > 0 ? halves / independent : 1.0;
+    double independent_sum = 0;
+    for (std::size_t p = 0; p < acc.samples.size(); ++p)
+      if (acc.hits[p] > 0)
+        independent_sum += acc.independent_variance_of_mean(p, b);
+    e.independent_relative_error[b] = signal > 0 ? std::sqrt(independent_sum / signal) : 0.0;
+    if (!known)
+      continue;
+    e.gain[b] = all.independent > 0 ? all.halves / all.independent : 1.0;
+    e.interior_gain[b] = interior.gain(e.gain[b]);
+    e.edge_gain[b] = edge.gain(e.gain[b]);
+  }
+  if (known) {
+    GainSum coverage;
+    for (std::size_t p = 0; p < acc.samples.size(); ++p)
+      if (acc.edge(p))
+        if (const auto h = acc.half_difference_coverage_variance(p)) {
+          coverage.halves += *h;
+          coverage.independent += acc.independent_coverage_variance(p);
+          ++coverage.pixels;
+        }
+    e.coverage_gain = coverage.gain(1.0);
   }
   return e;
 }
 
 // The image: per band the pixel means, negative ones (the control variate subtracts the light
 // the vehicle blocks, and a noisy estimate can exceed the exact term) clamped to zero and
-// counted, and σ = sqrt(gain · s²/n) per pixel.
+// counted. With an error estimate, the standard errors: σ = sqrt(g · s²/n) per pixel with g
+// the band's gain for the pixel's class (interior or edge), "sigma.coverage" the same of the
+// coverage, and "covariance.<band>" the covariance of the band's mean with the coverage
+// (√(g_band g_coverage) × its independent-sample value) — what the compositor needs to carry
+// the render's noise through (1 − α) B + τ V (error_budget.hpp).
 image::RadianceImage make_image(const RenderScene& scene, const PinholeCamera& camera,
-                                const Accumulator& acc, const std::vector<double>* gain,
+                                const Accumulator& acc, const ErrorEstimate* estimate,
                                 std::size_t& clamped) {
   std::vector<image::BandInfo> bands;
   for (std::size_t b = 0; b < scene.band_names.size(); ++b)
@@ -170,26 +247,37 @@ image::RadianceImage make_image(const RenderScene& scene, const PinholeCamera& c
                      .unit = b < scene.band_units.size() ? scene.band_units[b]
                                                          : std::string(image::kSpectralRadianceUnit)});
   image::RadianceImage image(camera.width(), camera.height(), bands);
-  std::vector<float> coverage(image.pixel_count());
-  for (std::size_t p = 0; p < image.pixel_count(); ++p)
-    coverage[p] = acc.samples[p] > 0 ? static_cast<float>(double(acc.hits[p]) / double(acc.samples[p])) : 0.0f;
+  std::vector<float> coverage(image.pixel_count()), coverage_sigma(image.pixel_count());
+  for (std::size_t p = 0; p < image.pixel_count(); ++p) {
+    coverage[p] = static_cast<float>(acc.coverage(p));
+    if (estimate != nullptr)
+      coverage_sigma[p] = static_cast<float>(
+          std::sqrt(estimate->coverage_gain * acc.independent_coverage_variance(p)));
+  }
   clamped = 0;
   for (std::size_t b = 0; b < bands.size(); ++b) {
     auto& plane = image.plane(b);
-    std::vector<float> sigma(image.pixel_count());
+    std::vector<float> sigma(image.pixel_count()), covariance(image.pixel_count());
     for (std::size_t p = 0; p < image.pixel_count(); ++p) {
       const double mean = acc.mean(p, b);
       if (mean < 0.0)
         ++clamped;
       plane[p] = static_cast<float>(std::max(0.0, mean));
-      if (gain != nullptr)
-        sigma[p] =
-            static_cast<float>(std::sqrt((*gain)[b] * acc.independent_variance_of_mean(p, b)));
+      if (estimate == nullptr)
+        continue;
+      const double g = acc.edge(p) ? estimate->edge_gain[b] : estimate->interior_gain[b];
+      sigma[p] = static_cast<float>(std::sqrt(g * acc.independent_variance_of_mean(p, b)));
+      covariance[p] = static_cast<float>(std::sqrt(g * estimate->coverage_gain) *
+                                         acc.independent_covariance(p, b));
     }
-    if (gain != nullptr)
+    if (estimate != nullptr) {
       image.set_extra_plane("sigma." + bands[b].name, std::move(sigma));
+      image.set_extra_plane("covariance." + bands[b].name, std::move(covariance));
+    }
   }
   image.set_extra_plane("coverage", std::move(coverage));
+  if (estimate != nullptr)
+    image.set_extra_plane("sigma.coverage", std::move(coverage_sigma));
   return image;
 }
 
@@ -244,7 +332,7 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
   const auto sampling_start = Clock::now();
   std::optional<ProgressReporter> progress;
   if (settings.progress) progress.emplace("render", settings.max_spp * height);
-  std::vector<double> gain(bands, 1.0);
+  ErrorEstimate estimate;
   while (done_spp < settings.max_spp) {
     // Passes of 2, 4, 8, … samples: both halves of a pixel always hold as many.
     const std::size_t target = std::min(settings.max_spp, std::max<std::size_t>(2, 2 * done_spp));
@@ -278,8 +366,7 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
     if (progress) progress->update(target * height);
     done_spp = target;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const ErrorEstimate estimate = estimate_errors(acc);
-    gain = estimate.gain;
+    estimate = estimate_errors(acc);
     result.convergence.push_back(
         {done_spp, elapsed, estimate.relative_error, estimate.independent_relative_error});
     const auto& errors = estimate.relative_error;
@@ -299,8 +386,8 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
   result.sampling_s = std::chrono::duration<double>(Clock::now() - sampling_start).count();
   result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.rays_traced = rays;
-  result.stratification_gain = gain;
-  result.image = make_image(scene, camera, acc, &gain, result.negative_means_clamped);
+  result.stratification_gain = estimate.gain;
+  result.image = make_image(scene, camera, acc, &estimate, result.negative_means_clamped);
   return result;
 }
 

@@ -7,7 +7,9 @@ rv_add_test_suite(rv_test_composite_atmosphere
   LIBS rv_composite_atmosphere rv_sim_world rv_sim_optics rv_spectral rv_image)
 #   rv_test_composite              placement, projected size, terrain shadow, atmosphere on the
 #                                  vehicle, vegetation mask, eye sampling and noise, end to end
-#                                  on a synthetic bundle with an at-range frame
+#                                  on a synthetic bundle with an at-range frame; the error
+#                                  budget against finite differences, drawn pixels and seeds
 rv_add_test_suite(rv_test_composite
-  SOURCES composite_test.cpp ../render/test_bundle.cpp
+  SOURCES composite_test.cpp error_budget_test.cpp ../render/test_bundle.cpp
   LIBS rv_composite rv_render rv_render_scene rv_geometry rv_image rv_sphere)
+target_include_directories(rv_test_composite PRIVATE ${PROJECT_SOURCE_DIR}/host/composite/src)

@@ -46,6 +46,11 @@ struct ColourModel {
   ColourModelKind kind = ColourModelKind::linear3x3;
   double input_scale = 1.0;                      // x = measured / input_scale
   std::vector<std::array<double, 3>> columns{};  // M, one column of 3 per term
+  // The linear XYZ least-squares model's Y row's covariance (in x's units), s² (XᵀX)⁻¹ with
+  // s² the Y residuals' variance over n − 3 (the ordinary least-squares covariance, e.g.
+  // Seber & Lee 2003, "Linear regression analysis", §3.3): what the composite's luminance
+  // contrast inherits from the chart (issue 21). Empty for the other models and objectives.
+  std::optional<std::array<std::array<double, 3>, 3>> y_row_covariance{};
   color::XYZ apply(const std::array<double, 3>& measured) const;
 };
 

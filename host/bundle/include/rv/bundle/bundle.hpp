@@ -65,6 +65,10 @@ struct BundleSummary {
   double sun_zenith_deg = 0, sun_azimuth_deg = 0;
   std::vector<std::string> bands;
   std::filesystem::path sky, at_range, at_range_camera;  // at_range empty when left out
+  // The filled sphere's horizontal irradiance and its standard uncertainty per band
+  // (closure.horizontal_irradiance[_sigma]): the bundle's radiometric scale and its σ (issue 21).
+  // Empty when the bundle does not state them.
+  std::vector<double> horizontal_irradiance{}, horizontal_irradiance_sigma{};
 };
 // With `sky_map`, the validated sky.exr is handed back too, so that a reader that needs its
 // pixels (the renderer) does not read the file a second time. SkyCheck::header checks only

@@ -57,6 +57,11 @@ class AtRangeView {
   render::PinholeCamera camera() const;
   // The photograph's noise per band (R, G, B), or empty when the bundle has no noise model.
   const std::optional<std::array<BandNoise, 3>>& noise() const noexcept { return noise_; }
+  // The calibration's relative scale σ per band (R, G, B; at-range-camera.json's
+  // calibration_uncertainty), or empty for a bundle that does not state it.
+  const std::optional<std::array<double, 3>>& calibration_relative_sigma() const noexcept {
+    return calibration_sigma_;
+  }
   nlohmann::json to_json() const;
 
  private:
@@ -65,6 +70,7 @@ class AtRangeView {
   CameraPointing pointing_{};
   Vec3 forward_{0, 1, 0};
   std::optional<std::array<BandNoise, 3>> noise_{};
+  std::optional<std::array<double, 3>> calibration_sigma_{};
   std::filesystem::path image_file_, camera_file_;
 };
 

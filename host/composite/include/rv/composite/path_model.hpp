@@ -74,6 +74,13 @@ class PathModel {
                          double sigma_zero_range = 0.0) const;
   // Transmittance e^{−βs} of the band over range_m.
   double transmittance(std::string_view band, double range_m) const;
+  // τ(s) and P(s) over range_m with their covariance, J Σ Jᵀ from the parameters' (issue 21:
+  // the composite's error budget carries them to the contrast).
+  struct AtRange {
+    double transmittance = 1, path_radiance = 0;
+    double variance_transmittance = 0, variance_path_radiance = 0, covariance = 0;
+  };
+  AtRange at_range(std::string_view band, double range_m) const;
 
   nlohmann::json to_json() const;
 
