@@ -28,7 +28,8 @@
 #     against the photograph (rview validate colorchecker, rview calib checker)
 #   - the clear-sky solar spectrum (SPECTRL2) and a band blackbody radiance
 #   - the renderer: the built-in tank lit by the bundle in visible RGB (through the colour
-#     calibration) and LWIR, with its plan, and the furnace and thermal validations
+#     calibration) and LWIR, with its plan, and the furnace, thermal and error-estimate
+#     validations
 #   - the insertion: the tank in the capture's at-range photograph, with its terrain shadow,
 #     through the atmosphere fitted on the virtual rig's feature boards (compared with the
 #     simulator's truth), at the eye's sampling, with the camera's noise
@@ -247,6 +248,8 @@ TOML
 "$bin/host/cli/rview" render "$out/render/scene.toml" -o "$out/render/tank"
 "$bin/host/cli/rview" validate furnace -o "$out/render/furnace.json"
 "$bin/host/cli/rview" validate thermal -o "$out/render/thermal.json"
+# The render's stated error against the scatter of independent seeds (issue 21).
+"$bin/host/cli/rview" validate error-estimate -o "$out/render/error-estimate"
 
 stage "insertion: the tank in the at-range photograph, through the fitted atmosphere"
 # The at-range camera's pointing is the virtual rig's (north, 0.8 degrees down, 1.5 m above

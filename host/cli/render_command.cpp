@@ -14,6 +14,7 @@
 #include "cli_support.hpp"
 #include "render_scene.hpp"
 #include "rv/composite/composite_job.hpp"
+#include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
 #include "rv/geometry/mesh_checks.hpp"
 #include "rv/geometry/mesh_io.hpp"
@@ -190,6 +191,10 @@ nlohmann::json render_scene(render::SceneDescription d, const fs::path& output, 
                       {"composite", composite_s},
                       {"write", total_s - before_write_s - composite_s},
                       {"total", total_s}};
+  // render.json keeps them too (rewritten whole, atomically, in the finished folder).
+  nlohmann::json on_disk = files.summary;
+  on_disk["timings_s"] = out["timings_s"];
+  write_file_atomically(files.dir / "render.json", on_disk.dump(2) + "\n");
   std::string text = loaded->plan().to_text();
   if (job) {
     render::ScenePlan composite_plan;

@@ -2,8 +2,9 @@
 """CI's check of the main job (tools/test.sh): the demo's report exists, has every section
 filled from this run, and its numbers are the run's — the composite's contrast and range
 (composite.json), every stage's name and time (stages.json), the batch's images, the
-card camera's image found on its card and used by the bundle, and the bundle within the
-issue's bounds of the virtual rig's truth (bundle/bundle-vs-truth.json).
+card camera's image found on its card and used by the bundle, the bundle within the
+issue's bounds of the virtual rig's truth (bundle/bundle-vs-truth.json), the composite's
+error budget, and the render's error estimate against independent seeds.
 
 Usage: check_report.py RUN_DIR      (exit 1 with a message naming what is wrong)"""
 import html
@@ -38,6 +39,20 @@ def main():
         shown = report_number(c["weber_contrast"])
         if shown not in text:
             problems.append(f"the composite's {band} contrast {shown} (composite.json) is not in the report")
+    # The error budget (issue 21): every band's contrast has a σ, shown in the report.
+    for band, b in composite.get("error_budget", {}).items():
+        if band in ("regions", "terms"):
+            continue
+        sigma = b.get("contrast", {}).get("sigma")
+        if not isinstance(sigma, (int, float)) or not sigma > 0:
+            problems.append(f"the composite's {band} contrast has no error budget σ (composite.json)")
+        elif report_number(sigma) not in text:
+            problems.append(f"the composite's {band} contrast σ {report_number(sigma)} is not in the report")
+    if "error_budget" not in composite:
+        problems.append("composite.json has no error_budget")
+    estimate = os.path.join(run, "render", "error-estimate", "error-estimate.json")
+    if not os.path.exists(estimate) or not json.load(open(estimate))["passed"]:
+        problems.append(f"{estimate}: missing, or the render's stated error is not within ±20 % of the seeds' scatter")
     slant = report_number(composite["placement"]["slant_range_m"])
     if slant not in text:
         problems.append(f"the vehicle's range {slant} m is not in the report")

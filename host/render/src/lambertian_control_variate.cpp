@@ -6,6 +6,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "rv/brdf/lambertian.hpp"
 #include "rv/core/parallel_for.hpp"
 #include "rv/render/exact_irradiance.hpp"
 
@@ -80,6 +81,11 @@ LambertianControlVariate::LambertianControlVariate(const RenderScene& scene,
     }
     const std::uint32_t k = it->second;
     normal_of_triangle_[t] = k;
+    // Only Lambertian facets use the table (judged at the centroid: a facet whose other points
+    // are Lambertian under a camouflage map then goes without it, unbiased).
+    if (dynamic_cast<const brdf::LambertianBrdf*>(
+            &scene.coating_at(static_cast<std::uint32_t>(t), 1.0f / 3, 1.0f / 3)) == nullptr)
+      continue;
     const double area = 0.5 * length;
     if (camera == nullptr) {
       weight[2 * k] += area;

@@ -16,7 +16,8 @@
 // normals by ~1e-7 in its own frame), the entry's E then being used for all of them — an
 // error of at most ~1e-4 of the map term, far below the sampling error
 // (docs/reference/renderer.md). Each distinct normal and side is weighted by the solid angle
-// its triangles subtend at the camera (zero outside the image or facing away), and E is
+// its Lambertian triangles subtend at the camera (zero outside the image or facing away; other
+// coatings do not use the table), and E is
 // computed for the heaviest ones until they hold all but `uncovered` of the total weight or
 // `max_entries` is reached: a curved mesh with more distinct normals than that keeps the
 // control variate where most of the image is, and the rest of its facets are estimated

@@ -13,6 +13,7 @@
 #include "rv/core/error.hpp"
 #include "rv/image/exr_io.hpp"
 #include "rv/image/preview_io.hpp"
+#include "rv/render/exact_irradiance.hpp"
 #include "rv/report/convergence_report.hpp"
 #include "rv/report/line_plot.hpp"
 
@@ -48,6 +49,24 @@ double horizontal_fov_deg(const CameraSpec& camera) {
   const double w = static_cast<double>(camera.width_px);
   return (std::atan(k.cx_px / k.fx_px) + std::atan((w - k.cx_px) / k.fx_px)) * 180.0 /
          std::numbers::pi;
+}
+
+// The radiance of a white Lambertian facet facing up under the visible group's light, per
+// visible band: E_h / π with E_h the map's exact horizontal irradiance plus the sun disk's
+// E cos θ (issue 21: the uncalibrated picture's fixed scale). Empty without a visible field.
+std::vector<double> white_facet_radiance(const LoadedScene& scene) {
+  const EnvironmentLight* field = scene.visible_field();
+  if (field == nullptr)
+    return {};
+  std::vector<double> e(field->band_count(), 0.0);
+  ExactIrradiance(*field).irradiance({0, 0, 1}, e);
+  for (const BandGroup& g : scene.scene().groups)
+    if (g.environment == field && g.sun && g.sun->direction_enu.z > 0)
+      for (std::size_t k = 0; k < e.size() && k < g.sun->radiance.size(); ++k)
+        e[k] += g.sun->radiance[k] * g.sun->solid_angle_sr() * g.sun->direction_enu.z;
+  for (double& v : e)
+    v /= std::numbers::pi;
+  return e;
 }
 
 nlohmann::json finite_or_null(double v) {
@@ -202,8 +221,33 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
                            {.bands = {"R", "G", "B"}, .exposure = 1.0, .encoding = image::PreviewEncoding::srgb});
       written["srgb"] = {{"file", "render.png"}, {"colour_calibration", d.colour_calibration.string()}};
     } else {
-      const auto preview = image::write_preview(dir / "render.png", result.image, {.bands = {"R", "G", "B"}});
-      written["srgb"] = {{"file", "render.png"}, {"colour_calibration", nullptr}, {"exposure", preview.exposure}};
+      // A fixed, stated scale rather than an automatic exposure (which made paints of
+      // 3–11 % reflectance look near-white): each band divided by a white Lambertian facet's
+      // radiance under the same light, so 1 (display white) is a perfect white facing up.
+      const std::vector<double> white = white_facet_radiance(scene);
+      image::RadianceImage scaled(result.image.width(), result.image.height(),
+                                  {{.name = "R"}, {.name = "G"}, {.name = "B"}});
+      nlohmann::json white_json = nlohmann::json::object();
+      for (std::size_t b = 0; b < 3; ++b) {
+        const std::string name(1, "RGB"[b]);
+        const auto it = std::find(names.begin(), names.end(), name);
+        const auto k = static_cast<std::size_t>(it - names.begin());
+        const double w = k < white.size() && white[k] > 0 ? white[k] : 1.0;
+        white_json[name] = w;
+        const auto& in = result.image.plane(name);
+        auto& plane = scaled.plane(b);
+        for (std::size_t p = 0; p < plane.size(); ++p)
+          plane[p] = static_cast<float>(static_cast<double>(in[p]) / w);
+      }
+      image::write_preview(
+          dir / "render.png", scaled,
+          {.bands = {"R", "G", "B"}, .exposure = 1.0, .encoding = image::PreviewEncoding::srgb});
+      written["srgb"] = {
+          {"file", "render.png"},
+          {"colour_calibration", nullptr},
+          {"scale",
+           "1 (display white) = a white Lambertian facet facing up under the bundle's light"},
+          {"white_facet_radiance", white_json}};
     }
   }
   if (d.lwir) {

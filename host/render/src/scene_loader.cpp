@@ -248,6 +248,13 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
                             "the bundle did not fill the sun (nothing saturated): the measured pixels stay in the map"});
   else
     plan.entries.push_back({"sun disk", true, "analytic disk of the bundle's radius and radiance, taken out of the map"});
+  // In 8–12 µm the sun's disk (a 5778 K blackbody over 6.8e-5 sr) gives ~1 W m⁻², against
+  // ~70 W m⁻² of a 240 K sky; reflected by a paint of ρ ≤ 0.1 it is ~0.1 % of the paint's own
+  // emission at 300 K (under 0.1 K).
+  if (d.lwir)
+    plan.entries.push_back(
+        {"sun disk (LWIR)", false,
+         "not modelled in the LWIR band: its reflection is ~0.1 % of a paint's own emission"});
 
   // Geometry.
   if (d.vehicle.mesh.empty()) {
@@ -330,9 +337,20 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   std::map<std::string, const brdf::Brdf*> by_name;
   const auto coating = [&](const std::string& name, const std::string& field) -> const brdf::Brdf* {
     if (const auto it = by_name.find(name); it != by_name.end()) return it->second;
-    if (!database.contains(name))
-      throw Error({.file = scene_file, .field = field, .expected = "a coating of " + db_path.string(), .got = name},
+    if (!database.contains(name)) {
+      // The database by the name a user knows it by, and the names it holds.
+      std::string known;
+      for (const auto& n : database.names())
+        known += (known.empty() ? "" : ", ") + n;
+      const std::string which =
+          d.coatings.empty() ? "the built-in coatings database (calib/data/coatings/default.toml)"
+                             : d.coatings.string();
+      throw Error({.file = scene_file,
+                   .field = field,
+                   .expected = "a coating of " + which + ": " + known,
+                   .got = name},
                   "unknown coating");
+    }
     s.coatings.push_back(database.instantiate(name, specs));
     return by_name[name] = s.coatings.back().get();
   };

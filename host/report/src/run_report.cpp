@@ -71,7 +71,10 @@ HtmlSection render_section(const RunFolder& run) {
                             (*r)["files"]["srgb"].is_object() &&
                             !(*r)["files"]["srgb"].value("colour_calibration", nlohmann::json()).is_null();
     add_image(section, run, folder + "render.png",
-              std::string(calibrated ? "Visible bands through the colour calibration (" : "Visible bands R, G, B shown directly (") +
+              std::string(calibrated ? "Visible bands through the colour calibration ("
+                                     : "Visible bands R, G, B on a fixed scale: display white is a "
+                                       "white Lambertian facet facing up "
+                                       "under the bundle's light (") +
                   folder + "render.png)");
     if (run.exists(folder + "apparent-temperature.png"))
       add_image(section, run, folder + "apparent-temperature.png",

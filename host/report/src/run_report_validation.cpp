@@ -99,6 +99,26 @@ void add_thermal(HtmlSection& section, const json& thermal) {
   section.table(std::move(table));
 }
 
+void add_error_estimate(HtmlSection& section, const RunFolder& run, const json& v) {
+  HtmlTable table{.caption =
+                      "The render's stated error against independent seeds "
+                      "(render/error-estimate/error-estimate.json)",
+                  .header = {"scene", "spp", "seeds", "predicted", "measured", "± (jackknife)",
+                             "ratio", "s²/n said", "passed"}};
+  if (const json* rows = find(v, {"rows"}); rows != nullptr && rows->is_array())
+    for (const auto& r : *rows)
+      table.rows.push_back({cell(r, {"scene"}), cell(r, {"spp"}), cell(r, {"seeds"}),
+                            cell(r, {"predicted_relative_error"}),
+                            cell(r, {"measured_relative_error"}), cell(r, {"measured_sigma"}),
+                            cell(r, {"ratio"}), cell(r, {"independent_samples_prediction"}),
+                            cell(r, {"passed"})});
+  section.table(std::move(table));
+  section.paragraph("Criterion: " + cell(v, {"criterion"}) + ", tolerance " +
+                    cell(v, {"tolerance"}) + "; passed: " + cell(v, {"passed"}) + ".");
+  add_image(section, run, "render/error-estimate/error-estimate.png",
+            "Predicted against measured relative error");
+}
+
 void add_colorchecker(HtmlSection& section, const json& validation) {
   const json* renders = find(validation, {"renders"});
   HtmlTable summary{
@@ -168,6 +188,10 @@ HtmlSection validation_section(const RunFolder& run) {
     add_thermal(section, *thermal);
   else
     mark_missing(section, "render/thermal.json");
+  if (const auto estimate = run.load("render/error-estimate/error-estimate.json"))
+    add_error_estimate(section, run, *estimate);
+  else
+    mark_missing(section, "render/error-estimate/error-estimate.json");
   add_image(section, run, "colorchecker/side-by-side.png",
             "Each patch: rendered (left half) and photographed (right half), refined responses");
   if (const auto checker = run.load("colorchecker/validation.json"))

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <numbers>
 #include <set>
 
 #include <unistd.h>
@@ -137,13 +138,53 @@ sky_temperature_k = 240
   CHECK(plan_l.find("no temperatures given") != std::string::npos);
   const auto plan_t = render::LoadedScene::load(lwir_t, true)->plan();
   CHECK(plan_t.bands == std::vector<std::string>{"LWIR"});
-  bool emission = false, sun_left = false;
+  bool emission = false, sun_left = false, lwir_sun_left = false;
   for (const auto& e : plan_t.entries) {
     if (e.stage == "thermal emission") emission = e.computed;
     if (e.stage == "sun disk") sun_left = !e.computed;
+    if (e.stage == "sun disk (LWIR)")
+      lwir_sun_left = !e.computed && e.reason.find("not modelled") != std::string::npos;
   }
   CHECK(emission);
   CHECK(sun_left);
+  CHECK(lwir_sun_left);  // the plan says the LWIR band has no sun, as the renderer's page does
+}
+
+TEST_CASE("an unknown coating is named with the database a user knows and the names it holds") {
+  TempDir dir;
+  rv::test::write_test_bundle(dir.path / "bundle");
+  std::string text = kScene;
+  text.replace(text.find("gunmetal"), 8, "gunmetall");
+  const auto scene = render::read_scene_file(write(dir.path, "s.toml", text));
+  const std::string m = message_of([&] { (void)render::LoadedScene::load(scene, false); });
+  INFO(m);
+  CHECK(m.find("unknown coating") != std::string::npos);
+  CHECK(m.find("gunmetall") != std::string::npos);
+  CHECK(m.find("the built-in coatings database") != std::string::npos);
+  CHECK(m.find("gunmetal,") != std::string::npos);         // the valid names are listed
+  CHECK(m.find(RV_SOURCE_DATA_DIR) == std::string::npos);  // not the absolute source path
+}
+
+TEST_CASE(
+    "without a colour calibration render.png is on a stated fixed scale, not an automatic "
+    "exposure") {
+  TempDir dir;
+  rv::test::write_test_bundle(dir.path / "bundle");
+  const auto description = render::read_scene_file(write(dir.path, "s.toml", kScene));
+  const auto loaded = render::LoadedScene::load(description, false);
+  const auto result = render::render(loaded->scene(), loaded->camera(), description.settings);
+  const fs::path out = dir.path / "out";
+  render::prepare_output_dir(out);
+  const auto files = render::write_render_outputs(out, *loaded, result);
+  const auto& srgb = files.summary["files"]["srgb"];
+  CHECK(srgb["colour_calibration"].is_null());
+  CHECK(srgb["scale"].get<std::string>().find("white Lambertian facet") != std::string::npos);
+  // The test bundle: a uniform sky of 0.05 over the upper hemisphere (E = 0.05 π) and a
+  // 2000 disk of 0.2666° at 40° zenith: white = 0.05 + 2000 Ω cos 40° / π.
+  const double omega = 2 * std::numbers::pi * (1 - std::cos(0.2666 * std::numbers::pi / 180));
+  const double white =
+      0.05 + 2000 * omega * std::cos(40 * std::numbers::pi / 180) / std::numbers::pi;
+  CHECK(srgb["white_facet_radiance"]["G"].get<double>() == doctest::Approx(white).epsilon(0.02));
 }
 
 TEST_CASE("a scene renders from a bundle and writes radiance, sRGB, LWIR temperature and the convergence report") {
