@@ -334,8 +334,20 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
   if (settings.progress) progress.emplace("render", settings.max_spp * height);
   ErrorEstimate estimate;
   while (done_spp < settings.max_spp) {
-    // Passes of 2, 4, 8, … samples: both halves of a pixel always hold as many.
-    const std::size_t target = std::min(settings.max_spp, std::max<std::size_t>(2, 2 * done_spp));
+    // Passes of 2, 4, 8, … samples (even: both halves of a pixel always hold as many). With a
+    // target error, a pass that would overshoot it is cut to the samples the last estimate
+    // says are needed, n (e / target)² with 5 % to spare (the error falls at least as 1/√n),
+    // so a render does not spend up to twice the samples its target asks for.
+    std::size_t target = std::min(settings.max_spp, std::max<std::size_t>(2, 2 * done_spp));
+    if (settings.target_error && done_spp >= 4 && !result.convergence.empty()) {
+      const auto& e = result.convergence.back().relative_error;
+      const double worst = *std::max_element(e.begin(), e.end());
+      if (std::isfinite(worst) && worst > *settings.target_error) {
+        const double ratio = worst / *settings.target_error;
+        const auto needed = static_cast<std::size_t>(std::ceil(1.05 * static_cast<double>(done_spp) * ratio * ratio));
+        target = std::min(target, std::max(done_spp + 2, needed + (needed % 2)));
+      }
+    }
     parallel_rows(height, threads, progress ? &*progress : nullptr, done_spp * height, [&](std::size_t y) {
       detail::Scratch scratch(bands);
       std::vector<double> value(bands);
