@@ -18,6 +18,14 @@ endfunction()
 
 set(RVIEW $<TARGET_FILE:rview>)
 
+# The synthetic bundle of the render and composite suites, written to disk for the checks that
+# need one (composite_cli.cmake: a batch's outputs for any number of jobs).
+add_executable(rv_write_test_bundle ${PROJECT_SOURCE_DIR}/tests/support/write_test_bundle_main.cpp
+                                    ${PROJECT_SOURCE_DIR}/tests/unit/render/test_bundle.cpp)
+target_link_libraries(rv_write_test_bundle PRIVATE rv_render rv_image rv_sphere rv_core)
+rv_set_warnings(rv_write_test_bundle)
+set(RV_WRITE_TEST_BUNDLE $<TARGET_FILE:rv_write_test_bundle>)
+
 # Global behaviour
 rv_cli_test(version 0 "^rview [0-9]+\\.[0-9]+\\.[0-9]+" COMMAND ${RVIEW} --version)
 rv_cli_test(help 0 "Subcommands:" COMMAND ${RVIEW} --help)

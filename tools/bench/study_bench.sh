@@ -47,9 +47,9 @@ t0=$(date +%s.%N)
 "$rview" --json batch "$work/study.toml" -o "$work/out" --target-error 0.02 > "$work/batch.json" 2> "$work/batch.log" || {
   echo "study_bench: the batch failed (see $work/batch.log and $work/out/manifest.csv)" >&2; exit 1; }
 t1=$(date +%s.%N)
-python3 - "$work" "$out" "$t0" "$t1" "$rview" <<'PY'
+python3 - "$work" "$out" "$t0" "$t1" "$rview" "tools/bench/study_bench.sh $out $alternatives $ranges $build" <<'PY'
 import csv, json, statistics, subprocess, sys
-work, out, t0, t1, rview = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
+work, out, t0, t1, rview, command = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), sys.argv[5], sys.argv[6]
 rows = list(csv.DictReader(open(f"{work}/out/manifest.csv", newline="")))
 ok = [r for r in rows if r["status"] == "ok"]
 stages = ["prepare", "load", "render_setup", "render_sampling", "composite", "write", "total"]
@@ -78,10 +78,10 @@ result = {"schema": "rv.bench.study/1", "items": len(rows), "ok": len(ok), "fail
           "jobs": batch.get("jobs"), "threads_per_item": batch.get("threads_per_item"),
           "target_error": 0.02, "largest_render_error": max(errors) if errors else None,
           "time_per_image_by_stage": per_stage,
-          "goal_s": 1800, "command": " ".join(sys.argv)}
+          "goal_s": 1800, "command": command}
 json.dump(result, open(f"{out}/study-bench.json", "w"), indent=2)
 for y, title, name in [("contrast_G", "Weber contrast in G against range (one curve per alternative)", "study-contrast.png"),
-                       ("sigma_G", "σ of the contrast in G (error budget) against range", "study-contrast-sigma.png")]:
+                       ("sigma_G", "sigma of the contrast in G (error budget) against range", "study-contrast-sigma.png")]:
     subprocess.run([rview, "report", "plot", f"{out}/study-bench.csv", "-o", f"{out}/{name}", "--x", "range_m", "--y", y,
                     "--series", "alternative", "--log-x", "--title", title], check=True, stdout=subprocess.DEVNULL)
 print(json.dumps({k: result[k] for k in ("items", "ok", "wall_s", "seconds_per_image", "jobs", "largest_render_error")}))

@@ -2,6 +2,7 @@
 // alone, grazing sun), degenerate geometry, determinism, convergence records, interreflection.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -234,6 +235,25 @@ TEST_CASE("the stated error matches the scatter of independent seeds within ±20
     CHECK(r.independent_predicted > 1.1 * r.measured);
   }
   CHECK(v.passed);
+}
+
+TEST_CASE("no negative radiance: pixel means the control variate pushed below zero are clamped and counted") {
+  // A floor against a wall, Lambertian, in a uniform field, at 2 spp: the exact unoccluded
+  // term minus a two-sample estimate of the light the wall blocks goes negative in some pixels.
+  auto owned = render::detail::make_owned_scene(
+      render::detail::corner_mesh(), std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{0.8}),
+      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})), {"R"},
+      {"W m-2 sr-1 nm-1"});
+  const render::PinholeCamera camera({0, -3, 3}, {0, 0.5, 0}, {0, 0, 1}, 50, 64, 64);
+  render::RenderSettings settings;
+  settings.max_spp = 2;
+  const auto result = render::render(owned->scene, camera, settings);
+  CHECK(result.negative_means_clamped > 0);
+  const auto& plane = result.image.plane(std::size_t{0});
+  CHECK(*std::min_element(plane.begin(), plane.end()) >= 0.0f);
+  // Without the control variate nothing is subtracted, so nothing is clamped.
+  settings.control_variate = false;
+  CHECK(render::render(owned->scene, camera, settings).negative_means_clamped == 0);
 }
 
 TEST_CASE("interreflection adds light in a concave corner and never more than the field allows") {
