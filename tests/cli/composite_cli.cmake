@@ -48,16 +48,6 @@ rv_cli_test(report_html_empty_folder 0 "10 sections, 0 images, [0-9]+ inputs not
 rv_cli_test(demo_dry_run 0 "\"script\": \".*/tools/demo\\.sh\""
   COMMAND ${RVIEW} --json demo --dry-run)
 
-# A batch's images and numbers do not depend on how many items run at once (issue 21): every
-# image depends only on its scene and seed. Four items of a small insertion on the synthetic
-# bundle, with --jobs 1 and --jobs 2; the images must be byte-identical and the manifests equal
-# but for the seconds.
-file(WRITE ${RV_COMPOSITE_OUT}/jobs-scene.toml "bundle = \"jobs-bundle\"\n[vehicle]\nbuiltin = \"tank\"\ntriangles = 1000\nheading_deg = 70\n[vehicle.coatings]\nhull = \"camo_green\"\ntrack = \"track_rubber\"\nbarrel = \"gunmetal\"\n[composite]\ncamera_azimuth_deg = 0\ncamera_depression_deg = 0.5\ncamera_height_m = 1.5\npixel = [100, 75]\nrange_m = 150\nnoise = false\n[render]\nspp = 8\n")
-file(WRITE ${RV_COMPOSITE_OUT}/jobs-batch.toml "scene = \"jobs-scene.toml\"\n[[axis]]\nkey = \"composite.range_m\"\nvalues = [120, 150, 200, 260]\n")
+# A batch's images and numbers do not depend on how many items run at once (issue 21).
 rv_cli_test(batch_jobs_same_images 0 "same images and numbers for 1 and 2 jobs"
-  COMMAND sh -c "set -e; cd '${RV_COMPOSITE_OUT}'; rm -rf jobs-bundle j1 j2; '${RV_WRITE_TEST_BUNDLE}' jobs-bundle --at-range; \
-'${RVIEW}' batch jobs-batch.toml -o j1 --jobs 1 >/dev/null 2>&1; '${RVIEW}' batch jobs-batch.toml -o j2 --jobs 2 > j2.txt 2>&1; \
-grep -q '2 at a time' j2.txt; for f in j1/images/*.png; do cmp \"$f\" \"j2/images/$(basename $f)\"; done; \
-test $(ls j1/images | wc -l) -eq 4; \
-python3 -c 'import json,sys; s=lambda m: [{k: v for k, v in i[\"numbers\"].items() if k != \"seconds\"} for i in json.load(open(m))[\"items\"]]; sys.exit(0 if s(\"j1/manifest.json\") == s(\"j2/manifest.json\") else 1)'; \
-echo same images and numbers for 1 and 2 jobs")
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_jobs.sh ${RVIEW} ${RV_WRITE_TEST_BUNDLE} ${RV_COMPOSITE_OUT}/jobs)
