@@ -321,6 +321,7 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
                                                   .distinct_normals = st.distinct_normals,
                                                   .table_entries = st.table_entries,
                                                   .covered_weight = st.covered_weight,
+                                                  .below_pixel_threshold = st.below_pixel_threshold,
                                                   .setup_s = st.setup_s};
   }
   // The vehicle's box, a little enlarged so that rounding never loses a grazing hit.

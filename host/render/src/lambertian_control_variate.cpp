@@ -116,11 +116,21 @@ LambertianControlVariate::LambertianControlVariate(const RenderScene& scene,
   entry_.assign(weight.size(), kNone);
   std::vector<Vec3> entry_normal;
   double covered = 0.0;
+  // Solid angle to pixels: a pixel subtends 1 / f² sr at the image's centre.
+  const double pixels_per_sr =
+      camera != nullptr ? camera->focal_length_px() * camera->focal_length_px() : 0.0;
   for (const std::uint32_t side : order) {
     if (!(weight[side] > 0.0) || entry_normal.size() >= options.max_entries)
       break;
     if (total > 0.0 && covered >= (1.0 - options.uncovered) * total)
       break;
+    if (camera != nullptr && weight[side] * pixels_per_sr < options.min_pixels_per_entry) {
+      // The sides are in decreasing weight: every one left is below the threshold too.
+      for (const std::uint32_t rest : order)
+        if (weight[rest] > 0.0 && weight[rest] * pixels_per_sr < options.min_pixels_per_entry)
+          ++stats_.below_pixel_threshold;
+      break;
+    }
     entry_[side] = static_cast<std::uint32_t>(entry_normal.size());
     entry_normal.push_back(side % 2 == 0 ? normals_[side / 2] : -normals_[side / 2]);
     covered += weight[side];
@@ -141,7 +151,7 @@ LambertianControlVariate::LambertianControlVariate(const RenderScene& scene,
   }
   values_.assign(entry_normal.size() * values_per_entry_, 0.0);
   for (std::size_t g = 0; g < groups_; ++g) {
-    if (!group_has_field_[g])
+    if (!group_has_field_[g] || entry_normal.empty())
       continue;
     const ExactIrradiance exact(*scene.groups[g].environment);
     const std::size_t bands = exact.band_count();

@@ -19,9 +19,10 @@
 // its Lambertian triangles subtend at the camera (zero outside the image or facing away; other
 // coatings do not use the table), and E is
 // computed for the heaviest ones until they hold all but `uncovered` of the total weight or
-// `max_entries` is reached: a curved mesh with more distinct normals than that keeps the
-// control variate where most of the image is, and the rest of its facets are estimated
-// without it, which stays unbiased (more noise, no bias: the bound degrades gracefully).
+// `max_entries` is reached, skipping sides that cover fewer than `min_pixels_per_entry` image
+// pixels (a finely curved surface, where each normal is a few pixels, would spend seconds on
+// exact irradiances that each save a few samples): such facets are estimated without the
+// control variate, which stays unbiased (more noise, no bias: the bound degrades gracefully).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -34,6 +35,9 @@ namespace rv::render::detail {
 struct ControlVariateOptions {
   std::size_t max_entries = 4096;  // normals × sides with an exact E
   double uncovered = 1e-4;         // stop once this share of the camera-weighted facets is left
+  // An entry costs an exact E (milliseconds on a bundle's map); it pays only where its facets
+  // cover pixels enough to matter: sides covering fewer image pixels than this go without.
+  double min_pixels_per_entry = 16;
 };
 
 struct ControlVariateStats {
@@ -41,6 +45,7 @@ struct ControlVariateStats {
   std::size_t distinct_normals = 0;  // after merging, one per side seen
   std::size_t table_entries = 0;     // normals × sides with an exact E
   double covered_weight = 0;         // share of the camera's facet solid angle the table holds
+  std::size_t below_pixel_threshold = 0;  // sides left out for covering too few pixels
   double setup_s = 0;
 };
 

@@ -198,6 +198,7 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
                                    {"distinct_normals_seen", cv.distinct_normals},
                                    {"table_entries", cv.table_entries},
                                    {"covered_weight", cv.covered_weight},
+                                   {"below_pixel_threshold", cv.below_pixel_threshold},
                                    {"setup_s", cv.setup_s}};
   } else {
     j["run"]["control_variate"] = nullptr;

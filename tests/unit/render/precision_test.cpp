@@ -105,9 +105,10 @@ TEST_CASE("the control variate's table does not depend on where or how the vehic
   for (const Rendered* r : {&a, &b, &c}) {
     CHECK(r->distinct_normals > 0);
     CHECK(r->distinct_normals < 80);
-    // All of them but the slivers under the 1e-4 share the table may leave out.
+    // All of them but the facets under 16 pixels of this 96 × 64 image and the slivers under
+    // the 1e-4 share the table may leave out.
     CHECK(r->table_entries <= r->distinct_normals);
-    CHECK(r->covered_weight >= 1 - 1e-4);
+    CHECK(r->covered_weight >= 0.95);
   }
 }
 
@@ -141,7 +142,8 @@ TEST_CASE(
       std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})),
       {"R"}, {"W m-2 sr-1 nm-1"});
   const render::PinholeCamera camera({6, 0, 1.5}, {0, 0, 1.5}, {0, 0, 1}, 30, 32, 32);
-  const render::detail::LambertianControlVariate cv(owned->scene, &camera, 1, {.max_entries = 64});
+  const render::detail::LambertianControlVariate cv(owned->scene, &camera, 1,
+                                                    {.max_entries = 64, .min_pixels_per_entry = 0});
   const auto& s = cv.stats();
   CHECK(s.table_entries == 64);
   // Only the facets facing the camera count: about half the sphere's, one side each.
@@ -169,4 +171,9 @@ TEST_CASE(
       }
   }
   CHECK(with_entry >= 64);
+  // By default the facets of ~1 pixel each are not worth an exact E: none get one, and the
+  // setup computes nothing (the render stays unbiased without the control variate there).
+  const render::detail::LambertianControlVariate by_default(owned->scene, &camera, 1);
+  CHECK(by_default.stats().table_entries == 0);
+  CHECK(by_default.stats().below_pixel_threshold == s.distinct_normals);
 }

@@ -66,6 +66,7 @@ struct ControlVariateReport {
   std::size_t distinct_normals = 0;
   std::size_t table_entries = 0;
   double covered_weight = 0;
+  std::size_t below_pixel_threshold = 0;  // sides too small in the image to be worth an entry
   double setup_s = 0;
 };
 
