@@ -96,6 +96,20 @@ TEST_CASE("scene files: unknown keys, conflicting and missing values are errors 
   CHECK(bad(fov).find("camera.fov_deg") != std::string::npos);
 }
 
+TEST_CASE("[render] target_error or time_s without spp lift the sample cap, as on the command line") {
+  TempDir dir;
+  std::string base = kScene;
+  base.erase(base.find("[render]"));
+  const auto settings = [&](const std::string& render) {
+    return render::read_scene_file(write(dir.path, "s.toml", base + "[render]\n" + render)).settings;
+  };
+  CHECK(settings("").max_spp == 64);
+  CHECK(settings("target_error = 0.02\n").max_spp == render::kLiftedSampleCap);
+  CHECK(settings("target_error = 0.02\n").target_error == doctest::Approx(0.02));
+  CHECK(settings("time_s = 30\n").max_spp == render::kLiftedSampleCap);
+  CHECK(settings("target_error = 0.02\nspp = 16\n").max_spp == 16);  // an explicit spp still caps
+}
+
 TEST_CASE("the plan lists what is computed and what is left out, and loads nothing heavy") {
   TempDir dir;
   rv::test::write_test_bundle(dir.path / "bundle");
