@@ -116,7 +116,7 @@ done
 $rigctl sensors
 $rigctl fire
 $rigctl captures
-$rigctl status
+$rigctl status || [ $? -eq 3 ]   # 3: not ready (the summary says why)
 $rigctl shutdown
 wait "$rigd_pid"
 trap - EXIT

@@ -1,12 +1,15 @@
 // rigctl: asks rigd one thing over its control socket and prints the answer, as a short
 // summary or (--json) the daemon's reply verbatim. Exit 0 on an ok reply, 1 on an error
-// reply or when rigd cannot be reached, 2 on a bad command line.
+// reply or when rigd cannot be reached or does not answer within --timeout, 2 on a bad
+// command line, 3 for `status` when the rig is not ready (so that scripts can wait on it).
 // `rigctl export SESSION_DIR --out DIR` is the exception: it reads a session directory
 // itself (no daemon) and writes its sensor history (run_export below).
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "rv/core/build_info.hpp"
@@ -20,6 +23,7 @@ namespace {
 
 constexpr int kExitError = 1;
 constexpr int kExitUsage = 2;
+constexpr int kExitNotReady = 3;
 
 namespace fw = rv::firmware;
 using nlohmann::json;
@@ -146,6 +150,8 @@ int main(int argc, char** argv) {
   std::string config_path;
   std::string command_name;
   bool as_json = false;
+  double timeout_s = 0;
+  std::optional<std::size_t> limit;
 
   CLI::App app{"rigctl: ask rigd (status, fire, captures, cameras, sensors, shutdown)"};
   app.footer("Offline, without rigd: rigctl export SESSION_DIR --out DIR [--json] writes a session's GNSS and\n"
@@ -160,6 +166,13 @@ int main(int argc, char** argv) {
   app.add_option("command", command_name, "status, fire, captures, cameras, sensors or shutdown")
       ->required();
   app.add_flag("--json", as_json, "Print the daemon's JSON reply");
+  app.add_option("--timeout", timeout_s,
+                 "Seconds to wait for rigd to accept and answer (default 10; 120 for fire, which "
+                 "waits for the "
+                 "capture to be stored)")
+      ->check(CLI::Range(0.01, 86400.0));
+  app.add_option("--limit", limit, "captures: list only the newest N")
+      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {
@@ -174,12 +187,23 @@ int main(int argc, char** argv) {
               << "': expected status, fire, captures, cameras, sensors or shutdown\n";
     return kExitUsage;
   }
+  if (limit && *command != fw::ControlCommand::captures) {
+    std::cerr << "rigctl: --limit is for 'captures' only\n";
+    return kExitUsage;
+  }
+  const auto timeout = std::chrono::milliseconds(
+      static_cast<long long>(1000.0 * (timeout_s > 0                          ? timeout_s
+                                       : *command == fw::ControlCommand::fire ? 120.0
+                                                                              : 10.0)));
 
   try {
     std::filesystem::path path = "/run/renderview/rigd.sock";
     if (!socket_path.empty()) path = socket_path;
     if (!config_path.empty()) path = fw::load_rig_config(config_path).control.socket;
-    const json reply = fw::send_control_request(path, {{"id", 1}, {"cmd", command_name}});
+    json request{{"id", 1}, {"cmd", command_name}};
+    if (limit)
+      request["limit"] = *limit;
+    const json reply = fw::send_control_request(path, request, timeout);
     const bool ok = reply.value("ok", false);
     if (as_json) {
       std::cout << reply.dump(2) << "\n";
@@ -188,6 +212,8 @@ int main(int argc, char** argv) {
     } else {
       std::cerr << "rigctl: rigd says: " << text(reply.value("error", json())) << "\n";
     }
+    if (ok && *command == fw::ControlCommand::status && !reply.value("ready", false))
+      return kExitNotReady;
     return ok ? 0 : kExitError;
   } catch (const rv::Error& error) {
     std::cerr << "rigctl: " << error.what() << "\n";

@@ -21,3 +21,5 @@ target_link_libraries(rv_rigd PUBLIC rv_gpio rv_camera rv_session_store rv_senso
                                      rv_rig_config rv_core
                                      Boost::headers Threads::Threads PkgConfig::LIBSYSTEMD)
 rv_set_warnings(rv_rigd)
+
+rv_add_fuzzer(control_protocol_fuzz SOURCES fuzz/control_protocol_fuzz.cpp LIBS rv_rigd)

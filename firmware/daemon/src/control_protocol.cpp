@@ -1,8 +1,11 @@
 #include "rv/firmware/control_protocol.hpp"
 
 #include <array>
+#include <optional>
+#include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace rv::firmware {
 
@@ -47,9 +50,30 @@ std::optional<ControlCommand> parse_control_command(std::string_view name) noexc
 std::variant<ControlRequest, ControlParseError> parse_control_request(std::string_view line) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   if (line.size() > kMaxControlLineBytes) return ControlParseError{make_oversize_reply()};
-  const nlohmann::json request = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+  // A key given twice is refused (issue 22: {"cmd":"status","cmd":"fire"} fired, JSON parsers
+  // keeping the last): the parser's callback sees every key of every object (RFC 8259 §4
+  // leaves duplicates' meaning open, so a command must not depend on it).
+  std::vector<std::set<std::string>> keys;
+  std::optional<std::string> duplicate;
+  const nlohmann::json::parser_callback_t check_keys = [&](int, nlohmann::json::parse_event_t event,
+                                                           nlohmann::json& parsed) {
+    using event_t = nlohmann::json::parse_event_t;
+    if (event == event_t::object_start)
+      keys.emplace_back();
+    else if (event == event_t::object_end && !keys.empty())
+      keys.pop_back();
+    else if (event == event_t::key && !keys.empty() &&
+             !keys.back().insert(parsed.get<std::string>()).second && !duplicate)
+      duplicate = parsed.get<std::string>();
+    return true;
+  };
+  const nlohmann::json request =
+      nlohmann::json::parse(line, check_keys, /*allow_exceptions=*/false);
   if (request.is_discarded())
     return fail(nullptr, "the request is not valid JSON");
+  if (duplicate)
+    return fail(request.is_object() && request.contains("id") ? request.at("id") : nlohmann::json(),
+                "field '" + *duplicate + "' is given twice in the request");
   if (!request.is_object())
     return fail(nullptr, "the request must be a JSON object such as {\"id\": 1, \"cmd\": \"status\"}");
   const nlohmann::json id = request.contains("id") ? request.at("id") : nlohmann::json();

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <istream>
 #include <string>
@@ -17,6 +18,7 @@
 #include <variant>
 
 #include "rv/core/error.hpp"
+#include "rv/core/logging.hpp"
 
 namespace rv::firmware {
 
@@ -111,7 +113,11 @@ bool someone_listens(asio::io_context& io, const std::filesystem::path& path) {
 }  // namespace
 
 ControlServer::ControlServer(asio::io_context& io, ControlSocketOptions options, Handler handler)
-    : io_(io), options_(std::move(options)), handler_(std::move(handler)), acceptor_(io) {
+    : io_(io),
+      options_(std::move(options)),
+      handler_(std::move(handler)),
+      acceptor_(io),
+      retry_timer_(io) {
   const std::string where = "control socket '" + options_.path.string() + "'";
   std::error_code fs_error;
   if (options_.path.has_parent_path())
@@ -144,6 +150,7 @@ ControlServer::ControlServer(asio::io_context& io, ControlSocketOptions options,
 
 ControlServer::~ControlServer() {
   boost::system::error_code ignored;
+  retry_timer_.cancel();
   acceptor_.close(ignored);
   connections_.clear();
   std::error_code fs_ignored;
@@ -151,12 +158,31 @@ ControlServer::~ControlServer() {
 }
 
 void ControlServer::accept_next() {
-  acceptor_.async_accept([this](const boost::system::error_code& error,
-                                stream_protocol::socket socket) {
-    if (error || stopping_) return;  // closed by stop() (or a transient failure: stop too)
-    auto connection = std::make_shared<Connection>(*this, std::move(socket));
-    connections_.insert(connection);
-    connection->start();
+  acceptor_.async_accept(
+      [this](const boost::system::error_code& error, stream_protocol::socket socket) {
+        if (stopping_ || error == asio::error::operation_aborted)
+          return;  // closed by stop()
+        if (error)
+          return retry_accept_after(error);
+        retry_delay_ = std::chrono::milliseconds(10);
+        auto connection = std::make_shared<Connection>(*this, std::move(socket));
+        connections_.insert(connection);
+        connection->start();
+        accept_next();
+      });
+}
+
+void ControlServer::retry_accept_after(const boost::system::error_code& error) {
+  ++failed_accepts_;
+  // Once per failure streak, not per retry: an EMFILE lasts as long as the descriptors do.
+  if (retry_delay_ == std::chrono::milliseconds(10))
+    spdlog::warn("rigd: control socket '{}': accept failed ({}); retrying", options_.path.string(),
+                 error.message());
+  retry_timer_.expires_after(retry_delay_);
+  retry_delay_ = std::min(2 * retry_delay_, std::chrono::milliseconds(1000));
+  retry_timer_.async_wait([this](const boost::system::error_code& cancelled) {
+    if (cancelled || stopping_)
+      return;
     accept_next();
   });
 }
@@ -164,6 +190,7 @@ void ControlServer::accept_next() {
 void ControlServer::stop() {
   stopping_ = true;
   boost::system::error_code ignored;
+  retry_timer_.cancel();
   acceptor_.close(ignored);
   const auto open = connections_;  // stop_when_idle may erase from the set
   for (const auto& connection : open) connection->stop_when_idle();

@@ -28,6 +28,12 @@ set_tests_properties(rigctl.not_running_fails PROPERTIES WILL_FAIL TRUE)
 add_test(NAME rigctl.unknown_command COMMAND rigctl --socket ${CMAKE_CURRENT_BINARY_DIR}/x.sock launch)
 set_tests_properties(rigctl.unknown_command PROPERTIES PASS_REGULAR_EXPRESSION "unknown command 'launch'")
 
+# rigctl against a running rigd --sim: status exits 3 until ready, captures --limit (issue 22).
+add_test(NAME rigctl.exit_codes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rigctl_exit_codes.sh $<TARGET_FILE:rigd> $<TARGET_FILE:rigctl>
+                 ${PROJECT_SOURCE_DIR}/rigs/sim.toml ${CMAKE_CURRENT_BINARY_DIR}/rigctl-exit-codes)
+set_tests_properties(rigctl.exit_codes PROPERTIES PASS_REGULAR_EXPRESSION "rigctl exit codes: ok" TIMEOUT 120)
+
 # The systemd unit verifies (systemd-analyze) with the built rigd in it.
 add_test(NAME rigd.systemd_unit_verifies
          COMMAND ${CMAKE_COMMAND} -DUNIT=${PROJECT_BINARY_DIR}/firmware/systemd/rigd.service

@@ -54,6 +54,11 @@ TEST_CASE("bad lines get one-sentence error replies") {
       {"{\"id\": 9, \"cmd\": \"captures\", \"limit\": \"all\"}", "field 'limit' must be", 9},
       {"{\"id\": 10, \"cmd\": \"captures\", \"limit\": -1}", "field 'limit' must be", 10},
       {"{\"id\": 11, \"cmd\": \"fire\", \"force\": true}", "takes no field 'force'", 11},
+      // A key twice is refused, not resolved by the parser's last-wins (issue 22: this fired).
+      {"{\"id\": 12, \"cmd\": \"status\", \"cmd\": \"fire\"}", "field 'cmd' is given twice", 12},
+      {"{\"id\": 13, \"id\": 14, \"cmd\": \"status\"}", "field 'id' is given twice", 14},
+      {"{\"id\": 15, \"cmd\": \"captures\", \"limit\": 1, \"limit\": 2}",
+       "field 'limit' is given twice", 15},
   };
   for (const auto& c : cases) {
     CAPTURE(c.line);

@@ -3,12 +3,18 @@
 // daemon's capture coordinator, so a capture takes no real time beyond the store's fsyncs.
 #include <doctest/doctest.h>
 
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/local/stream_protocol.hpp>
 #include <boost/asio/read_until.hpp>
 #include <boost/asio/write.hpp>
-#include <sys/stat.h>
 
+#include <chrono>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <thread>
@@ -240,4 +246,61 @@ TEST_CASE("rigd: a second daemon on the same socket is refused") {
   options.handle_signals = false;
   CHECK_THROWS_WITH_AS(fw::RigDaemon(fw::load_rig_config(RV_RIGS_DIR "/sim.toml"), options),
                        doctest::Contains("another daemon is listening"), rv::Error);
+}
+
+TEST_CASE(
+    "rigd: out of file descriptors for a while, the control socket serves again once they are "
+    "free") {
+  // Issue 22: one failed accept() (EMFILE) stopped the control server for good while rigd went
+  // on recording and answering the watchdog. Here the process's descriptor limit is lowered
+  // until the clients' connections use it up, so the server's accept fails; the limit is then
+  // restored and the clients leave, and a request must be answered (the client now has a
+  // deadline, so a server that stopped accepting fails this test instead of hanging it).
+  rv::test::TempDir dir("rigd-emfile");
+  RunningDaemon daemon(dir);
+  CHECK(fw::send_control_request(daemon.socket(), {{"id", 0}, {"cmd", "status"}})["ok"] == true);
+  ::rlimit old{};
+  REQUIRE(::getrlimit(RLIMIT_NOFILE, &old) == 0);
+  std::size_t open_fds = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/fd"))
+    ++open_fds;
+  ::rlimit low = old;
+  low.rlim_cur = static_cast<rlim_t>(open_fds + 8);
+  std::vector<int> clients;
+  REQUIRE(::setrlimit(RLIMIT_NOFILE, &low) == 0);
+  for (int i = 0; i < 64; ++i) {
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    if (fd < 0)
+      break;  // EMFILE on our side: the server's side is full too
+    ::sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    std::snprintf(address.sun_path, sizeof address.sun_path, "%s", daemon.socket().c_str());
+    if (::connect(fd, reinterpret_cast<const ::sockaddr*>(&address), sizeof address) != 0) {
+      ::close(fd);
+      break;
+    }
+    clients.push_back(fd);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the server meets EMFILE
+  for (const int fd : clients)
+    ::close(fd);
+  REQUIRE(::setrlimit(RLIMIT_NOFILE, &old) == 0);
+  CHECK(clients.size() > 0);
+  const json reply = fw::send_control_request(daemon.socket(), {{"id", 1}, {"cmd", "status"}},
+                                              std::chrono::milliseconds(5000));
+  CHECK(reply["ok"] == true);
+}
+
+TEST_CASE("rigctl's client gives up after its deadline when nobody accepts") {
+  // A listening socket nobody accepts on (a daemon that stopped serving): the request must
+  // end with one sentence within the deadline, not hang.
+  rv::test::TempDir dir("rigctl-deadline");
+  asio::io_context io;
+  asio::local::stream_protocol::acceptor acceptor(
+      io, asio::local::stream_protocol::endpoint((dir / "deaf.sock").string()));
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH_AS(fw::send_control_request(dir / "deaf.sock", {{"id", 1}, {"cmd", "status"}},
+                                                std::chrono::milliseconds(300)),
+                       doctest::Contains("within 0.3 s"), rv::Error);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
 }

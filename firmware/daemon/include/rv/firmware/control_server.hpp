@@ -3,11 +3,17 @@
 // in both directions (control_protocol.hpp). Many clients at once; each connection has at
 // most one request in flight (the next line is read once its reply is written). A line over
 // kMaxControlLineBytes gets an error reply and the connection is closed; any other bad line
-// gets an error reply and the connection stays usable.
+// gets an error reply and the connection stays usable. A failed accept() (the process out of
+// file descriptors, EMFILE; the system's, ENFILE; a client gone before it was accepted) is
+// logged and retried after a pause that doubles from 10 ms to 1 s: the server keeps serving
+// once descriptors are free again (issue 22: one EMFILE had stopped it for good while rigd
+// went on answering the watchdog).
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/local/stream_protocol.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -44,17 +50,23 @@ class ControlServer {
   // Must be called on the event loop's thread.
   void stop();
   const std::filesystem::path& path() const noexcept { return options_.path; }
+  // accept() failures so far (each retried).
+  std::size_t failed_accepts() const noexcept { return failed_accepts_; }
 
   class Connection;
 
  private:
   void accept_next();
+  void retry_accept_after(const boost::system::error_code& error);
 
   boost::asio::io_context& io_;
   ControlSocketOptions options_;
   Handler handler_;
   boost::asio::local::stream_protocol::acceptor acceptor_;
   std::set<std::shared_ptr<Connection>> connections_;
+  boost::asio::steady_timer retry_timer_;
+  std::chrono::milliseconds retry_delay_{10};
+  std::size_t failed_accepts_ = 0;
   bool stopping_ = false;
   friend class Connection;
 };
