@@ -253,11 +253,40 @@ const std::string* closest_spelling(std::string_view key,
   return best;
 }
 
+// An unread key anywhere in the document whose dotted path is a near miss of `missing_path`
+// ("sensor.gnss" for "sensors.gnss": a misspelt table header puts the typo at another level
+// than the missing key). The nearest, first in source order among equals.
+struct NearMiss {
+  std::string path;
+  toml::source_position position;
+};
+void find_near_miss(const TomlDocument& document, const toml::table& table, const TomlTableState* state,
+                    const std::string& prefix, std::string_view missing_path, std::optional<NearMiss>& best,
+                    std::size_t& best_distance) {
+  for (const auto& [key, node] : in_source_order(table)) {
+    const std::string path = prefix.empty() ? std::string(key->str()) : prefix + "." + std::string(key->str());
+    const bool known = state != nullptr && state->is_known(key->str());
+    if (!known && path != missing_path) {
+      const std::size_t distance = edit_distance(path, missing_path);
+      if (distance < best_distance && distance < std::max<std::size_t>(missing_path.size() / 2, 1)) {
+        best = NearMiss{path, key->source().begin};
+        best_distance = distance;
+      }
+    }
+    if (const auto* child = node->as_table())
+      find_near_miss(document, *child, document.find_state(*child), path, missing_path, best, best_distance);
+  }
+}
+
 // A missing key and a present, unread key that is a near miss of it ("chipp" for "chip") is
-// most likely a typo: the error then points at the typo and says so.
-[[noreturn]] void throw_missing(const std::string& file, const TomlTableState& state,
+// most likely a typo: the error then points at the typo and says so. A near miss elsewhere in
+// the document (a misspelt table header, "[sensor.gnss]" for "[sensors.gnss]") is reported as
+// the unknown key it is, at its own line (issue 22: it was "missing required table" at the
+// next table's line).
+[[noreturn]] void throw_missing(const TomlDocument& document, const TomlTableState& state,
                                 ErrorContext where, std::string_view missing,
                                 std::string description) {
+  const std::string& file = document.file;
   const std::vector<std::string> target{std::string(missing)};
   for (const auto& [key, node] : in_source_order(*state.table)) {
     if (state.is_known(key->str()) || !closest_spelling(key->str(), target))
@@ -266,7 +295,15 @@ const std::string* closest_spelling(std::string_view key,
     where.line = at_typo.line;
     where.column = at_typo.column;
     description += " (found '" + std::string(key->str()) + "', a misspelling?)";
-    break;
+    throw Error(std::move(where), std::move(description));
+  }
+  std::optional<NearMiss> near;
+  std::size_t distance = 3;
+  find_near_miss(document, document.root, document.find_state(document.root), "", where.field, near, distance);
+  if (near) {
+    ErrorContext at = context_at(file, toml::source_region{near->position, near->position, {}}, near->path);
+    at.expected = "[" + where.field + "] (" + description + ")";
+    throw Error(std::move(at), "unknown key (did you mean '" + where.field + "'?)");
   }
   throw Error(std::move(where), std::move(description));
 }
@@ -411,7 +448,7 @@ T TomlTable::required(std::string_view key) const {
     ErrorContext where = context();
     where.field = field(key);
     where.expected = type_name<T>();
-    throw_missing(document_->file, *state_, std::move(where), key, "missing required key");
+    throw_missing(*document_, *state_, std::move(where), key, "missing required key");
   }
   return std::move(*value);
 }
@@ -519,7 +556,7 @@ TomlTable TomlTable::table(std::string_view key) const {
     ErrorContext where = context();
     where.field = field(key);
     where.expected = "a table [" + field(key) + "]";
-    throw_missing(document_->file, *state_, std::move(where), key, "missing required table");
+    throw_missing(*document_, *state_, std::move(where), key, "missing required table");
   }
   return std::move(*child);
 }

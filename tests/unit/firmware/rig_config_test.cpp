@@ -136,6 +136,9 @@ const std::vector<RuleCase>& rule_cases() {
         {"sync_line = 22\n", ""}},
        "field 'cameras.ground.sync_line': missing sync line: lag compensation is on "
        "(timing.lag_compensation, line 10)"},
+      {"a misspelt table header is named at its own line, not as the table it leaves missing",
+       {{"[sensors.gnss]", "[sensor.gnss] #!"}},
+       "field 'sensor.gnss': unknown key (did you mean 'sensors.gnss'?)"},
       {"a misspelt key is named before the rules it breaks",
        {{"lag_compensation = false", "lag_compensation = true"},
         {"sync_line = 22", "sync_lin = 22 #!"}},
