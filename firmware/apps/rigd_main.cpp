@@ -14,6 +14,7 @@
 #include "rv/core/build_info.hpp"
 #include "rv/core/error.hpp"
 #include "rv/core/logging.hpp"
+#include "rv/firmware/control_server.hpp"
 #include "rv/firmware/rig_config.hpp"
 #include "rv/firmware/rig_daemon.hpp"
 #include "rv/firmware/sensor_sim/simulated_sensors.hpp"
@@ -179,6 +180,13 @@ int main(int argc, char** argv) {
   try {
     const fw::RigConfig config = fw::load_rig_config(config_path);
     if (check_config) {
+      // What only this machine can tell: the socket's group exists here.
+      try {
+        fw::check_control_group_exists(
+            {config.control.socket, config.control.mode, config.control.group});
+      } catch (rv::Error& error) {
+        throw rv::Error(config_path + ": " + error.what());
+      }
       if (json) {
         std::cout << fw::to_json(config).dump(2) << "\n";
       } else {

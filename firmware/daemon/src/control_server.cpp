@@ -112,6 +112,24 @@ bool someone_listens(asio::io_context& io, const std::filesystem::path& path) {
 
 }  // namespace
 
+void check_control_group_exists(const ControlSocketOptions& options) {
+  if (options.group && ::getgrnam(options.group->c_str()) == nullptr)
+    throw Error({.field = "control.group",
+                 .expected = "a group of this machine (getent group)",
+                 .got = *options.group},
+                "cannot give the control socket '" + options.path.string() + "' to group '" +
+                    *options.group + "': no such group");
+}
+
+void check_control_socket_available(asio::io_context& io, const ControlSocketOptions& options) {
+  std::error_code fs_error;
+  if (std::filesystem::is_socket(std::filesystem::symlink_status(options.path, fs_error)) &&
+      someone_listens(io, options.path))
+    throw Error("another daemon is listening on the control socket '" + options.path.string() +
+                "'; stop it first");
+  check_control_group_exists(options);
+}
+
 ControlServer::ControlServer(asio::io_context& io, ControlSocketOptions options, Handler handler)
     : io_(io),
       options_(std::move(options)),
@@ -136,6 +154,7 @@ ControlServer::ControlServer(asio::io_context& io, ControlSocketOptions options,
   if (::chmod(options_.path.c_str(), static_cast<mode_t>(options_.mode & 07777)) != 0)
     throw_system_error(errno, "cannot set the mode of the " + where);
   if (options_.group) {
+    check_control_group_exists(options_);
     const ::group* entry = ::getgrnam(options_.group->c_str());
     if (entry == nullptr)
       throw Error("cannot give the " + where + " to group '" + *options_.group +

@@ -60,6 +60,26 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
       signals_(io_),
       watchdog_timer_(io_),
       sensor_timer_(io_) {
+  // 0. Whatever would refuse this start later is checked first, before any device is opened or
+  // any session created or resumed (issue 22: a refused start left a session behind).
+  const std::string rig_file = config_.source_file.string();
+  if (!options_.simulate && config_.gnss.source == GnssSource::sim && !options_.sim_gnss_device)
+    throw Error(
+        {.file = rig_file,
+         .field = "sensors.gnss.source",
+         .expected = "a real receiver (nmea_serial, gpsd) or none; \"sim\" needs rigd --sim",
+         .got = "sim"},
+        "a simulated GNSS receiver needs rigd --sim");
+  if (!options_.simulate && config_.met.source == MetSource::sim && !options_.sim_met_device)
+    throw Error(
+        {.file = rig_file,
+         .field = "sensors.met.source",
+         .expected = "a real station (wxt_serial, nmea_serial) or none; \"sim\" needs rigd --sim",
+         .got = "sim"},
+        "a simulated weather station needs rigd --sim");
+  check_control_socket_available(io_, {options_.socket ? *options_.socket : config_.control.socket,
+                                       config_.control.mode, config_.control.group});
+
   // 1. GPIO. --sim: the simulated driver whatever the rig file says.
   if (options_.simulate) {
     SimulatedGpioOptions sim;

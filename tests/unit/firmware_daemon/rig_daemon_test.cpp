@@ -246,6 +246,38 @@ TEST_CASE("rigd: a second daemon on the same socket is refused") {
   options.handle_signals = false;
   CHECK_THROWS_WITH_AS(fw::RigDaemon(fw::load_rig_config(RV_RIGS_DIR "/sim.toml"), options),
                        doctest::Contains("another daemon is listening"), rv::Error);
+  // Refused before any session was made (issue 22: it had left one with a daemon_started event).
+  CHECK_FALSE(std::filesystem::exists(dir / "sessions2"));
+}
+
+TEST_CASE(
+    "rigd: a start refused for its socket's group or a simulated sensor without --sim leaves no "
+    "session") {
+  rv::test::TempDir dir("rigd-refused");
+  const auto start = [&](auto&& adjust_rig, bool simulate) {
+    fw::RigConfig rig = fw::load_rig_config(RV_RIGS_DIR "/sim.toml");
+    adjust_rig(rig);
+    fw::DaemonOptions options;
+    options.simulate = simulate;
+    options.session_root = dir / "sessions";
+    options.socket = dir / "rigd.sock";
+    options.handle_signals = false;
+    fw::RigDaemon daemon(std::move(rig), options);
+  };
+  CHECK_THROWS_WITH_AS(start([](fw::RigConfig& r) { r.control.group = "rv-no-such-group"; }, true),
+                       doctest::Contains("'rv-no-such-group': no such group"), rv::Error);
+  CHECK_THROWS_WITH_AS(start([](fw::RigConfig& r) { r.gnss.source = fw::GnssSource::sim; }, false),
+                       doctest::Contains("a simulated GNSS receiver needs rigd --sim"), rv::Error);
+  CHECK_THROWS_WITH_AS(start(
+                           [](fw::RigConfig& r) {
+                             r.gnss.source = fw::GnssSource::none;
+                             r.met.source = fw::MetSource::sim;
+                           },
+                           false),
+                       doctest::Contains("a simulated weather station needs rigd --sim"),
+                       rv::Error);
+  CHECK_FALSE(std::filesystem::exists(dir / "sessions"));
+  CHECK_FALSE(std::filesystem::exists(dir / "rigd.sock"));
 }
 
 TEST_CASE(

@@ -32,6 +32,15 @@ struct ControlSocketOptions {
   std::optional<std::string> group;  // group that owns it (getgrnam); absent: the daemon's
 };
 
+// What would make the socket refuse to start, checked without touching it: a daemon already
+// listening on the path (rv::Error "another daemon is listening …"), a group that does not
+// exist on this machine. rigd checks this before it creates or resumes a session (issue 22: a
+// refused start had left a session with a daemon_started event).
+void check_control_socket_available(boost::asio::io_context& io,
+                                    const ControlSocketOptions& options);
+// The group part alone (for `rigd --check-config`, where a running daemon is no error).
+void check_control_group_exists(const ControlSocketOptions& options);
+
 class ControlServer {
  public:
   // Sends one reply; may be called from any thread, exactly once per request.
