@@ -1,5 +1,6 @@
 #include "rv/firmware/control_server.hpp"
 
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/read_until.hpp>
 #include <boost/asio/streambuf.hpp>
@@ -28,13 +29,25 @@ using stream_protocol = asio::local::stream_protocol;
 class ControlServer::Connection : public std::enable_shared_from_this<ControlServer::Connection> {
  public:
   Connection(ControlServer& server, stream_protocol::socket socket)
-      : server_(server), socket_(std::move(socket)), buffer_(kMaxControlLineBytes + 1) {}
+      : server_(server),
+        socket_(std::move(socket)),
+        buffer_(kMaxControlLineBytes + 1),
+        grace_(server.io_) {}
 
   void start() { read_next(); }
 
+  // At a stop: a busy connection closes after its reply; an idle one after a short grace, in
+  // which a request the client has already sent (perhaps read, its completion not yet run) is
+  // still read and answered — closing it at once would reset the client unanswered.
   void stop_when_idle() {
     closing_ = true;
-    if (!busy_) close();
+    if (busy_)
+      return;
+    grace_.expires_after(std::chrono::milliseconds(200));
+    grace_.async_wait([self = shared_from_this()](const boost::system::error_code& error) {
+      if (!error && !self->busy_)
+        self->close();
+    });
   }
 
  private:
@@ -61,9 +74,16 @@ class ControlServer::Connection : public std::enable_shared_from_this<ControlSer
       return send(std::move(failure->reply), false);
     busy_ = true;
     const auto& request = std::get<ControlRequest>(parsed);
-    auto respond = [self = shared_from_this()](nlohmann::json reply) {
-      asio::post(self->socket_.get_executor(), [self, reply = std::move(reply)]() mutable {
+    // The event loop must not run out of work while a reply is being made elsewhere (a fire on
+    // the rig thread): a stop in the meantime would end io.run() and close this connection
+    // before the reply, though the capture was stored (issue 22: "no reply … End of file" for
+    // a fire during shutdown). The guard lives until the reply's write has been started.
+    auto work =
+        std::make_shared<asio::executor_work_guard<asio::any_io_executor>>(socket_.get_executor());
+    auto respond = [self = shared_from_this(), work](nlohmann::json reply) {
+      asio::post(self->socket_.get_executor(), [self, work, reply = std::move(reply)]() mutable {
         self->send(std::move(reply), false);
+        work->reset();
       });
     };
     try {
@@ -87,6 +107,7 @@ class ControlServer::Connection : public std::enable_shared_from_this<ControlSer
 
   void close() {
     boost::system::error_code ignored;
+    grace_.cancel();
     socket_.shutdown(stream_protocol::socket::shutdown_both, ignored);
     socket_.close(ignored);
     server_.connections_.erase(shared_from_this());
@@ -95,6 +116,7 @@ class ControlServer::Connection : public std::enable_shared_from_this<ControlSer
   ControlServer& server_;
   stream_protocol::socket socket_;
   asio::streambuf buffer_;
+  asio::steady_timer grace_;
   std::string out_;
   bool busy_ = false;
   bool closing_ = false;
@@ -210,6 +232,19 @@ void ControlServer::stop() {
   stopping_ = true;
   boost::system::error_code ignored;
   retry_timer_.cancel();
+  // Clients already queued in the backlog connected before the stop: take them, so that a
+  // request they have sent is answered (closing the acceptor would reset them unanswered).
+  acceptor_.non_blocking(true, ignored);
+  for (;;) {
+    boost::system::error_code error;
+    stream_protocol::socket socket(io_);
+    acceptor_.accept(socket, error);
+    if (error)
+      break;  // would_block: the backlog is empty
+    auto connection = std::make_shared<Connection>(*this, std::move(socket));
+    connections_.insert(connection);
+    connection->start();
+  }
   acceptor_.close(ignored);
   const auto open = connections_;  // stop_when_idle may erase from the set
   for (const auto& connection : open) connection->stop_when_idle();

@@ -336,3 +336,29 @@ TEST_CASE("rigctl's client gives up after its deadline when nobody accepts") {
                        doctest::Contains("within 0.3 s"), rv::Error);
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
 }
+
+TEST_CASE("rigd: a fire in flight when rigd is told to stop gets its reply") {
+  // Issue 22: a fire during `rigctl shutdown` (6 of 6) or SIGTERM got "no reply … End of
+  // file" though its capture was stored: the event loop ran out of work while the rig thread
+  // made the reply (and a request sent but not yet read was cut off). Ten rounds: the fire is
+  // sent, then the daemon is told to stop, then the reply is read.
+  for (int round = 0; round < 10; ++round) {
+    rv::test::TempDir dir("rigd-stop-fire-" + std::to_string(round));
+    RunningDaemon daemon(dir);
+    RawClient client(daemon.socket());
+    client.send(json{{"id", 1}, {"cmd", "fire"}}.dump() + "\n");
+    if (round % 2 == 1)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));  // read, in flight
+    if (round % 4 < 2)
+      daemon.stop();  // as SIGTERM does
+    else
+      (void)fw::send_control_request(daemon.socket(), {{"id", 2}, {"cmd", "shutdown"}});
+    const std::optional<json> fired = client.read_reply();
+    if (round % 4 >= 2)
+      daemon.join();
+    INFO("round " << round);
+    REQUIRE(fired.has_value());
+    CHECK(fired->value("ok", false));
+    CHECK(fired->value("capture", json()).is_number());
+  }
+}
