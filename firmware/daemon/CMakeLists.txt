@@ -15,6 +15,7 @@ add_library(rv_rigd
   src/session_startup.cpp
   src/capture_clock.cpp
   src/sensor_hub.cpp
+  src/sensor_history_writer.cpp
   src/rig_daemon.cpp)
 target_include_directories(rv_rigd PUBLIC include)
 target_link_libraries(rv_rigd PUBLIC rv_gpio rv_camera rv_session_store rv_sensors rv_transport rv_geodesy

@@ -27,6 +27,34 @@ namespace rv::firmware {
 
 namespace {
 
+// The session store as the sensor history writer's destination.
+class SessionHistoryStoreImpl final : public HistoryStore {
+ public:
+  explicit SessionHistoryStoreImpl(Session& session) : session_(&session) {}
+  void record_gnss(const std::vector<sensors::GnssFix>& fixes) override {
+    session_->record_gnss(fixes);
+  }
+  void record_met(const std::vector<sensors::MetSample>& samples) override {
+    session_->record_met(samples);
+  }
+  void record_time_offsets(const std::vector<sensors::PpsSample>& samples) override {
+    session_->record_time_offsets(samples);
+  }
+  void open_gap(HistorySensor sensor, std::int64_t at_ns, std::string_view reason) override {
+    session_->open_gap(sensor, at_ns, reason);
+  }
+  void close_gap(HistorySensor sensor, std::int64_t at_ns) override {
+    session_->close_gap(sensor, at_ns);
+  }
+  void record_gap(HistorySensor sensor, std::int64_t start_ns, std::int64_t end_ns,
+                  std::string_view reason) override {
+    session_->record_gap(sensor, start_ns, end_ns, reason);
+  }
+
+ private:
+  Session* session_;
+};
+
 std::string default_session_name(const RigConfig& config) {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -157,7 +185,9 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
   started["simulated"] = options_.simulate;
   session_->log_event("daemon_started", started);
 
-  // The GNSS receiver and the weather station.
+  // The GNSS receiver and the weather station, and where their history goes.
+  history_store_ = std::make_unique<SessionHistoryStoreImpl>(*session_);
+  history_ = std::make_unique<SensorHistoryWriter>(*history_store_);
   SensorHubOptions hub;
   hub.sim_gnss_device = options_.sim_gnss_device;
   hub.sim_met_device = options_.sim_met_device;
@@ -236,6 +266,10 @@ void RigDaemon::run() {
   server_.reset();  // closes the connections left and removes the socket file
   sensors_->stop();
   store_sensor_batch(sensors_->take_batch(transport::monotonic_now_ns(), false));  // the last samples
+  if (history_->problem())
+    spdlog::error(
+        "rigd: stopping with {} GNSS fix(es) and {} met sample(s) the store would not take ({})",
+        history_->held_fixes(), history_->held_met(), *history_->problem());
   gpio_->set_status_led(false);
   gpio_->set_buzzer(false);
   session_->log_event("daemon_stopped", nlohmann::json::object());
@@ -255,21 +289,9 @@ void RigDaemon::sensor_tick() {
 }
 
 void RigDaemon::store_sensor_batch(const SensorBatch& batch) {
-  // One transaction per kind; a batch that cannot be written (disk full) is reported in the
-  // log with what it held, and the daemon goes on: the capture path must not stop for it.
-  try {
-    if (!batch.fixes.empty()) session_->record_gnss(batch.fixes);
-    if (!batch.met.empty()) session_->record_met(batch.met);
-    if (!batch.offsets.empty()) session_->record_time_offsets(batch.offsets);
-    for (const auto& gap : batch.gaps) {
-      if (gap.opened) session_->open_gap(gap.sensor, gap.at_ns, gap.reason);
-      else session_->close_gap(gap.sensor, gap.at_ns);
-    }
-  } catch (const std::exception& error) {
-    spdlog::error("rigd: cannot store {} GNSS fix(es), {} met sample(s), {} time offset(s), {} "
-                  "gap change(s): {}", batch.fixes.size(), batch.met.size(), batch.offsets.size(),
-                  batch.gaps.size(), error.what());
-  }
+  // Nothing received is dropped silently: a batch the store refuses (disk full) is held and
+  // written later (sensor_history_writer.hpp); while it is, the rig is not ready and says why.
+  history_->store(batch);
 }
 
 std::vector<std::string> RigDaemon::record_capture_sensors(CaptureId id) {
@@ -401,6 +423,10 @@ std::vector<std::string> RigDaemon::not_ready_reasons(const SpaceCheck& space) {
   for (std::size_t i = 0; i < health.size(); ++i)
     if (!health[i].answered) reasons.push_back(health[i].problem);
   for (auto& problem : sensors_->problems(transport::monotonic_now_ns())) reasons.push_back(std::move(problem));
+  if (history_->problem())
+    reasons.push_back("the sensor history is not being stored (" + *history_->problem() +
+                      "): " + std::to_string(history_->held_fixes()) + " GNSS fix(es) and " +
+                      std::to_string(history_->held_met()) + " met sample(s) held in memory");
   return reasons;
 }
 

@@ -200,6 +200,26 @@ std::int64_t Session::open_gap(HistorySensor sensor, std::int64_t start_ns,
   return id;
 }
 
+std::int64_t Session::record_gap(HistorySensor sensor, std::int64_t start_ns, std::int64_t end_ns,
+                                 std::string_view reason) {
+  if (reason.empty() || end_ns < start_ns)
+    throw Error(
+        {.file = database_path().string(), .field = "gap", .expected = "a reason and start <= end"},
+        "a bad " + std::string(to_string(sensor)) + " gap");
+  detail::Transaction transaction(*db_);
+  db_->prepare(
+         "INSERT INTO sensor_gaps (sensor, start_monotonic_ns, end_monotonic_ns, reason) VALUES "
+         "(?1, ?2, ?3, ?4)")
+      .bind(1, to_string(sensor))
+      .bind(2, start_ns)
+      .bind(3, end_ns)
+      .bind(4, reason)
+      .run();
+  const std::int64_t id = db_->last_insert_rowid();
+  transaction.commit();
+  return id;
+}
+
 bool Session::close_gap(HistorySensor sensor, std::int64_t end_ns) {
   detail::Transaction transaction(*db_);
   db_->prepare(

@@ -23,6 +23,7 @@
 #include "rv/firmware/control_server.hpp"
 #include "rv/firmware/rig_config.hpp"
 #include "rv/firmware/rig_indicators.hpp"
+#include "rv/firmware/sensor_history_writer.hpp"
 #include "rv/firmware/sensor_hub.hpp"
 #include "rv/firmware/service_notifier.hpp"
 #include "rv/firmware/session_startup.hpp"
@@ -108,6 +109,9 @@ class RigDaemon {
   bool resumed_ = false;
   std::unique_ptr<CaptureCoordinator> coordinator_;
   std::optional<std::string> last_refusal_;
+  // The sensor history's way into the store, holding what a full disk refuses (rig thread).
+  std::unique_ptr<HistoryStore> history_store_;
+  std::unique_ptr<SensorHistoryWriter> history_;
   std::unique_ptr<RigWorker> worker_;
   std::filesystem::path socket_path_;
   std::unique_ptr<ControlServer> server_;

@@ -143,6 +143,10 @@ class Session {
   // is kept and its id returned. close_gap ends the open gap at end_ns (false: none open).
   std::int64_t open_gap(HistorySensor sensor, std::int64_t start_ns, std::string_view reason);
   bool close_gap(HistorySensor sensor, std::int64_t end_ns);
+  // A gap already over, [start_ns, end_ns] (history that was received but could not be kept:
+  // issue 22's disk full), beside any open one. Returns its id.
+  std::int64_t record_gap(HistorySensor sensor, std::int64_t start_ns, std::int64_t end_ns,
+                          std::string_view reason);
   // The samples chosen for a capture at `capture_monotonic_ns` (see sensor_history.hpp).
   SensorAtCapture sensors_at(std::int64_t capture_monotonic_ns,
                              const SensorLimits& limits = {}) const;
