@@ -35,6 +35,9 @@ struct SensorHub::Channel {
   std::optional<std::int64_t> last_good_ns;    // newest usable one (GNSS: with a position)
   std::optional<std::int64_t> first_good_in_gap_ns;
   bool gap_open = false;
+  // When the gap was seen open: a sample stamped before it (an epoch the NMEA reader held and
+  // emits only when the next sentence comes) belongs before the outage and does not end it.
+  std::int64_t gap_seen_ns = 0;
   std::int64_t started_ns = 0;
 
   const sensors::ParseCounters* counters() const {
@@ -95,14 +98,16 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
     if (fix.has_position()) {
       latest_fix_ = fix;
       gnss_->last_good_ns = fix.monotonic_ns;
-      if (gnss_->gap_open && !gnss_->first_good_in_gap_ns) gnss_->first_good_in_gap_ns = fix.monotonic_ns;
+      if (gnss_->gap_open && !gnss_->first_good_in_gap_ns && fix.monotonic_ns >= gnss_->gap_seen_ns)
+        gnss_->first_good_in_gap_ns = fix.monotonic_ns;
     }
   };
   auto on_met = [this](const sensors::MetSample& sample) {
     pending_.met.push_back(sample);
     met_->last_sample_ns = sample.monotonic_ns;
     met_->last_good_ns = sample.monotonic_ns;
-    if (met_->gap_open && !met_->first_good_in_gap_ns) met_->first_good_in_gap_ns = sample.monotonic_ns;
+    if (met_->gap_open && !met_->first_good_in_gap_ns && sample.monotonic_ns >= met_->gap_seen_ns)
+      met_->first_good_in_gap_ns = sample.monotonic_ns;
   };
   auto on_pps = [this](const sensors::PpsSample& sample) {
     pending_.offsets.push_back(sample);
@@ -238,6 +243,7 @@ SensorBatch SensorHub::take_batch(std::int64_t now_ns, bool evaluate_gaps) {
       const std::int64_t start = channel->last_good_ns.value_or(channel->started_ns);
       pending_.gaps.push_back({channel->sensor, true, start, state});
       channel->gap_open = true;
+      channel->gap_seen_ns = now_ns;
       channel->first_good_in_gap_ns.reset();
     } else if (state == "ok" && channel->gap_open) {
       pending_.gaps.push_back(

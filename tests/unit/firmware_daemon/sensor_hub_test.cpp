@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "pty_pair.hpp"
 #include "rv/firmware/rig_config.hpp"
@@ -129,6 +130,50 @@ TEST_CASE("sensor hub: a quiet sensor goes stale, opens a gap, closes it when it
   REQUIRE(quiet.gaps.size() == 1);
   CHECK(quiet.gaps[0].opened);
   CHECK(quiet.gaps[0].at_ns == resumed.met.at(0).monotonic_ns);  // the history stops there
+  hub.stop();
+}
+
+TEST_CASE("sensor hub: an outage after a partial NMEA epoch is a gap as long as the outage") {
+  // Issue 22: a GGA without its RMC, then silence, was recorded as a 1 s gap: the reader holds
+  // the partial epoch and emits it, stamped before the outage, only when the next sentence
+  // comes — and that old fix closed the gap. It must close at the first fix after it.
+  boost::asio::io_context io;
+  Rig rig;
+  fw::SensorHubOptions options;
+  options.gnss_stale_ns = 60'000'000;  // 60 ms
+  fw::SensorHub hub(io, rig.config, options);
+  hub.start();
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
+  REQUIRE(rv::test::write_all(
+      io, rig.gnss_pty,
+      "$GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000*7D\n"
+      "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*33\n"
+      "$GPRMC,030719.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,A*7D\n"
+      "$GPGGA,030720.000,3747.0875,S,17518.8938,E,1,08,1.1,59.8,M,23.7,M,,0000*70\n"));
+  REQUIRE(
+      rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "ok"; }));
+  (void)hub.take_batch(now());
+  REQUIRE(
+      rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) != "ok"; }));
+  const std::int64_t outage_seen = now();
+  const fw::SensorBatch quiet = hub.take_batch(outage_seen);
+  REQUIRE(quiet.gaps.size() == 1);
+  CHECK(quiet.gaps[0].opened);
+  std::this_thread::sleep_for(200ms);  // the outage goes on
+  const std::int64_t resumed_at = now();
+  REQUIRE(rv::test::write_all(
+      io, rig.gnss_pty,
+      "$GPGGA,030721.000,3747.0876,S,17518.8934,E,1,08,1.1,60.1,M,23.7,M,,0000*7D\n"
+      "$GPRMC,030721.000,A,3747.0876,S,17518.8934,E,0.89,181.39,311214,,,A*71\n"));
+  REQUIRE(
+      rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "ok"; }));
+  const fw::SensorBatch back = hub.take_batch(now());
+  REQUIRE(back.gaps.size() == 1);
+  CHECK_FALSE(back.gaps[0].opened);
+  // Closed at the new epoch, after the outage — not at the held one stamped before it.
+  CHECK(back.gaps[0].at_ns >= resumed_at);
+  CHECK(back.gaps[0].at_ns - quiet.gaps[0].at_ns >= 200'000'000);
   hub.stop();
 }
 
