@@ -9,6 +9,7 @@ add_library(rv_session_store
   src/durable_file.cpp
   src/capture_record.cpp
   src/sqlite_database.cpp
+  src/sqlite_fault_vfs.cpp
   src/session_schema.cpp
   src/session.cpp
   src/session_capture.cpp

@@ -98,11 +98,32 @@ CaptureSummary CaptureCoordinator::fire(std::int64_t requested_ns) {
   return fire(requested);
 }
 
+std::size_t CaptureCoordinator::settle_refused_captures() {
+  while (!unsettled_.empty()) {
+    const Unsettled& u = unsettled_.front();
+    try {
+      const CaptureState state = session_.settle_pending_capture(
+          u.id, "its record was refused by the store at the time (" + u.error + ")");
+      session_.log_event("capture_settled",
+                         {{"state", std::string(to_string(state))}, {"after", u.error}}, u.id);
+    } catch (const std::exception&) {
+      break;  // still refused: try again later
+    }
+    unsettled_.erase(unsettled_.begin());
+  }
+  return unsettled_.size();
+}
+
 CaptureSummary CaptureCoordinator::fire(const StoreTime& requested) {
+  settle_refused_captures();
   const std::uint64_t needed = options_.expected_file_bytes * cameras_.size();
   const SpaceCheck space = session_.check_space(needed);
   if (!space.fits) {
-    session_.log_event("capture_refused", {{"reason", space.message}});
+    try {
+      session_.log_event("capture_refused", {{"reason", space.message}});
+    } catch (const std::exception&) {
+      // The store is full too: the answer says why, and nothing was begun to lose.
+    }
     throw Error("capture refused: " + space.message);
   }
   CaptureRequest request;
@@ -118,15 +139,28 @@ CaptureSummary CaptureCoordinator::fire(const StoreTime& requested) {
     return summary;
   } catch (const std::exception& error) {
     // Never leave a pending capture behind a failure we can see. (No id: the row was never
-    // begun and nothing was released.)
-    if (id) {
+    // begun and nothing was released.) A store that refuses even that (a full disk) gets the
+    // capture settled later (settle_refused_captures), and the answer names it.
+    bool marked = false;
+    if (const auto* begin = dynamic_cast<const CaptureBeginFailure*>(&error)) {
+      id = begin->id();
+      marked = !begin->left_pending();
+    }
+    if (!id)
+      throw Error(std::string("capture refused: the session store did not record it: ") +
+                  error.what());
+    if (!marked) {
       try {
         session_.mark_incomplete(*id, error.what());
       } catch (const std::exception&) {
-        // Recovery on the next open finishes or marks it; nothing more can be done here.
+        unsettled_.push_back({*id, error.what()});
+        throw Error("capture " + std::to_string(*id) +
+                    ": the session store refused to record its outcome (" + error.what() +
+                    "); it is settled (complete if every file was kept, else incomplete) when the "
+                    "store takes writes again: see rigctl captures");
       }
     }
-    throw;
+    throw Error("capture " + std::to_string(*id) + " incomplete: " + error.what());
   }
 }
 

@@ -266,13 +266,22 @@ void RigDaemon::run() {
   server_.reset();  // closes the connections left and removes the socket file
   sensors_->stop();
   store_sensor_batch(sensors_->take_batch(transport::monotonic_now_ns(), false));  // the last samples
+  if (coordinator_->settle_refused_captures() > 0)
+    spdlog::error(
+        "rigd: stopping with {} capture(s) the store would not settle; the next start settles them",
+        coordinator_->unsettled_captures());
   if (history_->problem())
     spdlog::error(
         "rigd: stopping with {} GNSS fix(es) and {} met sample(s) the store would not take ({})",
         history_->held_fixes(), history_->held_met(), *history_->problem());
   gpio_->set_status_led(false);
   gpio_->set_buzzer(false);
-  session_->log_event("daemon_stopped", nlohmann::json::object());
+  try {
+    session_->log_event("daemon_stopped", nlohmann::json::object());
+  } catch (const std::exception& error) {
+    // A full store: the next start will not find this clean stop and says "interrupted".
+    spdlog::error("rigd: cannot record the stop in the session ({})", error.what());
+  }
 }
 
 void RigDaemon::sensor_tick() {
@@ -423,6 +432,11 @@ std::vector<std::string> RigDaemon::not_ready_reasons(const SpaceCheck& space) {
   for (std::size_t i = 0; i < health.size(); ++i)
     if (!health[i].answered) reasons.push_back(health[i].problem);
   for (auto& problem : sensors_->problems(transport::monotonic_now_ns())) reasons.push_back(std::move(problem));
+  if (const std::size_t n = coordinator_->unsettled_captures(); n > 0)
+    reasons.push_back(
+        std::to_string(n) +
+        " capture(s) whose outcome the session store refused to record: settled when it "
+        "takes writes again");
   if (history_->problem())
     reasons.push_back("the sensor history is not being stored (" + *history_->problem() +
                       "): " + std::to_string(history_->held_fixes()) + " GNSS fix(es) and " +
@@ -431,6 +445,7 @@ std::vector<std::string> RigDaemon::not_ready_reasons(const SpaceCheck& space) {
 }
 
 void RigDaemon::update_readiness() {
+  coordinator_->settle_refused_captures();  // once the store takes writes again
   const auto reasons = not_ready_reasons(next_capture_space());
   const bool ready = reasons.empty();
   std::string status = ready ? "ready" : "not ready: " + reasons.front();

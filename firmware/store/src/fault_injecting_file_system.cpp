@@ -1,7 +1,11 @@
 #include "rv/firmware/fault_injecting_file_system.hpp"
 
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <cerrno>
+
+#include "sqlite_fault_vfs.hpp"
 
 namespace rv::firmware {
 
@@ -27,6 +31,31 @@ void FaultInjectingFileSystem::reset() noexcept {
   persistent_from_ = 0;
   calls_ = 0;
   injected_ = 0;
+}
+
+void FaultInjectingFileSystem::reach_database(bool on) {
+  reach_database_ = on;
+  if (!on) {
+    detail::set_sqlite_fault_hook({});
+    return;
+  }
+  detail::set_sqlite_fault_hook([this](bool is_write) {
+    const int fault = next_call(is_write);
+    if (fault == -ENOSPC)
+      return SQLITE_FULL;
+    if (fault == -EIO)
+      return SQLITE_IOERR_WRITE;
+    return SQLITE_OK;  // a short write has no meaning for SQLite's page writes
+  });
+}
+
+FaultInjectingFileSystem::~FaultInjectingFileSystem() {
+  if (reach_database_)
+    detail::set_sqlite_fault_hook({});
+}
+
+const char* FaultInjectingFileSystem::database_vfs() {
+  return reach_database_ ? detail::sqlite_fault_vfs() : nullptr;
 }
 
 int FaultInjectingFileSystem::next_call(bool is_write) {

@@ -139,7 +139,8 @@ Session Session::open(const std::filesystem::path& session_dir, SessionOptions o
                 "not a session directory (no session.sqlite in it)");
   }
   Session session(session_dir, std::move(options));
-  session.db_ = std::make_unique<detail::Database>(session.database_path(), /*create=*/false);
+  session.db_ = std::make_unique<detail::Database>(
+      session.database_path(), /*create=*/false, /*read_only=*/false, session.fs_->database_vfs());
   detail::configure_connection(*session.db_);
   detail::upgrade_schema(*session.db_);
   auto statement = session.db_->prepare("SELECT value FROM session_info WHERE key = 'name'");

@@ -84,8 +84,13 @@ CaptureId Session::begin_capture(const CaptureRequest& request) {
   if (rc != 0) {
     const std::string reason = "cannot create capture directory '" + dir.string() +
                                "': " + std::error_code(-rc, std::generic_category()).message();
-    set_incomplete(id, reason, nlohmann::json::object());
-    throw Error(reason);
+    try {
+      set_incomplete(id, reason, nlohmann::json::object());
+    } catch (const std::exception& refused) {
+      throw CaptureBeginFailure(id, true,
+                                reason + "; marking it incomplete failed too: " + refused.what());
+    }
+    throw CaptureBeginFailure(id, false, reason);
   }
   return id;
 }

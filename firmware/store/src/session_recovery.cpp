@@ -77,69 +77,12 @@ void Session::recover() {
       pending.push_back(statement.integer(0));
   }
   for (const CaptureId id : pending) {
-    // A file renamed into place but not yet recorded is complete (it was fsynced before the
-    // rename): keep it and record its hash. A camera still pending without it has failed.
-    for (const auto& camera : read_pending_cameras(id)) {
-      const auto path = capture_directory(id) / camera.second;
-      const auto found =
-          camera.second.empty() ? std::nullopt : detail::hash_file(path);
-      detail::Transaction transaction(*db_);
-      if (found) {
-        db_->prepare(
-               "UPDATE capture_cameras SET download_state = 'stored', sha256 = ?3, "
-               "size_bytes = ?4 WHERE capture_id = ?1 AND camera_id = ?2")
-            .bind(1, id)
-            .bind(2, camera.first)
-            .bind(3, found->sha256)
-            .bind(4, static_cast<std::int64_t>(found->size_bytes))
-            .run();
-        log_event("file_recovered",
-                  {{"camera", camera.first},
-                   {"file", camera.second},
-                   {"sha256", found->sha256},
-                   {"size_bytes", found->size_bytes}},
-                  id);
-      } else {
-        db_->prepare(
-               "UPDATE capture_cameras SET download_state = 'failed', file_name = NULL "
-               "WHERE capture_id = ?1 AND camera_id = ?2")
-            .bind(1, id)
-            .bind(2, camera.first)
-            .run();
-        log_event("file_failed",
-                  {{"camera", camera.first}, {"error", "interrupted before the file was kept"}},
-                  id);
-      }
-      transaction.commit();
-    }
-
-    const auto problems = check_capture(id);
-    if (problems.empty()) {
-      // finish_capture wrote capture.json but the crash came before the row was marked.
-      std::ifstream in(capture_directory(id) / "capture.json");
-      const auto json = nlohmann::json::parse(in);
-      const auto& skew = json.at("skew_ms");
-      detail::Transaction transaction(*db_);
-      db_->prepare(
-             "UPDATE captures SET state = 'complete', skew_ms = ?2, verdict = ?3, flags = ?4 "
-             "WHERE id = ?1 AND state = 'pending'")
-          .bind(1, id)
-          .bind(2, skew.is_null() ? std::optional<double>() : skew.get<double>())
-          .bind(3, to_string(parse_skew_verdict(json.at("verdict").get<std::string>(),
-                                                "capture.json verdict")))
-          .bind(4, json.at("flags").dump())
-          .run();
-      log_event("capture_recovered", {{"state", "complete"}}, id);
-      transaction.commit();
-      report.completed.push_back(id);
-    } else {
-      std::string reason = "interrupted by a crash: ";
-      for (std::size_t i = 0; i < problems.size(); ++i) {
-        reason += (i == 0 ? "" : "; ") + problems[i];
-      }
-      set_incomplete(id, reason, {{"problems", problems}, {"by", "recovery"}});
-      report.incomplete.push_back(id);
-    }
+    // The store cannot tell a crash from a run whose last writes it refused (a full disk):
+    // the reason names both.
+    const CaptureState state = settle_pending_capture(
+        id,
+        "left pending by an interrupted run (a crash, or a store that refused its last writes)");
+    (state == CaptureState::complete ? report.completed : report.incomplete).push_back(id);
   }
   if (!report.completed.empty() || !report.incomplete.empty() ||
       !report.removed_temporary_files.empty() || !report.notes.empty()) {
@@ -154,6 +97,77 @@ void Session::recover() {
         report.removed_temporary_files.size());
   }
   recovery_ = std::move(report);
+}
+
+CaptureState Session::settle_pending_capture(CaptureId id, std::string_view why) {
+  {
+    auto row = db_->prepare("SELECT state FROM captures WHERE id = ?1");
+    row.bind(1, id);
+    if (!row.step())
+      throw Error({.file = database_path().string(), .field = "capture", .got = std::to_string(id)},
+                  "no such capture");
+    if (row.text(0) != "pending")
+      return parse_capture_state(row.text(0), "captures.state");
+  }
+  // A file renamed into place but not yet recorded is complete (it was fsynced before the
+  // rename): keep it and record its hash. A camera still pending without it has failed.
+  for (const auto& camera : read_pending_cameras(id)) {
+    const auto path = capture_directory(id) / camera.second;
+    const auto found = camera.second.empty() ? std::nullopt : detail::hash_file(path);
+    detail::Transaction transaction(*db_);
+    if (found) {
+      db_->prepare(
+             "UPDATE capture_cameras SET download_state = 'stored', sha256 = ?3, "
+             "size_bytes = ?4 WHERE capture_id = ?1 AND camera_id = ?2")
+          .bind(1, id)
+          .bind(2, camera.first)
+          .bind(3, found->sha256)
+          .bind(4, static_cast<std::int64_t>(found->size_bytes))
+          .run();
+      log_event("file_recovered",
+                {{"camera", camera.first},
+                 {"file", camera.second},
+                 {"sha256", found->sha256},
+                 {"size_bytes", found->size_bytes}},
+                id);
+    } else {
+      db_->prepare(
+             "UPDATE capture_cameras SET download_state = 'failed', file_name = NULL "
+             "WHERE capture_id = ?1 AND camera_id = ?2")
+          .bind(1, id)
+          .bind(2, camera.first)
+          .run();
+      log_event("file_failed",
+                {{"camera", camera.first}, {"error", "interrupted before the file was kept"}}, id);
+    }
+    transaction.commit();
+  }
+
+  const auto problems = check_capture(id);
+  if (problems.empty()) {
+    // finish_capture wrote capture.json but the row was not marked (a crash, a refused write).
+    std::ifstream in(capture_directory(id) / "capture.json");
+    const auto json = nlohmann::json::parse(in);
+    const auto& skew = json.at("skew_ms");
+    detail::Transaction transaction(*db_);
+    db_->prepare(
+           "UPDATE captures SET state = 'complete', skew_ms = ?2, verdict = ?3, flags = ?4 "
+           "WHERE id = ?1 AND state = 'pending'")
+        .bind(1, id)
+        .bind(2, skew.is_null() ? std::optional<double>() : skew.get<double>())
+        .bind(3, to_string(parse_skew_verdict(json.at("verdict").get<std::string>(),
+                                              "capture.json verdict")))
+        .bind(4, json.at("flags").dump())
+        .run();
+    log_event("capture_recovered", {{"state", "complete"}, {"why", why}}, id);
+    transaction.commit();
+    return CaptureState::complete;
+  }
+  std::string reason = std::string(why) + ": ";
+  for (std::size_t i = 0; i < problems.size(); ++i)
+    reason += (i == 0 ? "" : "; ") + problems[i];
+  set_incomplete(id, reason, {{"problems", problems}, {"by", "recovery"}});
+  return CaptureState::incomplete;
 }
 
 std::vector<std::pair<std::string, std::string>> Session::read_pending_cameras(CaptureId id) const {

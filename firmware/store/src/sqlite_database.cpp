@@ -6,11 +6,12 @@
 
 namespace rv::firmware::detail {
 
-Database::Database(const std::filesystem::path& path, bool create, bool read_only) : path_(path) {
+Database::Database(const std::filesystem::path& path, bool create, bool read_only, const char* vfs)
+    : path_(path) {
   const int access =
       read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
   const int flags = access | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, vfs);
   if (rc != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);

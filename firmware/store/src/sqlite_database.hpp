@@ -19,7 +19,9 @@ class Database {
  public:
   // Opens `path` read-write; `create` allows creating it. `read_only`: for readers such as
   // the export, which never write to a session (and run no recovery).
-  Database(const std::filesystem::path& path, bool create, bool read_only = false);
+  // `vfs`: the SQLite VFS to open with (null: the default; FileSystem::database_vfs).
+  Database(const std::filesystem::path& path, bool create, bool read_only = false,
+           const char* vfs = nullptr);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;

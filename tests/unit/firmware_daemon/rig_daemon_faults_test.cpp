@@ -132,3 +132,81 @@ TEST_CASE("rigd faults: --sim-fault naming a camera the rig does not have is ref
                     }),
                     doctest::Contains("has no camera 'nope'"));
 }
+
+TEST_CASE(
+    "rigd faults: the disk full from each write of a capture on, the database's writes included") {
+  // Issue 22 item 2: a disk that filled during a capture (SQLite's writes failing too) left the
+  // capture pending in the running daemon and after a clean stop, answered the fire with a
+  // bare SQLite sentence, and the next start called the clean stop a crash. For every call of
+  // one capture (file writes, fsyncs, renames and the database's writes, syncs): the disk is
+  // full from that call on, the fire is answered naming its capture, space comes back, rigd
+  // stops cleanly and starts again — and the store holds every capture complete or
+  // incomplete (none pending), a fire answered "complete" is complete, and the restart finds
+  // no interrupted session.
+  std::uint64_t per_capture = 0;
+  {
+    rv::test::TempDir dir("rigd-full-count");
+    fw::FaultInjectingFileSystem fs;
+    fs.reach_database(true);
+    rv::test::RunningDaemon daemon(dir,
+                                   [&](fw::DaemonOptions& options) { options.file_system = &fs; });
+    REQUIRE(ask(daemon, "fire")["state"] == "complete");
+    const std::uint64_t before = fs.calls();
+    REQUIRE(ask(daemon, "fire")["state"] == "complete");
+    per_capture = fs.calls() - before;
+  }
+  REQUIRE(per_capture > 10);
+  std::size_t refused = 0, answered_incomplete = 0, answered_complete = 0;
+  for (std::uint64_t n = 1; n <= per_capture; ++n) {
+    CAPTURE(n);
+    rv::test::TempDir dir("rigd-full-" + std::to_string(n));
+    fw::FaultInjectingFileSystem fs;
+    fs.reach_database(true);
+    std::filesystem::path session_dir;
+    json fired;
+    {
+      rv::test::RunningDaemon daemon(dir, [&](fw::DaemonOptions& options) {
+        options.file_system = &fs;
+        options.session_name = "full";
+      });
+      session_dir = daemon.session_dir();
+      REQUIRE(ask(daemon, "fire")["state"] == "complete");
+      fs.inject_from(fs.calls() + n, fw::Fault::no_space);
+      fired = ask(daemon, "fire");
+      fs.reset();  // space is back
+      if (fired["ok"] == true) {
+        (fired["state"] == "complete" ? answered_complete : answered_incomplete)++;
+      } else {
+        ++refused;
+        const std::string error = fired["error"].get<std::string>();
+        INFO(error);
+        // The capture by its id when one was begun, or refused before any.
+        CHECK((error.find("capture 2") != std::string::npos ||
+               error.find("capture refused") != std::string::npos));
+        CHECK((error.find("database or disk is full") != std::string::npos ||
+               error.find("No space left on device") != std::string::npos ||
+               error.find("MB free") != std::string::npos));
+      }
+      // The next capture after space came back is complete.
+      CHECK(ask(daemon, "fire")["state"] == "complete");
+    }
+    fw::Session session = fw::Session::open(session_dir);
+    INFO("fired: " << fired.dump());
+    for (const auto& record : session.captures())
+      INFO("capture " << record.id << ": " << fw::to_string(record.state) << " "
+                      << record.incomplete_reason.value_or(""));
+    CHECK(session.recovery().completed.empty());
+    CHECK(session.recovery().incomplete.empty());  // nothing left pending by the running daemon
+    for (const auto& record : session.captures())
+      CHECK(record.state != fw::CaptureState::pending);
+    if (fired["ok"] == true && fired["state"] == "complete") {
+      const auto records = session.captures();
+      REQUIRE(records.size() >= 2);
+      CHECK(records[1].state == fw::CaptureState::complete);
+      CHECK(session.check_capture(records[1].id).empty());
+    }
+  }
+  MESSAGE("disk full from each of " << per_capture << " calls of a capture: " << answered_complete
+                                    << " complete, " << answered_incomplete << " incomplete, "
+                                    << refused << " answered with an error");
+}

@@ -78,6 +78,13 @@ class CaptureCoordinator {
   CaptureSummary fire(const StoreTime& requested);
 
   std::size_t captures_fired() const noexcept { return fired_; }
+  // Captures whose record the store refused to finish (a full disk) are settled here once it
+  // takes writes again — complete if every file reached the disk, else incomplete, as
+  // recovery would (issue 22: they had stayed pending until the next start, which called a
+  // clean stop a crash). Called before each capture, by rigd every second and as it stops.
+  // Returns how many are still unsettled.
+  std::size_t settle_refused_captures();
+  std::size_t unsettled_captures() const noexcept { return unsettled_.size(); }
   const LagEstimator& lag_estimator() const noexcept { return firing_.lag_estimator(); }
   std::optional<CaptureSummary> last_capture() const { return last_; }
   const std::vector<CameraHealth>& camera_health() const noexcept { return health_; }
@@ -96,6 +103,11 @@ class CaptureCoordinator {
   CoordinatorOptions options_;
   RigFiring firing_;
   std::size_t fired_ = 0;
+  struct Unsettled {
+    CaptureId id;
+    std::string error;
+  };
+  std::vector<Unsettled> unsettled_;
   std::optional<CaptureSummary> last_;
   std::vector<CameraHealth> health_;
 };

@@ -36,6 +36,11 @@ class FaultInjectingFileSystem final : public FileSystem {
     available_bytes_ = bytes;
   }
   void reset() noexcept;  // forgets faults and counts (not the available bytes)
+  // Whether the session database's writes, syncs and truncations count as calls and fail as
+  // the faults say (SQLITE_FULL for no_space, SQLITE_IOERR for io_error) — a disk full for
+  // SQLite too, not only for the capture files. Off by default; one such system at a time.
+  void reach_database(bool on);
+  ~FaultInjectingFileSystem() override;
 
   std::uint64_t calls() const noexcept { return calls_; }
   std::uint64_t faults_injected() const noexcept { return injected_; }
@@ -48,6 +53,7 @@ class FaultInjectingFileSystem final : public FileSystem {
   int fsync_directory(const std::filesystem::path& dir) override;
   int make_directory(const std::filesystem::path& dir) override;
   int available_bytes(const std::filesystem::path& path, std::uint64_t& bytes) override;
+  const char* database_vfs() override;
 
  private:
   // Counts this call; returns -errno if it must fail, 0 otherwise. `is_write` lets a
@@ -61,6 +67,7 @@ class FaultInjectingFileSystem final : public FileSystem {
   std::uint64_t calls_ = 0;
   std::uint64_t injected_ = 0;
   std::optional<std::uint64_t> available_bytes_;
+  bool reach_database_ = false;
 };
 
 }  // namespace rv::firmware

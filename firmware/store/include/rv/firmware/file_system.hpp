@@ -28,6 +28,9 @@ class FileSystem {
   virtual int make_directory(const std::filesystem::path& dir) = 0;   // mkdir(2), mode 0755
   // statvfs(2): bytes available to an unprivileged user on the file system holding `path`.
   virtual int available_bytes(const std::filesystem::path& path, std::uint64_t& bytes) = 0;
+  // The SQLite VFS a session database on this file system opens with (null: SQLite's default):
+  // a fault-injecting file system routes the database's writes through its faults too.
+  virtual const char* database_vfs() { return nullptr; }
 };
 
 // The operating system's calls (POSIX), shared by every session.

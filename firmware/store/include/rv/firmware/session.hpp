@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "rv/core/error.hpp"
 #include "rv/firmware/capture_record.hpp"
 #include "rv/firmware/file_system.hpp"
 #include "rv/firmware/sensor_history.hpp"
@@ -36,6 +37,19 @@ namespace detail {
 class Database;
 }
 class DurableFile;
+
+// begin_capture's failure after its row was committed: the capture exists.
+class CaptureBeginFailure : public rv::Error {
+ public:
+  CaptureBeginFailure(CaptureId id, bool left_pending, const std::string& message)
+      : rv::Error(message), id_(id), left_pending_(left_pending) {}
+  CaptureId id() const noexcept { return id_; }
+  bool left_pending() const noexcept { return left_pending_; }
+
+ private:
+  CaptureId id_;
+  bool left_pending_;
+};
 
 struct SessionOptions {
   FileSystem* file_system = nullptr;   // null: real_file_system()
@@ -93,6 +107,9 @@ class Session {
   const RecoveryReport& recovery() const noexcept { return recovery_; }
 
   // --- the capture life cycle ---------------------------------------------------------
+  // Commits a pending capture row, then makes its directory. If that fails the capture is
+  // marked incomplete and CaptureBeginFailure thrown, naming it (left_pending() when the
+  // store refused that mark too: a full disk; settle_pending_capture settles it later).
   CaptureId begin_capture(const CaptureRequest& request);
   // Inserts or updates the camera's row (release and sync stamps; absent values kept).
   void record_camera(CaptureId id, const CameraFire& fire);
@@ -116,6 +133,12 @@ class Session {
   CaptureState finish_capture(CaptureId id, const CaptureOutcome& outcome);
   // Gives up on a pending capture, recording why (in the row and in events).
   void mark_incomplete(CaptureId id, std::string_view reason);
+  // Settles a capture still pending as recovery does (a file renamed into place is kept, a
+  // camera without one has failed; complete when check_capture finds nothing wrong, else
+  // incomplete with `why` and the problems): for a capture whose record the store refused to
+  // finish at the time (a full disk), once it takes writes again. Returns the state it has
+  // now; a capture not pending is left as it is. Throws what the store throws.
+  CaptureState settle_pending_capture(CaptureId id, std::string_view why);
   // Appends an event; `details` must be a JSON object.
   void log_event(std::string_view kind, const nlohmann::json& details,
                  std::optional<CaptureId> capture = std::nullopt);
