@@ -17,6 +17,7 @@
 #include "rv/bundle/calibration_set.hpp"
 #include "rv/bundle/capture_context.hpp"
 #include "rv/bundle/card_images.hpp"
+#include "rv/composite/at_range_view.hpp"
 #include "rv/core/error.hpp"
 #include "rv/report/stopwatch.hpp"
 #include "rv/unwarp/unwarp_map_cache.hpp"
@@ -72,6 +73,10 @@ void run_bundle(const GlobalOptions& options, const BundleArgs& a) {
 
 void run_check(const GlobalOptions& options, const std::string& dir) {
   const bundle::BundleSummary s = bundle::read_bundle(dir);
+  // The at-range frame and its camera as the compositor reads them, pixels and all (issue 22:
+  // a truncated at-range.exr had been called valid).
+  if (!s.at_range.empty())
+    (void)composite::AtRangeView::load(s.at_range, s.at_range_camera, {});
   nlohmann::json out{{"bundle", dir}, {"utc", s.utc}, {"latitude_deg", s.latitude_deg},
                      {"longitude_deg", s.longitude_deg}, {"height_m", s.height_m},
                      {"sun_zenith_deg", s.sun_zenith_deg}, {"sun_azimuth_deg", s.sun_azimuth_deg},

@@ -93,7 +93,7 @@ void run_render(const GlobalOptions& options, const RenderArgs& a) {
       job.emplace(composite::CompositeJob::prepare(d));
       d = job->render_description();
     }
-    const auto planned = render::LoadedScene::load(d, true);
+    const auto planned = render::LoadedScene::load(d, true, /*check_inputs=*/true);
     nlohmann::json out{{"scene", a.scene}, {"plan", planned->plan().to_json()}, {"facts", planned->facts()}};
     render::ScenePlan composite_plan;
     if (job) {

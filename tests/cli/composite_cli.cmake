@@ -51,3 +51,8 @@ rv_cli_test(demo_dry_run 0 "\"script\": \".*/tools/demo\\.sh\""
 # A batch's images and numbers do not depend on how many items run at once (issue 21).
 rv_cli_test(batch_jobs_same_images 0 "same images and numbers for 1 and 2 jobs"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_jobs.sh ${RVIEW} ${RV_WRITE_TEST_BUNDLE} ${RV_COMPOSITE_OUT}/jobs)
+
+# bundle-check reads the at-range frame as the compositor does: a truncated at-range.exr is not
+# valid (issue 22 item 17).
+rv_cli_test(bundle_check_truncated_at_range 1 "at-range\\.exr.*(Early end of file|cannot read)"
+  COMMAND sh -c "rm -rf '${RV_COMPOSITE_OUT}/trunc' && '${RV_WRITE_TEST_BUNDLE}' '${RV_COMPOSITE_OUT}/trunc' --at-range && f='${RV_COMPOSITE_OUT}/trunc/at-range.exr' && truncate -s $(( $(stat -c %s \"$f\") / 2 )) \"$f\" && exec '${RVIEW}' bundle-check '${RV_COMPOSITE_OUT}/trunc'")

@@ -115,6 +115,44 @@ BundleFacts read_bundle_facts(const fs::path& dir, bool plan_only) {
   return f;
 }
 
+// The temperature file's values, one per triangle or one per vertex of `mesh`, else rv::Error.
+std::vector<double> temperatures_for(const geometry::Mesh& mesh, const fs::path& file) {
+  auto values = read_temperature_file(file);
+  if (values.size() != mesh.triangle_count() && values.size() != mesh.positions_m.size())
+    throw Error(
+        {.file = file.string(),
+         .expected = std::to_string(mesh.triangle_count()) + " (one per triangle) or " +
+                     std::to_string(mesh.positions_m.size()) + " (one per vertex) temperatures",
+         .got = std::to_string(values.size())},
+        "wrong number of temperatures");
+  return values;
+}
+
+// Every coating the scene names is in the database; else one sentence naming the key, the
+// database as a user knows it and the names it holds.
+void check_coating_names(const SceneDescription& d, const brdf::CoatingDatabase& database) {
+  const auto check = [&](const std::string& name, const std::string& field) {
+    if (database.contains(name))
+      return;
+    std::string known;
+    for (const auto& n : database.names())
+      known += (known.empty() ? "" : ", ") + n;
+    const std::string which =
+        d.coatings.empty() ? "the built-in coatings database (calib/data/coatings/default.toml)"
+                           : d.coatings.string();
+    throw Error({.file = d.file.string(),
+                 .field = field,
+                 .expected = "a coating of " + which + ": " + known,
+                 .got = name},
+                "unknown coating");
+  };
+  for (const auto& [material, name] : d.vehicle.coatings)
+    check(name, "vehicle.coatings." + material);
+  if (d.vehicle.camouflage)
+    for (const auto& name : d.vehicle.camouflage->coatings)
+      check(name, "vehicle.camouflage.coatings");
+}
+
 std::string kelvin(double t) {
   std::ostringstream out;
   out << t << " K";
@@ -191,7 +229,8 @@ const PinholeCamera& LoadedScene::camera() const {
   return *state_->camera;
 }
 
-std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool plan_only) {
+std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool plan_only,
+                                               bool check_inputs) {
   std::unique_ptr<LoadedScene> loaded(new LoadedScene());
   State& s = *loaded->state_;
   s.description = d;
@@ -199,7 +238,7 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   const std::string scene_file = d.file.string();
 
   // Bands.
-  BundleFacts bundle = read_bundle_facts(d.bundle, plan_only);
+  BundleFacts bundle = read_bundle_facts(d.bundle, plan_only && !check_inputs);
   std::vector<std::size_t> visible;  // indices into bundle.bands
   if (d.visible_bands) {
     for (const auto& name : *d.visible_bands) {
@@ -329,28 +368,32 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   else
     plan.entries.push_back({"insertion into the at-range image", false, "no [composite] table: the render stands alone"});
   s.facts["sun"] = {{"zenith_deg", bundle.sun_zenith_deg}, {"analytic_disk", analytic_sun}};
-  if (plan_only) return loaded;
+  if (plan_only) {
+    // The checked plan (rview render --plan): every input the render would refuse, refused
+    // now — the sky map's pixels (read above), the coating names, the temperature file and the
+    // LWIR map — without instantiating a coating or building the BVH.
+    if (check_inputs) {
+      check_coating_names(
+          d, brdf::CoatingDatabase::load(d.coatings.empty() ? data_file("coatings/default.toml")
+                                                            : d.coatings));
+      if (d.lwir && temperatures && d.vehicle.material_temperature_k.empty())
+        (void)temperatures_for(s.mesh, d.vehicle.temperature_file);
+      if (d.lwir && !d.lwir->sky_map.empty()) {
+        const image::RadianceImage map = image::read_exr(d.lwir->sky_map);
+        sphere::check_sphere_map(map, d.lwir->sky_map.string());
+      }
+    }
+    return loaded;
+  }
 
-  // Coatings: one Brdf per coating name used.
+  // Coatings: one Brdf per coating name used (every name checked first, as the checked plan does).
   const fs::path db_path = d.coatings.empty() ? data_file("coatings/default.toml") : d.coatings;
   const brdf::CoatingDatabase database = brdf::CoatingDatabase::load(db_path);
+  check_coating_names(d, database);
   std::map<std::string, const brdf::Brdf*> by_name;
-  const auto coating = [&](const std::string& name, const std::string& field) -> const brdf::Brdf* {
-    if (const auto it = by_name.find(name); it != by_name.end()) return it->second;
-    if (!database.contains(name)) {
-      // The database by the name a user knows it by, and the names it holds.
-      std::string known;
-      for (const auto& n : database.names())
-        known += (known.empty() ? "" : ", ") + n;
-      const std::string which =
-          d.coatings.empty() ? "the built-in coatings database (calib/data/coatings/default.toml)"
-                             : d.coatings.string();
-      throw Error({.file = scene_file,
-                   .field = field,
-                   .expected = "a coating of " + which + ": " + known,
-                   .got = name},
-                  "unknown coating");
-    }
+  const auto coating = [&](const std::string& name, const std::string&) -> const brdf::Brdf* {
+    if (const auto it = by_name.find(name); it != by_name.end())
+      return it->second;
     s.coatings.push_back(database.instantiate(name, specs));
     return by_name[name] = s.coatings.back().get();
   };
@@ -413,17 +456,11 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
       for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t)
         e.triangle_temperature_k.push_back(per_material[s.mesh.triangle_material[t]]);
     } else {
-      auto values = read_temperature_file(d.vehicle.temperature_file);
+      auto values = temperatures_for(s.mesh, d.vehicle.temperature_file);
       if (values.size() == s.mesh.triangle_count())
         e.triangle_temperature_k = std::move(values);
-      else if (values.size() == s.mesh.positions_m.size())
-        e.vertex_temperature_k = std::move(values);
       else
-        throw Error({.file = d.vehicle.temperature_file.string(),
-                     .expected = std::to_string(s.mesh.triangle_count()) + " (one per triangle) or " +
-                                 std::to_string(s.mesh.positions_m.size()) + " (one per vertex) temperatures",
-                     .got = std::to_string(values.size())},
-                    "wrong number of temperatures");
+        e.vertex_temperature_k = std::move(values);
     }
     s.emission = std::move(e);
   }

@@ -34,7 +34,12 @@ class LoadedScene {
  public:
   // plan_only: reads the bundle's description and the mesh (for the plan's geometric facts)
   // but loads no map, builds no BVH and instantiates no coating.
-  static std::unique_ptr<LoadedScene> load(const SceneDescription& description, bool plan_only);
+  // check_inputs (with plan_only): also refuse now what the render would refuse — the sky map's
+  // pixels are read and validated, the coating names checked against the database, the
+  // temperature file read and counted, the LWIR map read — still instantiating no coating and
+  // building no BVH (`rview render --plan`).
+  static std::unique_ptr<LoadedScene> load(const SceneDescription& description, bool plan_only,
+                                           bool check_inputs = false);
   ~LoadedScene();
 
   const ScenePlan& plan() const noexcept;
