@@ -60,8 +60,13 @@ void print_summary(fw::ControlCommand command, const json& reply) {
       std::cout << "  session  " << text(reply["session"])
                 << (reply.value("resumed_session", false) ? " (resumed after an interruption)" : "")
                 << "\n"
-                << "  captures " << text(reply["captures"]) << " this run\n"
-                << "  space    " << text(reply["space"]["message"]) << "\n"
+                << "  captures " << text(reply["captures"])
+                << " this run\n"
+                // The no-space sentence is a `why` line already: said once (issue 22).
+                << "  space    "
+                << (reply["space"].value("fits", true) ? text(reply["space"]["message"])
+                                                       : "not enough (see why)")
+                << "\n"
                 << "  gnss     " << text(reply["gnss"]) << ", met " << text(reply["met"]) << "\n";
       if (!reply["last_capture"].is_null()) {
         std::cout << "  last     ";
@@ -146,6 +151,14 @@ int run_export(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc >= 2 && std::string(argv[1]) == "export") return run_export(argc - 1, argv + 1);
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "export") {
+      // `export` reads a session directory and talks to no daemon: --socket/--config mean
+      // nothing to it (issue 22: CLI11 listed the arguments back in reverse).
+      std::cerr << "rigctl: 'export' must be the first word and takes no --socket or --config: "
+                   "rigctl export SESSION_DIR --out DIR [--json]\n";
+      return kExitUsage;
+    }
   std::string socket_path;
   std::string config_path;
   std::string command_name;

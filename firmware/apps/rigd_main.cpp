@@ -139,16 +139,18 @@ int main(int argc, char** argv) {
                  "With --sim: CAMERA=never-fires or CAMERA=vanishes (repeatable)")
       ->type_name("CAMERA=KIND")
       ->needs("--sim");
-  app.add_option("--sim-gnss-log", sim_gnss_log,
-                 "With --sim: replay this NMEA receiver log as the GNSS instead of a generated stream")
+  app.add_option(
+         "--sim-gnss-log", sim_gnss_log,
+         "With --sim: replay this NMEA receiver log as the GNSS instead of a generated stream")
       ->type_name("FILE")
-      ->check(CLI::ExistingFile)
+      ->check(
+          CLI::Validator(CLI::ExistingFile).description(""))  // "FILE", not "FILE:FILE" in --help
       ->needs("--sim");
   app.add_option("--sim-met-log", sim_met_log,
                  "With --sim: replay this NMEA weather log (XDR, MDA, MWV, MTW) as the weather "
                  "station instead of a simulated WXT")
       ->type_name("FILE")
-      ->check(CLI::ExistingFile)
+      ->check(CLI::Validator(CLI::ExistingFile).description(""))
       ->needs("--sim");
   app.add_flag("--no-sim-sensors", no_sim_sensors,
                "With --sim: no simulated GNSS receiver or weather station (both reported absent)")

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <nlohmann/json.hpp>
@@ -166,7 +167,11 @@ void add_met_values(Record& r, const sensors::MetSample& sample) {
     if (field.kind == detail::MetKind::temperature_c) {
       std::string kelvin(field.column);
       kelvin.replace(kelvin.size() - 2, 2, "_k");
-      add(r, kelvin, value ? std::optional<Value>(*value + kZeroCelsiusK) : std::nullopt);
+      // Rounded to the millikelvin: the sum in binary floating point would print
+      // 293.04999999999995 for 19.9 °C (issue 22); the sensors resolve 0.1 K at best.
+      add(r, kelvin,
+          value ? std::optional<Value>(std::round((*value + kZeroCelsiusK) * 1000.0) / 1000.0)
+                : std::nullopt);
     }
     if (field.member == &sensors::MetSample::wind_direction_max_deg)
       add(r, "wind_reference", name_of(sample.wind_reference));

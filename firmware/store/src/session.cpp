@@ -60,11 +60,12 @@ std::int64_t clock_ns(clockid_t clock) noexcept {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
+// In MiB, as the guides and `df -h` count (issue 22: the messages said MB of 10^6 bytes).
 std::string megabytes(std::uint64_t bytes) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(1);
-  out << static_cast<double>(bytes) / 1e6 << " MB";
+  out << static_cast<double>(bytes) / double(1u << 20) << " MiB";
   return out.str();
 }
 

@@ -82,7 +82,7 @@ TEST_CASE("rigd faults: a nearly full card refuses the capture and says how much
   fs.set_available_bytes(10'000'000);
   const json status = ask(daemon, "status");
   CHECK(status["ready"] == false);
-  CHECK(contains(status["not_ready_reasons"], "MB free"));
+  CHECK(contains(status["not_ready_reasons"], "MiB free"));
   const json fire = ask(daemon, "fire");
   CHECK(fire["ok"] == false);
   CHECK(fire["error"].get<std::string>().find("capture refused") != std::string::npos);
@@ -185,7 +185,7 @@ TEST_CASE(
                error.find("capture refused") != std::string::npos));
         CHECK((error.find("database or disk is full") != std::string::npos ||
                error.find("No space left on device") != std::string::npos ||
-               error.find("MB free") != std::string::npos));
+               error.find("MiB free") != std::string::npos));
       }
       // The next capture after space came back is complete.
       CHECK(ask(daemon, "fire")["state"] == "complete");

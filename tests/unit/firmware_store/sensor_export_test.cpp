@@ -243,6 +243,8 @@ TEST_CASE("export: met.csv gives °C and K, SI units, and UTC from the GNSS fixe
   CHECK(number(met, 0, "air_temperature_c") == *sample.air_temperature_c);
   CHECK(number(met, 0, "air_temperature_k") == *sample.air_temperature_c + 273.15);
   CHECK(number(met, 0, "water_temperature_k") == *sample.water_temperature_c + 273.15);
+  // Kelvin to the millikelvin, not the binary sum's 293.04999999999995 (issue 22).
+  CHECK(cell(met, 0, "air_temperature_k").size() <= std::string("296.750").size());
   CHECK(number(met, 0, "pressure_pa") == *sample.pressure_pa);
   CHECK(number(met, 0, "wind_speed_max_m_s") == *sample.wind_speed_max_m_s);
   CHECK(cell(met, 0, "wind_reference") == "instrument-north-mark");

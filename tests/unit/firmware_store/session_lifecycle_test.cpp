@@ -177,7 +177,7 @@ TEST_CASE("session: can_store checks free space through the seam, with the margi
   CHECK(check.available_bytes == 26'000'000);
   CHECK(check.needed_bytes == 40'001'000);
   CHECK(check.message.find("not enough free space") != std::string::npos);
-  CHECK(check.message.find("26.0 MB free") != std::string::npos);
+  CHECK(check.message.find("24.8 MiB free") != std::string::npos);  // 26 000 000 bytes
   fs.set_available_bytes(std::nullopt);
   CHECK(session.can_store(1));  // the real disk has a byte to spare
   fs.inject(fs.calls() + 1, fw::Fault::io_error);
