@@ -284,7 +284,13 @@ TEST_CASE(
       composite::CompositeJob::prepare(render::read_scene_file(dir.path() / "scene.toml"));
   const auto loaded = render::LoadedScene::load(job.render_description(), false);
   render::RenderSettings settings = job.render_description().settings;
+#if defined(__SANITIZE_ADDRESS__)
+  // Under the sanitizers (10–20× slower): fewer seeds at fewer samples, the same test.
+  const int seeds = 16;
+  settings.max_spp = 4;
+#else
   const int seeds = 24;
+#endif
   std::vector<double> sum(3, 0), sum2(3, 0), predicted2(3, 0);
   for (int seed = 0; seed < seeds; ++seed) {
     settings.seed = static_cast<std::uint64_t>(seed);
@@ -305,7 +311,8 @@ TEST_CASE(
     const double predicted = std::sqrt(predicted2[b] / seeds);
     INFO("band " << std::string(1, "RGB"[b]) << ": seeds' scatter " << sd << ", budget "
                  << predicted);
-    // 24 seeds: their sample σ is within ~15 % (1σ) of the truth; ±40 % is about 2.7σ.
+    // 24 seeds: their sample σ is within ~15 % (1σ) of the truth; ±40 % is about 2.7σ
+    // (16 under the sanitizers: ~18 %, 2.2σ).
     CHECK(predicted / sd > 0.6);
     CHECK(predicted / sd < 1.4);
   }
