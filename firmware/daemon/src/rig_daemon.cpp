@@ -154,7 +154,8 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
                     "(use --sim, or driver = \"sim\" for every camera)");
   }
 
-  for (const auto& [camera_id, fault] : options_.sim_faults) {
+  for (const auto& sim_fault : options_.sim_faults) {
+    const std::string& camera_id = sim_fault.first;  // a plain reference: clang 14 cannot capture a binding
     const bool known = std::any_of(config_.cameras.begin(), config_.cameras.end(),
                                    [&](const CameraConfig& c) { return c.id == camera_id; });
     if (!known) throw Error("--sim-fault: rig '" + config_.id + "' has no camera '" + camera_id + "'");
