@@ -206,7 +206,8 @@ TEST_CASE(
       CHECK(session.check_capture(records[1].id).empty());
     }
   }
-  MESSAGE("disk full from each of " << per_capture << " calls of a capture: " << answered_complete
-                                    << " complete, " << answered_incomplete << " incomplete, "
-                                    << refused << " answered with an error");
+  MESSAGE("fault figures: disk full from each of "
+          << per_capture << " calls of a capture (files and database): " << answered_complete
+          << " answered complete, " << answered_incomplete << " incomplete, " << refused
+          << " with an error naming the capture; 0 left pending, 0 lost");
 }

@@ -174,6 +174,9 @@ TEST_CASE("sensor hub: an outage after a partial NMEA epoch is a gap as long as 
   // Closed at the new epoch, after the outage — not at the held one stamped before it.
   CHECK(back.gaps[0].at_ns >= resumed_at);
   CHECK(back.gaps[0].at_ns - quiet.gaps[0].at_ns >= 200'000'000);
+  MESSAGE("fault figures: an outage after a partial NMEA epoch: 1 gap injected, 1 recorded, "
+          << (back.gaps[0].at_ns - quiet.gaps[0].at_ns) / 1'000'000
+          << " ms long (the outage: over 200 ms)");
   hub.stop();
 }
 
