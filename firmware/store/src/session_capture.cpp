@@ -250,12 +250,14 @@ void Session::mark_incomplete(CaptureId id, std::string_view reason) {
 CaptureState Session::finish_capture(CaptureId id, const CaptureOutcome& outcome) {
   require_pending(id, "finish capture");
   CaptureRecord record = capture(id);
-  std::string unfinished;
+  std::string unfinished, absent;
   for (const auto& camera : record.cameras) {
     if (camera.download_state == DownloadState::pending ||
         camera.download_state == DownloadState::failed) {
       unfinished += (unfinished.empty() ? "" : ", ") + camera.camera_id + " (" +
                     std::string(to_string(camera.download_state)) + ")";
+    } else if (camera.download_state == DownloadState::absent) {
+      absent += (absent.empty() ? "" : ", ") + camera.camera_id;
     }
   }
   // The outcome's skew, verdict and flags stay with the capture whether it completes or not:
@@ -269,7 +271,14 @@ CaptureState Session::finish_capture(CaptureId id, const CaptureOutcome& outcome
       .bind(4, nlohmann::json(outcome.flags).dump())
       .run();
   if (!unfinished.empty()) {
-    set_incomplete(id, "image not stored for camera " + unfinished, nlohmann::json::object());
+    // Every camera without an image is named: an absent one too (issue 22: with one camera
+    // failed and another that never fired, only the failed one was).
+    set_incomplete(
+        id,
+        "image not stored for camera " + unfinished +
+            (absent.empty() ? ""
+                            : "; no image from camera " + absent + " (absent: it did not fire)"),
+        nlohmann::json::object());
     return CaptureState::incomplete;
   }
   record.skew_ms = outcome.skew_ms;

@@ -151,6 +151,17 @@ TEST_CASE("session: a failed or unfinished camera makes the capture incomplete, 
   CHECK(record.incomplete_reason->find("down (pending)") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(session.capture_directory(id) / "capture.json"));
 
+  // A camera that never fired is named beside the failed one (issue 22).
+  const auto both = session.begin_capture(st::request_at(3));
+  session.record_camera(both, {.camera_id = "down", .release_ns = 4, .sync_ns = {}});
+  session.set_download_state(both, "down", fw::DownloadState::failed);
+  session.record_camera(both, {.camera_id = "range", .release_ns = 4, .sync_ns = {}});
+  session.set_download_state(both, "range", fw::DownloadState::absent);
+  CHECK(session.finish_capture(both, {}) == fw::CaptureState::incomplete);
+  const auto named = session.capture(both).incomplete_reason.value_or("");
+  CHECK(named.find("down (failed)") != std::string::npos);
+  CHECK(named.find("no image from camera range (absent") != std::string::npos);
+
   const auto other = session.begin_capture(st::request_at(2));
   session.mark_incomplete(other, "camera 'range' vanished");
   CHECK(session.capture(other).incomplete_reason == "camera 'range' vanished");
