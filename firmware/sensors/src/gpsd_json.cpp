@@ -173,6 +173,13 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
       fix.altitude_sigma_m = gst_->alt;
     }
     ++counters_.decoded;
+    // A TPV with neither a time nor a position (gpsd's first report, a mode and nothing else)
+    // says nothing the history can keep: no row for it (issue 22: an empty "3d" row led the
+    // export). It is counted as decoded with its values invalid.
+    if (!fix.utc_unix_ms && !fix.has_position()) {
+      ++counters_.invalid_values;
+      return LineOutcome::decoded;
+    }
     if (sinks_.on_fix) sinks_.on_fix(fix);
     return LineOutcome::decoded;
   }

@@ -81,6 +81,19 @@ TEST_CASE("gpsd TPV: older alt member, 2D fix, no fix, stale SKY") {
   CHECK_FALSE(c.fixes[2].satellites_in_view);  // SKY older than 5 s
 }
 
+TEST_CASE(
+    "gpsd: a TPV with a mode and neither time nor position makes no fix (no empty first row)") {
+  Collector c;
+  c.parser.feed_line(R"({"class":"TPV","device":"/dev/ttyUSB0","mode":3})", 1'000'000'000);
+  CHECK(c.fixes.empty());
+  CHECK(c.parser.counters().decoded == 1);
+  CHECK(c.parser.counters().invalid_values == 1);
+  c.parser.feed_line(
+      R"({"class":"TPV","mode":3,"lat":1.0,"lon":2.0,"time":"2019-09-10T14:58:16.5Z"})",
+      2'000'000'000);
+  CHECK(c.fixes.size() == 1);
+}
+
 TEST_CASE("gpsd PPS and TOFF give the offset of the system clock") {
   Collector c;
   CHECK(c.parser.feed_line(
