@@ -59,8 +59,12 @@ void write_error_estimate(const std::filesystem::path& dir, const render::ErrorC
     lo = std::min({lo, r.measured, r.predicted});
     hi = std::max({hi, r.measured, r.predicted});
   }
-  report::Series before{.name = "s²/n (samples taken as independent)"};
-  for (const auto& r : v.rows) {
+  // The plot's font is ASCII only; the points in order of the measured error, one line.
+  report::Series before{.name = "s^2/n (samples taken as independent)"};
+  auto rows = v.rows;
+  std::sort(rows.begin(), rows.end(),
+            [](const auto& a, const auto& b) { return a.measured < b.measured; });
+  for (const auto& r : rows) {
     before.x.push_back(r.measured);
     before.y.push_back(r.independent_predicted);
     hi = std::max(hi, r.independent_predicted);

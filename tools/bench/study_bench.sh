@@ -6,7 +6,8 @@
 # with `rview batch --target-error 0.02` (items in parallel, one per CPU), timed end to end.
 # Then: the time per image by stage (from the manifest's seconds.*), the contrast against range
 # per alternative with its σ from the error budget (CSV and plots), written to
-# OUT_DIR/study-bench.json, .csv, study-contrast.png and study-contrast-sigma.png.
+# OUT_DIR/study-bench.json, .csv, study-contrast.png, study-contrast-sigma.png and
+# study-contrast-band.png.
 #   tools/bench/study_bench.sh [OUT_DIR] [ALTERNATIVES] [RANGES] [BUILD_DIR]
 #   (default out/bench 10 40 build/release; `tools/bench/study_bench.sh out/bench 2 5` is a
 #   quick check)
@@ -84,6 +85,19 @@ for y, title, name in [("contrast_G", "Weber contrast in G against range (one cu
                        ("sigma_G", "sigma of the contrast in G (error budget) against range", "study-contrast-sigma.png")]:
     subprocess.run([rview, "report", "plot", f"{out}/study-bench.csv", "-o", f"{out}/{name}", "--x", "range_m", "--y", y,
                     "--series", "alternative", "--log-x", "--title", title], check=True, stdout=subprocess.DEVNULL)
+# One alternative's contrast with its 2 sigma band, as three curves: is the band narrower than
+# the differences the study is after?
+first = sorted(t["alternative"] for t in table)[0]
+band = sorted((t for t in table if t["alternative"] == first and t["sigma_G"] is not None), key=lambda t: t["range_m"])
+with open(f"{out}/study-contrast-band.csv", "w") as c:
+    c.write("curve,range_m,contrast\n")
+    for label, k in [(f"contrast ({first})", 0), ("+2 sigma", 2), ("-2 sigma", -2)]:
+        for t in band:
+            c.write(f"{label},{t['range_m']},{t['contrast_G'] + k * t['sigma_G']}\n")
+subprocess.run([rview, "report", "plot", f"{out}/study-contrast-band.csv", "-o", f"{out}/study-contrast-band.png",
+                "--x", "range_m", "--y", "contrast", "--series", "curve", "--log-x",
+                "--title", f"{first}: contrast in G against range, with its 2 sigma band (error budget)"],
+               check=True, stdout=subprocess.DEVNULL)
 print(json.dumps({k: result[k] for k in ("items", "ok", "wall_s", "seconds_per_image", "jobs", "largest_render_error")}))
 print("per image, mean s: " + ", ".join(f"{s} {v['mean_s']:.2f}" for s, v in per_stage.items() if v))
 PY

@@ -135,7 +135,7 @@ Axis make_axis(double tmin, double tmax, bool log_axis) {
 
 cv::Size text_size(const std::string& text, double scale, int thickness, int* baseline = nullptr) {
   int base = 0;
-  const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &base);
+  const cv::Size size = cv::getTextSize(plot_text(text), kFont, scale, thickness, &base);
   if (baseline)
     *baseline = base;
   return size;
@@ -145,8 +145,8 @@ cv::Size text_size(const std::string& text, double scale, int thickness, int* ba
 void put_text(cv::Mat& img, const std::string& text, cv::Point top_left, double scale,
               const cv::Scalar& colour, int thickness = 1) {
   const cv::Size size = text_size(text, scale, thickness);
-  cv::putText(img, text, top_left + cv::Point(0, size.height), kFont, scale, colour, thickness,
-              cv::LINE_AA);
+  cv::putText(img, plot_text(text), top_left + cv::Point(0, size.height), kFont, scale, colour,
+              thickness, cv::LINE_AA);
 }
 
 // Text turned 90 degrees anticlockwise, centred on `centre` (the y-axis label).
@@ -468,6 +468,47 @@ EncodedPlot encode_line_plot_png(const PlotSpec& spec, const std::vector<Series>
     }
   } catch (const cv::Exception& e) {
     throw Error(context(plot_name), "cannot draw plot '" + spec.title + "': OpenCV: " + e.what());
+  }
+  return out;
+}
+
+std::string plot_text(std::string_view utf8) {
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 14> kSpelt{
+      {{"σ", "sigma"},
+       {"μ", "mu"},
+       {"Σ", "sum "},
+       {"Δ", "d"},
+       {"²", "^2"},
+       {"³", "^3"},
+       {"±", "+/-"},
+       {"×", "x"},
+       {"·", "*"},
+       {"−", "-"},
+       {"–", "-"},
+       {"—", "-"},
+       {"°", " deg"},
+       {"≈", "~"}}};
+  std::string out;
+  out.reserve(utf8.size());
+  for (std::size_t i = 0; i < utf8.size();) {
+    const auto byte = static_cast<unsigned char>(utf8[i]);
+    if (byte < 0x80) {
+      out += utf8[i++];
+      continue;
+    }
+    const auto spelt = std::find_if(kSpelt.begin(), kSpelt.end(), [&](const auto& s) {
+      return utf8.substr(i).starts_with(s.first);
+    });
+    if (spelt != kSpelt.end()) {
+      out += spelt->second;
+      i += spelt->first.size();
+      continue;
+    }
+    // One '?' per character: skip the continuation bytes of the sequence.
+    out += '?';
+    ++i;
+    while (i < utf8.size() && (static_cast<unsigned char>(utf8[i]) & 0xC0) == 0x80)
+      ++i;
   }
   return out;
 }

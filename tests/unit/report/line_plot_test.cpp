@@ -7,6 +7,7 @@
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
 
 #include "report_test_support.hpp"
 #include "rv/core/error.hpp"
@@ -200,4 +201,14 @@ TEST_CASE("report: extreme ranges still give a plot") {
     CHECK(img.cols == 4000);
     CHECK(img.rows == 3000);
   }
+}
+
+TEST_CASE("report: labels with symbols are spelt in the ASCII the plot's font draws") {
+  CHECK(rv::report::plot_text("s²/n") == "s^2/n");
+  CHECK(rv::report::plot_text("±2σ band, 35 μs, 90°") == "+/-2sigma band, 35 mus, 90 deg");
+  CHECK(rv::report::plot_text("plain ASCII 1e-3") == "plain ASCII 1e-3");
+  // A character with no spelling is one '?', whatever its length in UTF-8 (é, ℃, 🙂).
+  CHECK(rv::report::plot_text("é℃🙂") == "???");
+  // A truncated sequence ends the text rather than reading past it.
+  CHECK(rv::report::plot_text(std::string("a\xCF", 2)) == "a?");
 }

@@ -49,4 +49,8 @@ EncodedPlot encode_line_plot_png(const PlotSpec& spec, const std::vector<Series>
 PlotStats write_line_plot_png(const std::filesystem::path& path, const PlotSpec& spec,
                               const std::vector<Series>& series);
 
+// The plot's text in the ASCII that OpenCV's Hershey fonts draw: the symbols our labels use
+// spelt out (σ → sigma, ² → ^2, ± → +/-, …), any other non-ASCII character as '?'.
+std::string plot_text(std::string_view utf8);
+
 }  // namespace rv::report
