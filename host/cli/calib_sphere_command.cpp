@@ -146,13 +146,20 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
   print_result(options, printed, [&] {
     for (const auto& c : result.channels) {
       const auto& r = c.responsivity;
-      fmt::print("channel {}: responsivity {:.6g} ± {:.2g} DN/s per W m-2 sr-1 nm-1 ({:.3f} %), black {:.3f} DN\n",
-                 c.channel, *r.value, r.sigma, 100.0 * r.sigma / *r.value, *c.black_level_dn.value);
+      const auto& b = c.black_level_dn;
+      fmt::print(
+          "channel {}: responsivity {:.6g} ± {:.2g} DN/s per W m-2 sr-1 nm-1 ({:.3f} %), black "
+          "{}\n",
+          c.channel, *r.value, r.sigma, 100.0 * r.sigma / *r.value,
+          b.value ? fmt::format("{:.3f} ± {:.2g} DN", *b.value, b.sigma)
+                  : std::string("not identified"));
     }
     for (const auto& s : result.shutter)
       fmt::print("shutter {:.6g} s: {}\n", s.nominal_s,
                  s.ratio.value ? fmt::format("{:.5f} ± {:.1g}", *s.ratio.value, s.ratio.sigma) : s.ratio.note);
     for (const auto& u : result.unidentifiable) fmt::print("unidentifiable: {}\n", u);
+    for (const auto& w : result.warnings)
+      fmt::print("warning: {}\n", w);
     fmt::print("reduced chi-square {:.3f}, {} residuals, fit {:.2f} s; wrote {}\n", result.reduced_chi_square,
                result.residuals, result.fit_time_s, args.output);
     if (flat) fmt::print("wrote flat field {}\n", args.flat_field);

@@ -129,7 +129,10 @@ image::RadianceImage apply_radiometric_calibration(const SphereFitResult& cal, c
       }
       const std::size_t c = colour_index(raw::cfa_color_at(m.cfa, x, y));
       const ChannelCalibration& ch = cal.channels[c];
-      const double r = *ch.responsivity.value, b = *ch.black_level_dn.value;
+      // A black level the series could not identify was held at the raws' stated one: this
+      // raw's stated level is the same convention (sphere_fit.hpp).
+      const double r = *ch.responsivity.value;
+      const double b = ch.black_level_dn.value.value_or(static_cast<double>(m.black_level_dn));
       const double d = value_of(ch.dark_current_dn_per_s), beta = value_of(ch.nonlinearity);
       const double span = ch.saturation_span_dn;
       const double xc = static_cast<double>(x) + 0.5, yc = static_cast<double>(y) + 0.5;

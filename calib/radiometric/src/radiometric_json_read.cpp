@@ -85,7 +85,6 @@ SphereFitResult sphere_fit_from_json(const json& j, const std::string& file) {
     out.nonlinearity = estimate(cj, "nonlinearity", file, key);
     if (!out.responsivity.value || !(*out.responsivity.value > 0.0))
       bad(file, key + ".responsivity_dn_per_s_per_w_m2_sr_nm.value", "> 0");
-    if (!out.black_level_dn.value) bad(file, key + ".black_level_dn.value", "a number", "null");
     out.saturation_span_dn = number(cj, "saturation_span_dn", file, key);
     if (!(out.saturation_span_dn > 0.0)) bad(file, key + ".saturation_span_dn", "> 0");
     const json& v = member(cj, "vignetting", file, key);

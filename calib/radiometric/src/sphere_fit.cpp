@@ -136,19 +136,41 @@ SphereFitResult fit_sphere(const std::vector<SphereFrame>& frames,
     auto& seen = settings_at_speed[frame_speed[b.frame]];
     if (setting >= 0 && std::find(seen.begin(), seen.end(), setting) == seen.end()) seen.push_back(setting);
   }
+  // The black level is identified by dark frames, or by one exposure time seen at two source
+  // settings (the certificate's ratio between them fixes the offset). Otherwise (one level,
+  // or one setting at several speeds with free actual times) only the vignetting's spread of
+  // signal would separate it from the responsivity: a rank-deficient fit whose pseudo-inverse
+  // σ is tiny and whose value is wrong. It is held at the raws' stated black level and named.
+  // A quadratic non-linearity needs three known signal levels at one speed: three settings,
+  // or two settings and the black level from dark frames.
+  std::size_t most_settings_at_a_speed = 0;
+  for (const auto& seen : settings_at_speed)
+    most_settings_at_a_speed = std::max(most_settings_at_a_speed, seen.size());
   const bool fit_dark = dark_speeds >= 2;
-  const bool fit_nonlinearity = std::any_of(settings_at_speed.begin(), settings_at_speed.end(),
-                                            [](const std::vector<int>& seen) { return seen.size() >= 2; });
+  const bool fit_black = dark_speeds >= 1 || most_settings_at_a_speed >= 2;
+  const bool fit_nonlinearity =
+      most_settings_at_a_speed >= 3 || (most_settings_at_a_speed >= 2 && dark_speeds >= 1);
   if (speeds.size() == 1)
     result.unidentifiable.push_back("shutter table: the series has one exposure time only");
+  if (!fit_black)
+    result.unidentifiable.push_back(
+        "black level: no dark frames and no exposure time seen at two source settings; held at the "
+        "raws' stated "
+        "black level (" +
+        std::to_string(first.black_level_dn) +
+        " DN), so the responsivity and vignetting are conditional on it");
   if (!fit_dark)
     result.unidentifiable.push_back(dark_speeds == 0
         ? "dark current: no dark frames (the black level absorbs the dark signal)"
         : "dark current: dark frames at one exposure time only (not separable from the black level)");
   if (!fit_nonlinearity)
-    result.unidentifiable.push_back(
-        "non-linearity: no exposure time seen at two source settings (the shutter table absorbs it); "
-        "held at 0 (linear)");
+    result.unidentifiable.push_back(most_settings_at_a_speed >= 2
+                                        ? "non-linearity: two source settings at one exposure time "
+                                          "and no dark frames (three signal levels are "
+                                          "needed with the black level free); held at 0 (linear)"
+                                        : "non-linearity: no exposure time seen at two source "
+                                          "settings (the shutter table absorbs it); "
+                                          "held at 0 (linear)");
   for (std::size_t k = gauge + 1; k < speeds.size(); ++k)
     result.unidentifiable.push_back("shutter speed " + std::to_string(speeds[k]) +
                                     " s: no unsaturated lit block (longer than the gauge speed)");
@@ -224,7 +246,10 @@ SphereFitResult fit_sphere(const std::vector<SphereFrame>& frames,
   for (std::size_t k = 0; k < speeds.size(); ++k)
     if (k >= gauge || !speed_lit[k]) problem.SetParameterBlockConstant(&tau[k]);
   for (auto& cp : p) {
-    if (!fit_dark) {
+    if (!fit_black) {
+      cp.level = {static_cast<double>(first.black_level_dn), 0.0};
+      problem.SetParameterBlockConstant(cp.level.data());
+    } else if (!fit_dark) {
       cp.level[1] = 0.0;
       problem.SetManifold(cp.level.data(), new ceres::SubsetManifold(2, {1}));
     }

@@ -153,3 +153,73 @@ TEST_CASE("two source settings at one speed: the non-linearity is fitted") {
   CHECK_FALSE(mentions(r.unidentifiable, "non-linearity"));
   for (const auto& c : r.channels) CHECK(c.nonlinearity.value);
 }
+
+TEST_CASE(
+    "one level, one exposure, no darks: the black level is named unidentifiable, not a confident "
+    "wrong number") {
+  // Only the vignetting's spread of signal separates the black level from the responsivity
+  // here (issue 22: 129.960 ± 7.9e-5 DN against a truth of 128). It must be held and named.
+  rv::test::SphereSimSetup setup;
+  setup.settings = 1;
+  setup.exposures_s = {1.0 / 60};
+  setup.dark_frames = false;
+  setup.first_level_fraction = 0.5;
+  const auto params = rv::test::test_sensor(11);
+  const auto sim = rv::test::simulate_sphere_series(setup, params);
+  const auto r = rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
+  CHECK(mentions(r.unidentifiable, "black level:"));
+  CHECK(mentions(r.unidentifiable, "non-linearity"));
+  CHECK(mentions(r.unidentifiable, "shutter table"));
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto& ch = r.channels[c];
+    CHECK_FALSE(ch.black_level_dn.value);
+    CHECK(ch.black_level_dn.note.find("unidentifiable") != std::string::npos);
+    // Conditional on the stated black level (the sim states the true one): the responsivity
+    // is right within its σ, and that σ is not the pseudo-inverse's.
+    REQUIRE(ch.responsivity.value);
+    const double truth = sim.responsivity_true[c] * sim.actual_over_nominal[0];
+    INFO("channel " << c << ": " << *ch.responsivity.value << " ± " << ch.responsivity.sigma
+                    << ", truth " << truth);
+    CHECK(std::abs(*ch.responsivity.value - truth) < 4.0 * ch.responsivity.sigma);
+    CHECK(ch.responsivity.sigma / truth < 5e-3);
+  }
+  // Nothing rank-deficient is left in the fit: every free parameter is identified.
+  CHECK(r.warnings.empty());
+}
+
+TEST_CASE(
+    "two levels at one exposure, no darks: black level fitted, the non-linearity named "
+    "unidentifiable") {
+  // Two signal levels and a free black level leave a quadratic term to the vignetting's spread
+  // alone (issue 22: β −0.17 ± 5.6 and a responsivity σ of 11 % against an error of 0.1 %).
+  rv::test::SphereSimSetup setup;
+  setup.settings = 2;
+  setup.exposures_s = {1.0 / 60};
+  setup.dark_frames = false;
+  setup.level_step = 0.5;
+  setup.first_level_fraction = 0.8;
+  const auto params = rv::test::test_sensor(12);
+  const auto sim = rv::test::simulate_sphere_series(setup, params);
+  const auto r = rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
+  CHECK(mentions(r.unidentifiable, "non-linearity"));
+  CHECK_FALSE(mentions(r.unidentifiable, "black level:"));
+  for (const auto& w : r.warnings)
+    MESSAGE(w);
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto& ch = r.channels[c];
+    CHECK_FALSE(ch.nonlinearity.value);
+    REQUIRE(ch.black_level_dn.value);
+    INFO("channel " << c << ": black " << *ch.black_level_dn.value << " ± "
+                    << ch.black_level_dn.sigma << " (model " << ch.black_level_dn.sigma_model
+                    << ") chi2 " << r.reduced_chi_square << " " << r.solver_message
+                    << " iterations " << r.trace.size());
+    CHECK(std::abs(*ch.black_level_dn.value - params.black_level_dn) <
+          4.0 * ch.black_level_dn.sigma + 0.05);
+    const double truth = sim.responsivity_true[c] * sim.actual_over_nominal[0];
+    INFO("responsivity " << *ch.responsivity.value << " ± " << ch.responsivity.sigma << " (model "
+                         << ch.responsivity.sigma_model << ", cluster "
+                         << ch.responsivity.sigma_cluster << "), truth " << truth);
+    CHECK(std::abs(*ch.responsivity.value - truth) < 4.0 * ch.responsivity.sigma);
+    CHECK(ch.responsivity.sigma / truth < 1e-2);
+  }
+}

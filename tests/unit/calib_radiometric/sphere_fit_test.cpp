@@ -106,3 +106,43 @@ TEST_CASE("sphere fit uncertainties are calibrated over trials (z-scores of orde
   CHECK(rms_t > 0.5);
   CHECK(rms_t < 1.6);
 }
+
+TEST_CASE("sphere fit uncertainties with a held parameter (no dark frames) are calibrated too") {
+  // Without dark frames the dark current is held by a Ceres SubsetManifold, so the Jacobian
+  // has fewer columns than the ambient parameters; the cluster sandwich must be formed in the
+  // same (tangent) space as the bread. Misaligned, it made σ(R) 280 % against an error of
+  // 0.2 %. Two settings at two speeds, 8 trials: rms z of R and of the black level 0.5–1.6 as
+  // above (24 values each).
+  rv::test::SphereSimSetup setup;
+  setup.width = 64;
+  setup.height = 48;
+  setup.frames_per_step = 1;
+  setup.settings = 2;
+  setup.level_step = 0.5;
+  setup.first_level_fraction = 0.8;
+  setup.exposures_s = {1.0 / 125, 1.0 / 60};
+  setup.dark_frames = false;
+  double z2_r = 0.0, z2_b = 0.0;
+  int n = 0;
+  for (std::uint64_t trial = 1; trial <= 8; ++trial) {
+    setup.seed = trial * 37;
+    const auto params = rv::test::test_sensor(trial + 200);
+    const auto sim = rv::test::simulate_sphere_series(setup, params);
+    const SphereFitResult r = fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
+    const double g = rv::test::gauge_ratio(sim, gauge_exposure(r));
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto& e = r.channels[c].responsivity;
+      const auto& b = r.channels[c].black_level_dn;
+      REQUIRE(e.value);
+      REQUIRE(b.value);
+      z2_r += std::pow((*e.value - sim.responsivity_true[c] * g) / e.sigma, 2);
+      z2_b += std::pow((*b.value - params.black_level_dn) / std::max(b.sigma, 1e-9), 2);
+      ++n;
+    }
+  }
+  const double rms_r = std::sqrt(z2_r / n), rms_b = std::sqrt(z2_b / n);
+  MESSAGE("no darks, rms z: responsivity " << rms_r << ", black level " << rms_b);
+  CHECK(rms_r > 0.5);
+  CHECK(rms_r < 1.6);
+  CHECK(rms_b < 1.6);
+}
