@@ -119,7 +119,10 @@ SeriesInput read_series(const fs::path& dir) {
 
 std::string estimate_text(const calib::PtcEstimate& e, const char* unit, double scale = 1.0) {
   if (!e.value) return "unidentifiable (" + e.note + ")";
-  return fmt::format("{:.6g} ± {:.2g} {}", *e.value * scale, e.sigma * scale, unit);
+  // No ± when the value has no uncertainty estimate (it is read off the data).
+  if (!e.sigma)
+    return fmt::format("{:.6g} {} (no uncertainty estimate)", *e.value * scale, unit);
+  return fmt::format("{:.6g} ± {:.2g} {}", *e.value * scale, *e.sigma * scale, unit);
 }
 
 void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
@@ -162,6 +165,16 @@ void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
     }
     fmt::print("wrote {}\n", args.output);
   });
+  // K is what the photon transfer is for: without it the files say why (written above), and
+  // the exit status says that the calibration did not come out.
+  std::string unidentified;
+  for (const calib::ChannelPtcResult& c : report.channels)
+    if (!c.system_gain_dn_per_e.value)
+      unidentified +=
+          (unidentified.empty() ? "" : "; ") + c.channel + ": " + c.system_gain_dn_per_e.note;
+  if (!unidentified.empty())
+    throw Error("calib ptc: the system gain K is unidentifiable in channel " + unidentified + " (" +
+                args.output + " holds every reason)");
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -12,6 +14,13 @@ namespace rv::calib {
 namespace {
 
 constexpr double kQuantisationVarianceDn2 = 1.0 / 12.0;  // EMVA 1288 §2.2, uniform ADC error
+constexpr double kMaxDn = 4294967296.0;                  // 2³²: a 32-bit ADC's range
+constexpr double kMaxExposureS = 86400.0;
+constexpr double kMaxPhotons = 1e15;
+// A slope needs signals that differ: the largest at least this many times the smallest.
+constexpr double kMinSignalSpan = 2.0;
+// A step with more than this fraction of its photosites at the clip level is saturated.
+constexpr double kSaturatedStepFraction = 0.5;
 
 void check_fraction(double value, const char* field) {
   if (!std::isfinite(value) || value <= 0.0 || value > 1.0)
@@ -25,30 +34,80 @@ void check_point(const PtcPoint& p, std::size_t i, const std::string& channel) {
     throw Error({.field = field, .expected = expected, .got = std::to_string(value)},
                 at + "invalid photon-transfer statistic");
   };
-  if (!std::isfinite(p.exposure_s) || p.exposure_s < 0.0) bad("exposure_s", p.exposure_s, "≥ 0 s");
-  if (p.photons_per_pixel && (!std::isfinite(*p.photons_per_pixel) || *p.photons_per_pixel < 0.0))
-    bad("photons_per_pixel", *p.photons_per_pixel, "a finite count ≥ 0");
-  if (!std::isfinite(p.mean_dn)) bad("mean_dn", p.mean_dn, "finite");
-  if (!std::isfinite(p.dark_mean_dn)) bad("dark_mean_dn", p.dark_mean_dn, "finite");
-  if (!std::isfinite(p.variance_dn2) || p.variance_dn2 < 0.0)
-    bad("variance_dn2", p.variance_dn2, "finite and ≥ 0");
-  if (!std::isfinite(p.dark_variance_dn2) || p.dark_variance_dn2 < 0.0)
-    bad("dark_variance_dn2", p.dark_variance_dn2, "finite and ≥ 0");
+  // Bounds a real sensor cannot pass (a 32-bit ADC, a day-long exposure, 10¹⁵ photons per
+  // photosite): they keep every square and sum in the fits finite, so that values such as
+  // 1e300 are refused here by name rather than inside the solver.
+  const auto out = [](double v, double lo, double hi) {
+    return !std::isfinite(v) || v < lo || v > hi;
+  };
+  if (out(p.exposure_s, 0.0, kMaxExposureS))
+    bad("exposure_s", p.exposure_s, "in [0, 86400] s");
+  if (p.photons_per_pixel && out(*p.photons_per_pixel, 0.0, kMaxPhotons))
+    bad("photons_per_pixel", *p.photons_per_pixel, "a count in [0, 1e15]");
+  if (out(p.mean_dn, -kMaxDn, kMaxDn))
+    bad("mean_dn", p.mean_dn, "finite, |μ| ≤ 2³² DN");
+  if (out(p.dark_mean_dn, -kMaxDn, kMaxDn))
+    bad("dark_mean_dn", p.dark_mean_dn, "finite, |μ| ≤ 2³² DN");
+  if (out(p.variance_dn2, 0.0, kMaxDn * kMaxDn))
+    bad("variance_dn2", p.variance_dn2, "in [0, 2⁶⁴] DN²");
+  if (out(p.dark_variance_dn2, 0.0, kMaxDn * kMaxDn))
+    bad("dark_variance_dn2", p.dark_variance_dn2, "in [0, 2⁶⁴] DN²");
   if (!std::isfinite(p.saturated_fraction) || p.saturated_fraction < 0.0 ||
       p.saturated_fraction > 1.0)
     bad("saturated_fraction", p.saturated_fraction, "in [0, 1]");
 }
 
-PtcEstimate absent(std::string why) { return {.value = std::nullopt, .sigma = 0.0, .note = std::move(why)}; }
+PtcEstimate absent(std::string why) {
+  return {.value = std::nullopt, .sigma = std::nullopt, .note = std::move(why)};
+}
 
-PtcEstimate present(double value, double sigma, std::string note = {}) {
-  if (!std::isfinite(value) || !std::isfinite(sigma))
-    throw Error({.expected = "finite", .got = std::to_string(value) + " ± " + std::to_string(sigma)},
+// `sigma` absent: the value is read off the data (one step, a range) and has no estimate.
+PtcEstimate present(double value, std::optional<double> sigma, std::string note = {}) {
+  if (!std::isfinite(value) || (sigma && !std::isfinite(*sigma)))
+    throw Error({.expected = "finite",
+                 .got = std::to_string(value) + " ± " + std::to_string(sigma.value_or(0.0))},
                 "photon-transfer estimate is not finite (" + note + ")");
   return {.value = value, .sigma = sigma, .note = std::move(note)};
 }
 
-double relative(const PtcEstimate& e) { return e.sigma / std::abs(*e.value); }
+std::optional<double> relative(const PtcEstimate& e) {
+  if (!e.sigma)
+    return std::nullopt;
+  return *e.sigma / std::abs(*e.value);
+}
+
+// scale · √(Σ terms²), absent when any term is: an uncertainty is only as known as its parts.
+std::optional<double> scaled_hypot(double scale,
+                                   std::initializer_list<std::optional<double>> terms) {
+  double sum = 0.0;
+  for (const std::optional<double>& t : terms) {
+    if (!t)
+      return std::nullopt;
+    sum += *t * *t;
+  }
+  return std::abs(scale) * std::sqrt(sum);
+}
+
+// Whether the positive values span at least kMinSignalSpan (a slope through them is
+// determined); "A–B" names the range for the message.
+bool spans(const std::vector<double>& v) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (double x : v)
+    if (x > 0.0) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  return hi > 0.0 && hi >= kMinSignalSpan * lo;
+}
+
+std::string range_text(const std::vector<double>& v) {
+  if (v.empty())
+    return "none";
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g–%.6g", *lo, *hi);
+  return buffer;
+}
 
 void sort_points(ChannelPtcResult& r, const PtcOptions& o) {
   auto& p = r.points;
@@ -99,6 +158,19 @@ void fit_gain(ChannelPtcResult& r, const PtcOptions& o) {
   if (!r.saturation_index && !r.points.empty())
     r.warnings.push_back("saturation not reached: K is fitted over every step (EMVA 1288 §6.6 "
                          "fits up to 70 % of saturation)");
+  const std::size_t saturated_steps = static_cast<std::size_t>(std::count_if(
+      r.points.begin(), r.points.end(),
+      [](const PtcPoint& p) { return p.saturated_fraction > kSaturatedStepFraction; }));
+  if (!r.points.empty() && saturated_steps == r.points.size()) {
+    r.system_gain_dn_per_e = absent(
+        "every step is saturated (" + std::to_string(saturated_steps) + " of " +
+        std::to_string(r.points.size()) +
+        " steps have more than half their photosites at the clip level): shorten the exposures "
+        "or dim the source so that the series starts well below saturation");
+    r.warnings.push_back("all " + std::to_string(saturated_steps) +
+                         " steps are saturated: no photon transfer to fit");
+    return;
+  }
   std::vector<double> x, y;
   for (std::size_t i = 0; i < r.points.size() && i <= last; ++i) {
     if (signal(r.points[i]) > limit) continue;
@@ -114,6 +186,18 @@ void fit_gain(ChannelPtcResult& r, const PtcOptions& o) {
         " with a signal above the dark level");
     return;
   }
+  // Photon transfer makes the variance grow with the signal; steps at one signal (a constant
+  // mean, whatever their variances) cannot give a slope, only a ratio that means nothing.
+  if (!spans(x)) {
+    r.system_gain_dn_per_e =
+        absent("the signal μ_y − μ_y.dark does not vary over the fit range (" + range_text(x) +
+               " DN in " + std::to_string(x.size()) +
+               " steps): K is the slope of the variance against the signal and needs "
+               "signals that differ by at least a factor of 2");
+    r.warnings.push_back("the signal does not vary between steps (" + range_text(x) +
+                         " DN): check that the exposure or the source level changed");
+    return;
+  }
   r.gain_fit = fit_line(x, y, {}, true, "channel " + r.channel + " K fit");
   if (r.gain_fit->slope <= 0.0) {
     r.system_gain_dn_per_e = absent("the fitted slope of variance against mean is not positive (" +
@@ -124,7 +208,7 @@ void fit_gain(ChannelPtcResult& r, const PtcOptions& o) {
   // photosites scatters by σ²_y √(2/(n − 1)) (Gaussian sample variance), growing with the
   // signal. With pixel counts known, that sampling error propagated through the slope,
   // Σ x_i² Var(y_i) / (Σ x_i²)², is computed too and the larger of the two is reported.
-  double sigma = r.gain_fit->slope_sigma;
+  double sigma = r.gain_fit->slope_sigma;  // the larger of the two below
   std::string how = std::to_string(x.size()) + " steps, through the origin; σ from the χ²-scaled covariance";
   double sxx = 0.0, propagated = 0.0;
   bool counts = true;
@@ -166,7 +250,7 @@ void dark_noise(ChannelPtcResult& r, const PtcOptions& o) {
   }
   std::sort(darks.begin(), darks.end(), [](const Dark& a, const Dark& b) { return a.t < b.t; });
   double variance = 0.0;
-  double variance_sigma = 0.0;
+  std::optional<double> variance_sigma;
   std::string how;
   if (darks.size() >= 3) {
     std::vector<double> t, v;
@@ -179,7 +263,8 @@ void dark_noise(ChannelPtcResult& r, const PtcOptions& o) {
     variance = darks.front().variance;
     // Sample variance of n Gaussian differences: relative standard error √(2/(n − 1)).
     const std::size_t n = darks.front().pixels;
-    variance_sigma = n > 1 ? variance * std::sqrt(2.0 / static_cast<double>(n - 1)) : 0.0;
+    if (n > 1)
+      variance_sigma = variance * std::sqrt(2.0 / static_cast<double>(n - 1));
     how = "dark pair at the shortest exposure time" +
           std::string(n > 1 ? "" : " (uncertainty not estimated: pixel count unknown)");
   }
@@ -190,7 +275,8 @@ void dark_noise(ChannelPtcResult& r, const PtcOptions& o) {
     how += ", floored at 0.24 DN²";
   }
   const double sigma_dn = std::sqrt(variance);
-  r.temporal_dark_noise_dn = present(sigma_dn, variance_sigma / (2.0 * sigma_dn), how);
+  r.temporal_dark_noise_dn =
+      present(sigma_dn, scaled_hypot(1.0 / (2.0 * sigma_dn), {variance_sigma}), how);
   if (!r.system_gain_dn_per_e.value) {
     r.temporal_dark_noise_e = absent("needs the system gain K, which is unidentifiable");
     return;
@@ -199,7 +285,10 @@ void dark_noise(ChannelPtcResult& r, const PtcOptions& o) {
   const double net = variance - kQuantisationVarianceDn2;  // > 0: the floor 0.24 > 1/12
   const double sigma_e = std::sqrt(net) / k;
   const double d_variance = 1.0 / (2.0 * k * std::sqrt(net));
-  const double sigma = std::hypot(d_variance * variance_sigma, sigma_e * relative(r.system_gain_dn_per_e));
+  const std::optional<double> variance_term =
+      variance_sigma ? std::optional<double>(d_variance * *variance_sigma) : std::nullopt;
+  const std::optional<double> sigma =
+      scaled_hypot(1.0, {variance_term, scaled_hypot(sigma_e, {relative(r.system_gain_dn_per_e)})});
   r.temporal_dark_noise_e = present(sigma_e, sigma, "√(σ²_y.dark − 1/12 DN²) / K");
 }
 
@@ -217,9 +306,15 @@ void saturation_and_responsivity(ChannelPtcResult& r) {
       x.push_back(*r.points[i].photons_per_pixel);
       y.push_back(signal(r.points[i]));
     }
-    const bool spread = std::any_of(x.begin(), x.end(), [](double v) { return v > 0.0; });
-    if (x.size() < 3 || !spread) {
+    if (x.size() < 3) {
       r.responsivity_dn_per_photon = absent(std::to_string(x.size()) + " step(s) in the fit range: R needs at least 3");
+    } else if (!spans(x) || !spans(y)) {
+      r.responsivity_dn_per_photon =
+          absent("the " +
+                 std::string(spans(x) ? "signal (" + range_text(y) + " DN)"
+                                      : "photon count (" + range_text(x) + ")") +
+                 " does not vary over the fit range: R is a slope and needs values that differ by "
+                 "at least a factor of 2");
     } else {
       r.responsivity_fit = fit_line(x, y, {}, true, "channel " + r.channel + " responsivity fit");
       r.responsivity_dn_per_photon =
@@ -229,8 +324,21 @@ void saturation_and_responsivity(ChannelPtcResult& r) {
       r.quantum_efficiency = absent(have_k ? "needs R, which is unidentifiable" : "needs K, which is unidentifiable");
     } else {
       const double eta = *r.responsivity_dn_per_photon.value / *r.system_gain_dn_per_e.value;
-      r.quantum_efficiency = present(eta, eta * std::hypot(relative(r.responsivity_dn_per_photon),
-                                                           relative(r.system_gain_dn_per_e)), "R / K");
+      const std::optional<double> sigma = scaled_hypot(
+          eta, {relative(r.responsivity_dn_per_photon), relative(r.system_gain_dn_per_e)});
+      // η > 1 is impossible (one photon frees at most one electron in the visible): beyond
+      // its uncertainty it says the photon counts or K are wrong, not a number to report.
+      if (eta - 3.0 * sigma.value_or(0.0) > 1.0) {
+        char text[96];
+        std::snprintf(text, sizeof text, "%.4g", eta);
+        r.quantum_efficiency =
+            absent("R / K = " + std::string(text) +
+                   " exceeds 1, which no sensor can: the photon counts or K are wrong");
+        r.warnings.push_back("the quantum efficiency R / K = " + std::string(text) +
+                             " exceeds 1: check the photon counts (μ_p) against the gain");
+      } else {
+        r.quantum_efficiency = present(eta, sigma, "R / K");
+      }
     }
   }
   if (!r.saturation_index) {
@@ -240,17 +348,23 @@ void saturation_and_responsivity(ChannelPtcResult& r) {
     return;
   }
   const PtcPoint& sat = r.points[*r.saturation_index];
-  r.saturation_signal_dn = present(signal(sat), 0.0, "μ_y − μ_y.dark at the variance maximum");
-  if (photons) r.saturation_capacity_photons = present(*sat.photons_per_pixel, 0.0, "μ_p at the variance maximum");
+  // Read off one step (the variance maximum): no uncertainty is estimated, so none is given.
+  r.saturation_signal_dn =
+      present(signal(sat), std::nullopt, "μ_y − μ_y.dark at the variance maximum");
+  if (photons)
+    r.saturation_capacity_photons =
+        present(*sat.photons_per_pixel, std::nullopt, "μ_p at the variance maximum");
   else r.saturation_capacity_photons = absent("no photon counts given");
   if (!have_k) {
     r.saturation_capacity_e = absent("needs K, which is unidentifiable");
   } else if (photons && r.quantum_efficiency.value) {
     const double e = *r.quantum_efficiency.value * *sat.photons_per_pixel;
-    r.saturation_capacity_e = present(e, e * relative(r.quantum_efficiency), "η μ_p.sat (EMVA 1288 §2.4)");
+    r.saturation_capacity_e =
+        present(e, scaled_hypot(e, {relative(r.quantum_efficiency)}), "η μ_p.sat (EMVA 1288 §2.4)");
   } else {
     const double e = signal(sat) / *r.system_gain_dn_per_e.value;
-    r.saturation_capacity_e = present(e, e * relative(r.system_gain_dn_per_e), "(μ_y.sat − μ_y.dark) / K");
+    r.saturation_capacity_e =
+        present(e, scaled_hypot(e, {relative(r.system_gain_dn_per_e)}), "(μ_y.sat − μ_y.dark) / K");
   }
 }
 
@@ -298,8 +412,9 @@ void linearity(ChannelPtcResult& r, const PtcOptions& o) {
         why = "the linearity fit is not positive in its range";
       } else {
         const std::string note = std::to_string(x.size()) + " steps against " + r.irradiation_measure;
-        r.linearity_error_min_pct = present(lo, 0.0, note);
-        r.linearity_error_max_pct = present(hi, 0.0, note);
+        // The extremes of the deviations (§6.8): statistics of the data, not estimates.
+        r.linearity_error_min_pct = present(lo, std::nullopt, note);
+        r.linearity_error_max_pct = present(hi, std::nullopt, note);
         return;
       }
     }
@@ -364,8 +479,9 @@ void add_nonuniformity(ChannelPtcResult& r, const SpatialChannelStats& bright, c
   } else {
     const double k = *r.system_gain_dn_per_e.value;
     const double dsnu = std::sqrt(s2_dark) / k;
-    r.dsnu_e = present(dsnu, dsnu * std::hypot(se(dark) / (2.0 * s2_dark), relative(r.system_gain_dn_per_e)),
-                       "s_y.dark / K (EMVA 1288 §8.3)");
+    r.dsnu_e = present(
+        dsnu, scaled_hypot(dsnu, {se(dark) / (2.0 * s2_dark), relative(r.system_gain_dn_per_e)}),
+        "s_y.dark / K (EMVA 1288 §8.3)");
   }
   const double net = s2_bright - std::max(s2_dark, 0.0);
   const double signal_dn = bright.mean_dn - dark.mean_dn;

@@ -23,7 +23,8 @@ nlohmann::json estimate_json(const PtcEstimate& e, const char* unit) {
   nlohmann::json j = {{"unit", unit}, {"note", e.note}};
   if (e.value) {
     j["value"] = *e.value;
-    j["sigma"] = e.sigma;
+    j["sigma"] =
+        e.sigma ? nlohmann::json(*e.sigma) : nlohmann::json(nullptr);  // null: not estimated
   } else {
     j["value"] = nullptr;
     j["sigma"] = nullptr;

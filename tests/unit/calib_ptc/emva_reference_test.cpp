@@ -54,10 +54,11 @@ TEST_CASE("the EMVA 1288 reference data set converts and analyses to the referen
   CHECK(*r.linearity_error_min_pct.value == doctest::Approx(-0.615797581149).epsilon(1e-6));
   CHECK(*r.linearity_error_max_pct.value == doctest::Approx(0.480448332752).epsilon(1e-6));
   // The 1σ of K from 26 steps (reduced chi-square scaled): small but not zero.
-  CHECK(r.system_gain_dn_per_e.sigma > 0.0);
-  CHECK(r.system_gain_dn_per_e.sigma < 0.01 * *r.system_gain_dn_per_e.value);
-  MESSAGE("EMVA 1288 data set 001: K = " << *r.system_gain_dn_per_e.value << " ± "
-          << r.system_gain_dn_per_e.sigma << " DN/e, σ_d = " << *r.temporal_dark_noise_e.value
+  CHECK(r.system_gain_dn_per_e.sigma.value_or(0.0) > 0.0);
+  CHECK(r.system_gain_dn_per_e.sigma.value_or(0.0) < 0.01 * *r.system_gain_dn_per_e.value);
+  MESSAGE("EMVA 1288 data set 001: K = "
+          << *r.system_gain_dn_per_e.value << " ± " << r.system_gain_dn_per_e.sigma.value_or(0.0)
+          << " DN/e, σ_d = " << *r.temporal_dark_noise_e.value
           << " e, μ_e.sat = " << *r.saturation_capacity_e.value << " e");
 }
 

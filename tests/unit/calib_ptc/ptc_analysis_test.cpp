@@ -54,7 +54,7 @@ TEST_CASE("a noise-free linear-model series gives back K, σ_d, η, μ_e.sat and
   // Exact data: the χ²-scaled covariance vanishes; what remains is the sampling error of
   // variances from 10⁵ photosites, √(2/10⁵) = 0.45 % per step, through the slope: ≈ 0.07 %.
   CHECK(r.gain_fit->slope_sigma < 1e-9);
-  CHECK(r.system_gain_dn_per_e.sigma / kGain == doctest::Approx(0.0007).epsilon(0.3));
+  CHECK(r.system_gain_dn_per_e.sigma.value_or(0.0) / kGain == doctest::Approx(0.0007).epsilon(0.3));
   // The variance peaks at step 100 (10 000 e, index 99); K fits up to 70 % of 2500 DN.
   REQUIRE(r.saturation_index);
   CHECK(*r.saturation_index == 99);

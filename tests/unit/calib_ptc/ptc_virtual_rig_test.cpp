@@ -95,8 +95,8 @@ TEST_CASE("virtual rig: K within 1 %, read noise within 2 % of truth, per channe
       const double k = *r.system_gain_dn_per_e.value;
       CHECK(k == doctest::Approx(k_truth).epsilon(0.01));
       // The reported 1σ is honest: the error is within 4σ, and σ is the size predicted above.
-      CHECK(std::abs(k - k_truth) < 4.0 * r.system_gain_dn_per_e.sigma);
-      CHECK(r.system_gain_dn_per_e.sigma < 0.005 * k);
+      CHECK(std::abs(k - k_truth) < 4.0 * r.system_gain_dn_per_e.sigma.value_or(0.0));
+      CHECK(r.system_gain_dn_per_e.sigma.value_or(0.0) < 0.005 * k);
       REQUIRE(r.temporal_dark_noise_e.value);
       CHECK(*r.temporal_dark_noise_e.value == doctest::Approx(read_truth_e).epsilon(0.02));
       // η: the mean photo gain (vignetting × (1 + PRNU)) is 1 to < 0.1 %, so R/K = η to 1 %.

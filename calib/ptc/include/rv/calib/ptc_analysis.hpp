@@ -28,7 +28,9 @@ namespace rv::calib {
 
 struct PtcEstimate {
   std::optional<double> value{};
-  double sigma = 0.0;    // standard uncertainty (1σ); 0 with a note when not estimated
+  // Standard uncertainty (1σ); absent when it is not estimated (a value read off one step,
+  // such as the saturation signal, or a dark pair without its pixel count), never 0.
+  std::optional<double> sigma{};
   std::string note{};    // why `value` is absent, or how it was obtained
 };
 
@@ -75,8 +77,11 @@ struct ChannelPtcResult {
   std::vector<std::string> warnings{};
 };
 
-// rv::Error if a point holds a non-finite or negative variance or exposure, or the options
-// are invalid; an empty series gives a result with every parameter unidentifiable.
+// rv::Error if a point holds a non-finite, negative or out-of-range value (beyond a 32-bit
+// sensor's DN range, so that every square in the fits stays finite), or the options are
+// invalid; an empty series gives a result with every parameter unidentifiable. Data that
+// cannot identify K (too few steps, signals that do not vary, every step saturated) leave it
+// absent with the reason, as does a quantum efficiency above 1.
 ChannelPtcResult analyse_ptc_channel(const PtcChannelSeries& series,
                                      const PtcOptions& options = {});
 
