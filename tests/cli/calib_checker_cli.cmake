@@ -96,3 +96,20 @@ set_tests_properties(cli.validate_colorchecker_json cli.calib_checker_predicted_
                      cli.calib_checker_bad_corners cli.calib_checker_missing_image cli.calib_checker_bad_calib
                      cli.calib_checker_truncated_corners
                      PROPERTIES FIXTURES_REQUIRED rv_checker_inputs)
+# Degenerate input (issue 22, item 14): corners on the photograph's background (no chart
+# there) and the chart's corners given mirrored are refused, with what to check; no file.
+add_test(NAME cli.calib_checker_bad_corners_setup
+         COMMAND sh -c "echo '{\"corners_px\": [[4,4],[54,4],[54,40],[4,40]]}' > '${RV_CC_OUT}/background.json' && \
+echo '{\"corners_px\": [[287.5,7.5],[7.5,7.5],[7.5,191.5],[287.5,191.5]]}' > '${RV_CC_OUT}/mirrored.json'")
+set_tests_properties(cli.calib_checker_bad_corners_setup PROPERTIES FIXTURES_REQUIRED rv_checker_inputs
+                     FIXTURES_SETUP rv_checker_bad_corners)
+rv_cli_test(calib_checker_corners_no_chart 1 "do not look like a ColorChecker: check that the corners outline"
+  NO_FILE ${RV_CC_OUT}/no-chart.json
+  COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/sim/chart.exr --corners ${RV_CC_OUT}/background.json
+          --illuminant ${RV_CC_OUT}/sim/irradiance.csv -o ${RV_CC_OUT}/no-chart.json)
+set_tests_properties(cli.calib_checker_corners_no_chart PROPERTIES FIXTURES_REQUIRED "rv_checker_sim;rv_checker_bad_corners")
+rv_cli_test(calib_checker_mirrored_corners 1 "field 'corners': .*got r = -"
+  NO_FILE ${RV_CC_OUT}/mirrored-out.json
+  COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/pred.exr --corners ${RV_CC_OUT}/mirrored.json
+          -o ${RV_CC_OUT}/mirrored-out.json)
+set_tests_properties(cli.calib_checker_mirrored_corners PROPERTIES FIXTURES_REQUIRED rv_checker_bad_corners)

@@ -31,6 +31,14 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
+double luminance_correlation(const std::vector<PatchSample>& samples,
+                             const std::vector<double>& reference_luminance) {
+  std::vector<double> measured;
+  for (const auto& s : samples)
+    measured.push_back(s.mean[0] + s.mean[1] + s.mean[2]);
+  return pearson(measured, reference_luminance);
+}
+
 std::vector<unsigned char> tone_mapped_bgr8(const image::RadianceImage& image,
                                             const ColourPlanes& planes) {
   const std::array<std::size_t, 3> idx{planes.b, planes.g, planes.r};  // BGR order
@@ -80,10 +88,7 @@ DetectionResult orient_corners(const image::RadianceImage& image, const ColourPl
       } catch (const Error&) {
         continue;  // this order makes a bow tie
       }
-      std::vector<double> measured;
-      for (const auto& s : samples)
-        measured.push_back(s.mean[0] + s.mean[1] + s.mean[2]);
-      const double r = pearson(measured, reference_luminance);
+      const double r = luminance_correlation(samples, reference_luminance);
       if (r > best.orientation_correlation) {
         best.corners = c;
         best.orientation_correlation = r;

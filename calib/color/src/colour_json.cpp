@@ -107,6 +107,7 @@ nlohmann::json to_json(const CheckerCalibration& c) {
          {"variation", finite_or_null(s.variation)},
          {"pixels", s.pixels},
          {"saturated_pixels", s.saturated_pixels},
+         {"clipped_pixels", s.clipped_pixels},
          {"invalid_pixels", s.invalid_pixels},
          {"used", s.usable()},
          {"flags", s.flags()},
@@ -130,10 +131,11 @@ nlohmann::json to_json(const CheckerCalibration& c) {
     const auto& e = *c.illuminant;
     out["illuminant_estimate"] = {
         {"unit", "W m-2 nm-1 (band irradiance, when the image is band radiance)"},
-        {"from_white", e.from_white},
+        {"from_white", e.from_white ? nlohmann::json(*e.from_white) : nlohmann::json(nullptr)},
         {"from_grey_ramp", e.from_ramp},
         {"ramp_spread_rel", e.ramp_spread_rel},
-        {"white_vs_ramp_rel", e.white_vs_ramp_rel},
+        {"white_vs_ramp_rel",
+         e.white_vs_ramp_rel ? nlohmann::json(*e.white_vs_ramp_rel) : nlohmann::json(nullptr)},
         {"red_green_ratio_vs_assumed", e.red_green_ratio_vs_assumed},
         {"blue_green_ratio_vs_assumed", e.blue_green_ratio_vs_assumed},
         {"neutral_patches_used", e.neutral_patches_used},

@@ -27,8 +27,11 @@ IlluminantEstimate estimate_illuminant(const std::vector<PatchSample>& samples,
       lc[k] += samples[p].mean[k] * c;
       cc[k] += c * c;
       per_patch[k].push_back(std::numbers::pi * samples[p].mean[k] / c);
-      if (p == kWhite)
-        out.from_white[k] = per_patch[k].back();
+      if (p == kWhite) {
+        if (!out.from_white)
+          out.from_white.emplace();
+        (*out.from_white)[k] = per_patch[k].back();
+      }
     }
   }
   if (out.neutral_patches_used < 2) {
@@ -45,9 +48,11 @@ IlluminantEstimate estimate_illuminant(const std::vector<PatchSample>& samples,
     for (const double e : per_patch[k])
       var += (e - mean) * (e - mean) / static_cast<double>(per_patch[k].size() - 1);
     out.ramp_spread_rel[k] = mean != 0 ? std::sqrt(var) / std::abs(mean) : 0.0;
-    out.white_vs_ramp_rel[k] = out.from_white[k] != 0 && out.from_ramp[k] != 0
-                                   ? out.from_white[k] / out.from_ramp[k] - 1.0
-                                   : 0.0;
+    if (out.from_white && out.from_ramp[k] != 0) {
+      if (!out.white_vs_ramp_rel)
+        out.white_vs_ramp_rel.emplace();
+      (*out.white_vs_ramp_rel)[k] = (*out.from_white)[k] / out.from_ramp[k] - 1.0;
+    }
     if (out.ramp_spread_rel[k] > consistency_warning_rel) {
       out.warnings.push_back(fmt::format(
           "band {}: the grey ramp's illuminant estimates spread by {:.1f} % (> {:.1f} %): "

@@ -19,6 +19,8 @@ std::string PatchSample::flags() const {
     add("glare");
   if (too_few_pixels)
     add("too-few-pixels");
+  if (clipped)
+    add("clipped");
   return out;
 }
 
@@ -46,11 +48,54 @@ ColourPlanes colour_planes(const image::RadianceImage& image) {
               "the image has no camera RGB bands");
 }
 
+namespace {
+
+// The largest unmasked, finite value of each colour band over the whole image: the clip level
+// if the file was written without a saturation mask.
+std::array<double, 3> band_maxima(const image::RadianceImage& image,
+                                  const std::array<std::size_t, 3>& idx) {
+  std::array<double, 3> top{-std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < image.pixel_count(); ++i) {
+    if (image.is_invalid(i) || image.is_saturated(i))
+      continue;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double v = static_cast<double>(image.plane(idx[c])[i]);
+      if (std::isfinite(v))
+        top[c] = std::max(top[c], v);
+    }
+  }
+  return top;
+}
+
+// See the header: values at the band maximum in two patches, or twice in a patch of an image
+// with noise, are a clip level the mask does not show.
+void flag_unmasked_clipping(std::vector<PatchSample>& samples) {
+  const auto at_top = static_cast<std::size_t>(std::count_if(
+      samples.begin(), samples.end(), [](const PatchSample& s) { return s.clipped_pixels > 0; }));
+  const bool noisy = std::any_of(samples.begin(), samples.end(), [](const PatchSample& s) {
+    return s.clipped_pixels == 0 && s.pixels > 1 && s.std_dev[0] > 0.0 && s.std_dev[1] > 0.0 &&
+           s.std_dev[2] > 0.0;
+  });
+  for (PatchSample& s : samples)
+    s.clipped = s.clipped_pixels > 0 && (at_top >= 2 || (noisy && s.clipped_pixels >= 2));
+}
+
+}  // namespace
+
 std::vector<PatchSample> sample_patches(const image::RadianceImage& image,
                                         const ColourPlanes& planes, const ChartCorners& corners,
                                         const SamplingOptions& options) {
   const auto regions = patch_regions(corners, options.inner_fraction);
   const std::array<std::size_t, 3> idx{planes.r, planes.g, planes.b};
+  const std::array<double, 3> top = band_maxima(image, idx);
+  // The G band sampled is (G1 + G2)/2: it clipped where either plane did.
+  const double top_g2 =
+      planes.g2 ? band_maxima(image, {*planes.g2, *planes.g2, *planes.g2})[0] : 0.0;
+  const auto at_top = [](double v, double level) {
+    return level > 0.0 && v >= level * (1.0 - 1e-7);
+  };
   std::vector<PatchSample> samples;
   for (const auto& region : regions) {
     PatchSample s{.index = region.index, .centre_px = region.centre_px};
@@ -99,6 +144,11 @@ std::vector<PatchSample> sample_patches(const image::RadianceImage& image,
         }
         v[3] = v[0] + v[1] + v[2];
         ++s.pixels;
+        bool at_clip = planes.g2 && at_top(static_cast<double>(image.plane(*planes.g2)[i]), top_g2);
+        for (std::size_t c = 0; c < 3; ++c)
+          at_clip = at_clip || at_top(static_cast<double>(image.plane(idx[c])[i]), top[c]);
+        if (at_clip)
+          ++s.clipped_pixels;
         for (std::size_t c = 0; c < 4; ++c) {
           const double d = v[c] - mean[c];
           mean[c] += d / static_cast<double>(s.pixels);
@@ -120,6 +170,7 @@ std::vector<PatchSample> sample_patches(const image::RadianceImage& image,
     s.glare = !s.too_few_pixels && s.variation > options.glare_cv_threshold;
     samples.push_back(s);
   }
+  flag_unmasked_clipping(samples);
   return samples;
 }
 

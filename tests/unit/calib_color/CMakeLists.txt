@@ -3,4 +3,5 @@
 # that code.
 rv_add_test_suite(rv_test_calib_color
   SOURCES chart_fixture.cpp colour_fit_test.cpp checker_detection_test.cpp checker_extreme_test.cpp
+          checker_degeneracy_test.cpp
   LIBS rv_calib_color rv_sim_chart rv_spectral rv_color)

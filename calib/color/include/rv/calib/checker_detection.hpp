@@ -35,6 +35,12 @@ std::optional<DetectionResult> detect_checker(const image::RadianceImage& image,
                                               const ColourPlanes& planes,
                                               const std::vector<double>& reference_luminance);
 
+// Pearson r of the sampled patch luminance (the band sum of each sample's mean) against the
+// reference luminance: near 1 for a chart in the right orientation, near 0 or negative for an
+// image without one; −1 when either side does not vary.
+double luminance_correlation(const std::vector<PatchSample>& samples,
+                             const std::vector<double>& reference_luminance);
+
 // Picks the corner order (4 rotations × 2 mirrorings of `box`) whose sampled luminance best
 // correlates with the reference; exposed for tests and for sidecar corners given in an
 // unknown order.

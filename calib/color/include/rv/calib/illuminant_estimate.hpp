@@ -10,6 +10,7 @@
 // estimate against the assumed illuminant: (E_R/E_G) and (E_B/E_G) estimated over assumed;
 // 1 means the assumed spectrum has the right colour at the chart.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,11 @@
 namespace rv::calib {
 
 struct IlluminantEstimate {
-  std::array<double, 3> from_white{};       // E_k, 0 when the white patch is unusable
+  // E_k from the white patch alone; absent (JSON null) when the white patch is left out.
+  std::optional<std::array<double, 3>> from_white{};
   std::array<double, 3> from_ramp{};        // E_k
   std::array<double, 3> ramp_spread_rel{};  // std/mean of the per-patch estimates
-  std::array<double, 3> white_vs_ramp_rel{};
+  std::optional<std::array<double, 3>> white_vs_ramp_rel{};  // absent with from_white
   double red_green_ratio_vs_assumed = 1.0;
   double blue_green_ratio_vs_assumed = 1.0;
   std::size_t neutral_patches_used = 0;

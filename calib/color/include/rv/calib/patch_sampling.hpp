@@ -8,7 +8,12 @@
 //     std/mean, exceeds glare_cv_threshold (a uniform patch only shows noise, a few % for
 //     the black patch at a normal exposure; a shadow edge or a specular highlight makes
 //     tens of %), or
-//   - fewer than min_pixels valid pixels (chart too small in the frame).
+//   - fewer than min_pixels valid pixels (chart too small in the frame), or
+//   - clipped without a mask: pixels at the image's largest value in a band (the clip level
+//     of a file written without a saturation mask) when that value recurs in two or more
+//     patches, or twice in a patch of a noisy image (a float radiance image from a real or
+//     simulated sensor repeats its maximum only where it clipped). A noise-free synthetic
+//     image whose brightest patch is the maximum is not flagged.
 // A near-black patch (mean ≤ 0) is not divided by: its variation is reported as infinite
 // only when std > 0, and it is flagged rather than producing NaN.
 #include <array>
@@ -36,10 +41,12 @@ struct PatchSample {
   std::size_t pixels = 0;  // valid pixels used
   std::size_t saturated_pixels = 0;
   std::size_t invalid_pixels = 0;
+  std::size_t clipped_pixels = 0;  // at the image's largest value in some band, not masked
   bool saturated = false;
   bool glare = false;
   bool too_few_pixels = false;
-  bool usable() const noexcept { return !saturated && !glare && !too_few_pixels; }
+  bool clipped = false;
+  bool usable() const noexcept { return !saturated && !glare && !too_few_pixels && !clipped; }
   std::string flags() const;  // "", or e.g. "saturated;glare"
 };
 
