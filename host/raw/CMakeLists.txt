@@ -12,6 +12,7 @@ add_library(rv_raw STATIC
   src/tiff_messages.cpp
   src/dng_writer.cpp
   src/libraw_checks.cpp
+  src/container_truncation.cpp
   src/huge_pages.cpp
   src/raw_decoder.cpp
   src/decoded_image.cpp

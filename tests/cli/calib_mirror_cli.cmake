@@ -41,6 +41,21 @@ if(EXISTS ${RV_OMNI}/mei-parabolic-001.jpg)
     NO_FILE ${RV_MIRROR_OUT}/two.json
     COMMAND ${RVIEW} calib mirror ${RV_OMNI}/mei-parabolic-001.jpg ${RV_OMNI}/mei-parabolic-002.jpg
             --pattern 8x6 --square 30 -o ${RV_MIRROR_OUT}/two.json)
+  # Cut JPEGs (issue 22, item 15): refused by name as truncated, whatever the cut, where
+  # libjpeg would pad them with grey (80 %: a view silently lost; 50 %: "no chessboard").
+  add_test(NAME cli.calib_mirror_cut_jpeg_setup
+           COMMAND sh -c "n=$(wc -c < '${RV_OMNI}/mei-parabolic-001.jpg') && \
+head -c $((n * 8 / 10)) '${RV_OMNI}/mei-parabolic-001.jpg' > '${RV_MIRROR_OUT}/cut80.jpg' && \
+head -c $((n / 2)) '${RV_OMNI}/mei-parabolic-001.jpg' > '${RV_MIRROR_OUT}/cut50.jpg'")
+  set_tests_properties(cli.calib_mirror_cut_jpeg_setup PROPERTIES FIXTURES_SETUP rv_mirror_cut)
+  foreach(cut 80 50)
+    rv_cli_test(calib_mirror_cut_jpeg_${cut} 1 "cut${cut}\\.jpg: cannot read image: .*truncated: the JPEG image data ends"
+      NO_FILE ${RV_MIRROR_OUT}/cut${cut}.json
+      COMMAND ${RVIEW} calib mirror ${RV_OMNI}/mei-parabolic-002.jpg ${RV_OMNI}/mei-parabolic-003.jpg
+              ${RV_OMNI}/mei-parabolic-004.jpg ${RV_MIRROR_OUT}/cut${cut}.jpg --pattern 8x6 --square 30
+              -o ${RV_MIRROR_OUT}/cut${cut}.json)
+    set_tests_properties(cli.calib_mirror_cut_jpeg_${cut} PROPERTIES FIXTURES_REQUIRED rv_mirror_cut)
+  endforeach()
   # All ten (one run: detection takes a few seconds per image): the top-level (2-space
   # indented) RMS is sub-pixel, 0.3775 px when measured (docs/validation/mirror.md).
   rv_cli_test(calib_mirror_mei 0 "^  \"rms_px\": 0\\.3[0-9]+,$"

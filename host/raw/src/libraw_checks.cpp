@@ -1,5 +1,10 @@
 #include "libraw_checks.hpp"
 
+#include <iterator>
+#include <vector>
+
+#include "container_truncation.hpp"
+
 #include <algorithm>
 #include <ctime>
 #include <fstream>
@@ -230,6 +235,24 @@ std::array<std::uint16_t, 4> block_black_levels(LibRaw& processor, std::string_v
     out[i] = static_cast<std::uint16_t>(black);
   }
   return out;
+}
+
+std::string open_failure(int code, bool looks_like_jpeg, std::span<const std::uint8_t> bytes) {
+  if (code == LIBRAW_FILE_UNSUPPORTED || code == LIBRAW_IO_ERROR) {
+    if (const auto truncated = truncation_diagnosis(bytes))
+      return *truncated + " (LibRaw open: " + libraw_strerror(code) + ", code " +
+             std::to_string(code) + ")";
+  }
+  return libraw_failure("open", code, looks_like_jpeg);
+}
+
+std::string open_failure(int code, bool looks_like_jpeg, const std::filesystem::path& path) {
+  std::vector<std::uint8_t> bytes;
+  if (code == LIBRAW_FILE_UNSUPPORTED || code == LIBRAW_IO_ERROR) {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return open_failure(code, looks_like_jpeg, std::span<const std::uint8_t>(bytes));
 }
 
 std::string libraw_failure(const char* step, int code, bool looks_like_jpeg) {

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -29,6 +30,11 @@ struct DataErrorCounter {
 // "not a raw file LibRaw can decode (... LibRaw open: <libraw_strerror>, code N)" for a
 // failed LibRaw step; a JPEG is named as such.
 std::string libraw_failure(const char* step, int code, bool looks_like_jpeg);
+
+// The message for a failed LibRaw open: "truncated: …" when the file's TIFF or CIFF structure
+// runs past its end (container_truncation.hpp), else libraw_failure("open", …).
+std::string open_failure(int code, bool looks_like_jpeg, std::span<const std::uint8_t> bytes);
+std::string open_failure(int code, bool looks_like_jpeg, const std::filesystem::path& path);
 
 // The camera clock as "YYYY-MM-DDTHH:MM:SS" from LibRaw's timestamp; none when unrecorded.
 std::optional<std::string> camera_clock(std::time_t timestamp);

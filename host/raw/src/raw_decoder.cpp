@@ -137,7 +137,8 @@ DecodedRaw decode_raw_file(const std::filesystem::path& path, const DecodeLimits
   detail::DataErrorCounter errors;
   auto processor = make_processor(errors);
   const int opened = processor->open_file(path.c_str());
-  if (opened != LIBRAW_SUCCESS) refuse(name, libraw_failure("open", opened, jpeg));
+  if (opened != LIBRAW_SUCCESS)
+    refuse(name, detail::open_failure(opened, jpeg, path));
   return unpack_and_check(*processor, errors, name, bytes, jpeg, limits);
 }
 
@@ -151,7 +152,8 @@ DecodedRaw decode_raw_buffer(std::span<const std::uint8_t> bytes, std::string_vi
   // LibRaw's buffer stream only reads the buffer; its API takes a non-const pointer.
   void* data = const_cast<std::uint8_t*>(bytes.data());  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   const int opened = processor->open_buffer(data, bytes.size());
-  if (opened != LIBRAW_SUCCESS) refuse(name, libraw_failure("open", opened, jpeg));
+  if (opened != LIBRAW_SUCCESS)
+    refuse(name, detail::open_failure(opened, jpeg, bytes));
   return unpack_and_check(*processor, errors, name, bytes.size(), jpeg, limits);
 }
 

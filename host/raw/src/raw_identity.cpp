@@ -46,7 +46,8 @@ RawIdentity read_raw_identity(const std::filesystem::path& path) {
   auto processor = std::make_unique<LibRaw>(LIBRAW_OPTIONS_NONE);
   processor->set_exifparser_handler(on_exif_tag, &exif);
   const int opened = processor->open_file(path.c_str());
-  if (opened != LIBRAW_SUCCESS) detail::refuse(name, detail::libraw_failure("open", opened, jpeg));
+  if (opened != LIBRAW_SUCCESS)
+    detail::refuse(name, detail::open_failure(opened, jpeg, path));
   const auto& d = processor->imgdata;
   if (d.sizes.raw_width == 0 || d.sizes.raw_height == 0)
     detail::refuse(name, "holds no raw image");

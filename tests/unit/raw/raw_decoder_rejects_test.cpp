@@ -61,6 +61,17 @@ TEST_CASE("a JPEG named .nef is refused as a JPEG without raw data") {
   CHECK(message.find("no raw sensor data") != std::string::npos);
 }
 
+TEST_CASE("a Canon CRW cut short is named truncated: its directory is at the end") {
+  const std::string bytes = read_text(kShared / "canon-powershot-s40.crw");
+  const TempDir dir("raw-decode-cut-crw");
+  for (const std::size_t keep : {bytes.size() / 5, bytes.size() / 2, bytes.size() * 95 / 100}) {
+    CAPTURE(keep);
+    write_bytes(dir / "cut.crw", bytes.substr(0, keep));
+    const std::string message = refusal(dir / "cut.crw");
+    CHECK(message.find("cut.crw: truncated: the Canon CRW (CIFF) directory") != std::string::npos);
+  }
+}
+
 TEST_CASE("limits: a file over the byte cap or the pixel cap is refused before decoding") {
   const auto crw = kShared / "canon-powershot-s40.crw";
   CHECK(refusal(crw, {.max_file_bytes = 1'000'000, .max_pixels = 250'000'000})
@@ -101,8 +112,18 @@ TEST_CASE("a rig DNG cut short loses its directory and is refused") {
   for (const std::size_t keep : {bytes.size() / 2, bytes.size() - 300, std::size_t{16}}) {
     CAPTURE(keep);
     write_bytes(dir / "cut.dng", bytes.substr(0, keep));
-    CHECK(refusal(dir / "cut.dng").find("cut.dng: ") != std::string::npos);
+    const std::string message = refusal(dir / "cut.dng");
+    CHECK(message.find("cut.dng: ") != std::string::npos);
+    // Named as truncated, not as an unsupported format (issue 22, item 15).
+    CHECK(message.find("truncated: the file is " + std::to_string(keep) + " bytes but") !=
+          std::string::npos);
+    CHECK(message.find("unsupported format") == std::string::npos);
   }
+  // A whole TIFF that is no raw keeps LibRaw's own reason: an empty directory, no chain.
+  write_bytes(dir / "empty-tiff.dng",
+              std::string("II*\0\x08\0\0\0\0\0\0\0\0\0", 14) + std::string(4096, '\0'));
+  const std::string whole = refusal(dir / "empty-tiff.dng");
+  CHECK(whole.find("truncated") == std::string::npos);
 }
 
 TEST_CASE("zero rows at the end below a black level above zero are refused as truncation") {
