@@ -1,6 +1,7 @@
 // rview validate …: end-to-end checks against the seed's published numbers.
 //   rview validate colorchecker (--photo CHART.exr [--corners FILE] | --simulate DIR)
-//                  [--irradiance NAME|FILE.csv] [--reflectances …] [--camera-response …]
+//                  [--irradiance NAME|FILE.csv] [--reflectances …] [--photographed-reflectances …]
+//                  [--camera-response …]
 //                  [-o validation.json] [--side-by-side FILE.png]
 // The seed's Figure 5 test (issue 7): the 24 patches rendered as diffuse coatings lit by the
 // measured illumination, L_k = ρ_k E_k / π, with ρ_k illuminant-weighted (ours) and
@@ -9,7 +10,12 @@
 // photographed chart through the chart's own 3×3 colour model: ΔE*ab per patch and the
 // largest. --simulate photographs the virtual rig's at-range chart (Ohta spectra, the
 // default world's sky and sun on its face) with the simulated sensor (rv_sim_chart) and
-// writes DIR/chart.exr, DIR/irradiance.csv and DIR/corners.json first.
+// writes DIR/chart.exr, DIR/irradiance.csv and DIR/corners.json first; its chart's spectra
+// (--photographed-reflectances, default the rendered ones) may differ from the spectra the
+// render and the refinement use (--reflectances), so that what the responses learn and what
+// they are judged on can come from independent measurements of the chart (issue 22, item 16).
+// Beside the leave-one-out refinement the table shows the in-sample one (refined on all the
+// patches it is then judged on), so the difference out of sample is visible.
 #include <spdlog/fmt/fmt.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -25,6 +31,7 @@
 #include "rv/calib/checker_report.hpp"
 #include "rv/calib/checker_validation.hpp"
 #include "rv/calib/sensitivity_refinement.hpp"
+#include "rv/color/delta_e.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
 #include "rv/image/exr_io.hpp"
@@ -44,6 +51,7 @@ struct ValidateArgs {
   std::string simulate;
   std::string irradiance;
   std::string reflectances;
+  std::string photographed_reflectances;  // --simulate only: the virtual chart's spectra
   std::string camera_response = "nikon-d70";
   std::string output;
   std::string side_by_side;
@@ -70,14 +78,21 @@ void run_colorchecker(const GlobalOptions& options, const ValidateArgs& args) {
   image::RadianceImage photo;
   std::optional<calib::ChartCorners> corners;
   nlohmann::json inputs;
+  // The photographed chart's own spectra when they differ from the rendered ones (--simulate).
+  std::optional<std::vector<spectral::Spectrum>> photographed_chart;
   if (!args.simulate.empty()) {
     fs::create_directories(args.simulate);
     reflectances =
         spectral::load_spectra(args.reflectances.empty() ? "colorchecker-ohta" : args.reflectances);
+    const auto photographed_spectra = args.photographed_reflectances.empty()
+                                          ? reflectances
+                                          : spectral::load_spectra(args.photographed_reflectances);
     irradiance = args.irradiance.empty() ? sim::at_range_chart_irradiance()
                                          : spectral::load_spectrum(args.irradiance);
     sim::ChartCaptureSettings settings;
-    settings.reflectances = reflectances;
+    settings.reflectances = photographed_spectra;
+    if (!args.photographed_reflectances.empty())
+      photographed_chart = photographed_spectra;
     settings.irradiance = irradiance->renamed("irradiance_w_m2_nm");
     settings.noise = !args.no_noise;
     settings.sensor.sensitivities = spectral::load_spectra(args.camera_response);
@@ -89,7 +104,9 @@ void run_colorchecker(const GlobalOptions& options, const ValidateArgs& args) {
     nlohmann::json c = {{"schema", calib::kCornersSchema},
                         {"corners_px", capture.truth["corners_px"]}};
     write_file_atomically(fs::path(args.simulate) / "corners.json", c.dump(2) + "\n");
-    inputs = {{"simulated", args.simulate}, {"truth", capture.truth}};
+    inputs = {{"simulated", args.simulate},
+              {"truth", capture.truth},
+              {"photographed_reflectances", photographed_spectra.front().source()}};
   } else {
     if (args.photo.empty())
       throw Error({.field = "--photo", .expected = "a chart EXR, or --simulate DIR"},
@@ -125,22 +142,46 @@ void run_colorchecker(const GlobalOptions& options, const ValidateArgs& args) {
         calib::refine_sensitivities(reflectances, *irradiance, camera, photographed, others)
             .predict(reflectances[p]);
   }
+  // In sample: refined on every usable patch and judged on the same ones (for comparison only).
+  const auto refined_all =
+      calib::refine_sensitivities(reflectances, *irradiance, camera, photographed, cal.used);
+  std::vector<std::array<double, 3>> in_sample(reflectances.size());
+  for (std::size_t p = 0; p < reflectances.size(); ++p)
+    in_sample[p] = refined_all.predict(reflectances[p]);
   const auto v_refined =
       calib::compare_rendered(refined, photographed, model, reference.white, cal.used);
+  const auto v_in_sample =
+      calib::compare_rendered(in_sample, photographed, model, reference.white, cal.used);
   const auto v_weighted =
       calib::compare_rendered(weighted, photographed, model, reference.white, cal.used);
   const auto v_seed = calib::compare_rendered(seed, photographed, model, reference.white, cal.used);
 
   inputs["camera_response"] = args.camera_response;
   inputs["reflectances"] = reflectances.front().source();
+  inputs["refinement"] = "leave-one-out: each patch rendered with responses refined on the others";
+  // The floor no render can pass: the two spectra sets' own colour difference under the
+  // illuminant (colourimetry alone, CIE 15:2004, no camera).
+  std::optional<calib::ErrorSummary> chart_difference;
+  if (photographed_chart) {
+    const auto other = calib::predict_checker(*photographed_chart, *irradiance, camera);
+    std::vector<double> de;
+    for (std::size_t p = 0; p < other.lab.size(); ++p)
+      de.push_back(color::delta_e_cie76(other.lab[p], reference.lab[p]));
+    chart_difference = calib::summarise(de);
+  }
   nlohmann::json result = {
       {"schema", "rv.validate.colorchecker/1"},
       {"inputs", inputs},
       {"colour_model", calib::to_json(cal.fits.at(0))},
       {"renders",
        {{"refined_responses_weighted", table_json(v_refined, reference.names)},
+        {"refined_responses_weighted_in_sample", table_json(v_in_sample, reference.names)},
         {"catalogue_responses_weighted", table_json(v_weighted, reference.names)},
         {"catalogue_responses_unweighted_seed", table_json(v_seed, reference.names)}}},
+      {"chart_spectra_difference",
+       chart_difference ? nlohmann::json{{"largest_delta_e_ab", chart_difference->max},
+                                         {"mean_delta_e_ab", chart_difference->mean}}
+                        : nlohmann::json(nullptr)},
       {"seed_largest_delta_e_ab", 10.2},
       {"target_largest_delta_e_ab", 2.0},
       {"passed", v_refined.summary.max < 2.0},
@@ -156,15 +197,22 @@ void run_colorchecker(const GlobalOptions& options, const ValidateArgs& args) {
   }
   result["files"] = files;
   print_result(options, result, [&] {
-    fmt::print("rendered vs photographed ColorChecker, ΔE*ab (seed: largest 10.2, target < 2)\n");
-    fmt::print("{:<40} {:>8} {:>8} {:>8}\n", "render", "largest", "patch", "mean");
+    fmt::print(
+        "rendered vs photographed ColorChecker, ΔE*ab (target: largest < 2; the seed published "
+        "10.2\n"
+        "for its own photograph and camera; its formula on this chart is the \"(seed)\" row)\n");
+    fmt::print("{:<44} {:>8} {:>8} {:>8}\n", "render", "largest", "patch", "mean");
     const auto row = [](const char* name, const calib::ValidationResult& v) {
-      fmt::print("{:<40} {:>8.3f} {:>8} {:>8.3f}\n", name, v.summary.max, v.worst_patch + 1,
+      fmt::print("{:<44} {:>8.3f} {:>8} {:>8.3f}\n", name, v.summary.max, v.worst_patch + 1,
                  v.summary.mean);
     };
     row("refined responses, weighted (ours)", v_refined);
+    row("  the same refined in sample (all patches)", v_in_sample);
     row("catalogue responses, weighted", v_weighted);
     row("catalogue responses, unweighted (seed)", v_seed);
+    if (chart_difference)
+      fmt::print("{:<44} {:>8.3f} {:>8} {:>8.3f}\n", "photographed vs rendered spectra (no camera)",
+                 chart_difference->max, "", chart_difference->mean);
     fmt::print("{}\n", v_refined.summary.max < 2.0 ? "PASS" : "FAIL");
     for (const auto& f : files)
       fmt::print("wrote {}\n", f);
@@ -194,8 +242,13 @@ void add_validate_commands(CLI::App& app, const GlobalOptions& options) {
       ->needs(photo);
   cc->add_option("--irradiance", args->irradiance,
                  "Measured irradiance at the chart, W m-2 nm-1 (NAME or FILE.csv)");
-  cc->add_option("--reflectances", args->reflectances,
-                 "Patch reflectances (default: Ohta for --simulate, else BabelColor)");
+  cc->add_option(
+      "--reflectances", args->reflectances,
+      "Patch reflectances the render uses (default: Ohta for --simulate, else BabelColor)");
+  cc->add_option("--photographed-reflectances", args->photographed_reflectances,
+                 "With --simulate: the virtual chart's own spectra (default: --reflectances), "
+                 "e.g. photographed Ohta, rendered BabelColor")
+      ->needs(simulate);
   cc->add_option("--camera-response", args->camera_response,
                  "Camera responses (catalogue name or CSV)")
       ->capture_default_str();

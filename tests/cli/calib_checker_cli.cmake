@@ -25,6 +25,15 @@ set_tests_properties(cli.validate_colorchecker_simulated PROPERTIES FIXTURES_REQ
                      FIXTURES_SETUP rv_checker_sim)
 rv_cli_test(validate_colorchecker_json 0 "\"largest_delta_e_ab\": [01]\\.[0-9]+"
   COMMAND ${RVIEW} --json validate colorchecker --simulate ${RV_CC_OUT}/sim2 --no-noise)
+# Out of sample (issue 22, item 16): the virtual chart photographed with Ohta's spectra, the
+# render and the refinement given BabelColor's. The two catalogues of the same chart differ by
+# 3.39 ΔE*ab at most by colourimetry alone (no camera), a floor no render passes: the test
+# fails (exit 1) and says so, with the in-sample refinement beside the leave-one-out one.
+rv_cli_test(validate_colorchecker_independent_spectra 1 "photographed vs rendered spectra \\(no camera\\) +3\\.3[0-9]"
+  COMMAND ${RVIEW} validate colorchecker --simulate ${RV_CC_OUT}/independent --photographed-reflectances colorchecker-ohta
+          --reflectances colorchecker-babelcolor -o ${RV_CC_OUT}/independent.json)
+rv_cli_test(validate_colorchecker_in_sample_row 0 "the same refined in sample \\(all patches\\) +0\\.[0-9]+ "
+  COMMAND ${RVIEW} validate colorchecker --simulate ${RV_CC_OUT}/in-sample)
 rv_cli_test(validate_colorchecker_no_input 2 "--photo or --simulate"
   COMMAND ${RVIEW} validate colorchecker)
 
