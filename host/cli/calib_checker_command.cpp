@@ -71,6 +71,7 @@ nlohmann::json refinement_json(const calib::SensitivityRefinement& r) {
 }
 
 void run_checker(const GlobalOptions& options, const CheckerArgs& args) {
+  require_report_dir(args.report_dir);
   const report::Stopwatch watch;
   std::string response = args.camera_response;
   if (!args.calib.empty()) {

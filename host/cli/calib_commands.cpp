@@ -126,6 +126,7 @@ std::string estimate_text(const calib::PtcEstimate& e, const char* unit, double 
 }
 
 void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
+  require_report_dir(args.report_dir);
   const report::Stopwatch watch;
   calib::PtcReport report;
   calib::PtcOptions ptc_options;

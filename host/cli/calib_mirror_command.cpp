@@ -61,12 +61,7 @@ void run_mirror(const GlobalOptions& options, const MirrorArgs& args) {
                  .expected = "a scale in px >= 0 (0: plain least squares)",
                  .got = fmt::format("{}", args.huber_px)},
                 "bad loss scale");
-  if (!args.report_dir.empty() && !fs::is_directory(args.report_dir))
-    throw Error({.file = args.report_dir,
-                 .field = "--report-dir",
-                 .expected = "an existing directory",
-                 .got = "none"},
-                "report directory does not exist");
+  require_report_dir(args.report_dir);
   // Every image is read before anything is fitted: a missing file is an error, not a view.
   for (const std::string& image : args.images)
     if (!fs::is_regular_file(image))

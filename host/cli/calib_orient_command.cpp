@@ -84,12 +84,7 @@ void run_orient(const GlobalOptions& options, const OrientArgs& args) {
     throw Error(
         {.file = dir.string(), .expected = "a folder of sky-camera raw frames", .got = "none"},
         "day folder does not exist");
-  if (!args.report_dir.empty() && !fs::is_directory(args.report_dir))
-    throw Error({.file = args.report_dir,
-                 .field = "--report-dir",
-                 .expected = "an existing directory",
-                 .got = "none"},
-                "report directory does not exist");
+  require_report_dir(args.report_dir);
   const MirrorCalibrationFile mirror = read_mirror_calibration(args.mirror);
   SunTrackOptions fit_options;
   fit_options.role = parse_mirror_role(args.role, "--role");

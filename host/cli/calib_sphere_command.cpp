@@ -66,6 +66,7 @@ std::map<std::string, std::string> read_settings_map(const fs::path& path) {
 }
 
 void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
+  require_report_dir(args.report_dir);
   const calib::SourceCertificate certificate = calib::read_source_certificate(args.source);
   const std::vector<spectral::Spectrum> response = calib::load_camera_response(args.response);
   std::vector<std::array<double, calib::kRadiometricChannels>> band;
@@ -183,7 +184,8 @@ void add_calib_sphere_command(CLI::App& calib, const GlobalOptions& options) {
   sphere->add_option("--flat-field", args->flat_field,
                      "Write the fitted vignetting per photosite with its uncertainty (EXR, for apply-calib)");
   sphere->add_option("--report-dir", args->report_dir,
-                     "Write the report (residual map, cost against iteration and time, parameter table, index.html)");
+                     "Existing directory for the report (residual map, cost against iteration and "
+                     "time, parameter table, index.html)");
   sphere->add_option("--loss", args->loss, "Robust loss: huber, cauchy or none")
       ->check(CLI::IsMember({"huber", "cauchy", "none"}))->capture_default_str();
   sphere->callback([&options, args] { run_sphere(options, *args); });

@@ -18,6 +18,11 @@ struct GlobalOptions {
 void print_result(const GlobalOptions& options, const nlohmann::json& result,
                   const std::function<void()>& human);
 
+// rv::Error "report directory does not exist" naming --report-dir unless `dir` is empty or an
+// existing directory. Every command checks it before any work, so that a long fit does not
+// end in a refusal, and none creates the folder behind a misspelt path.
+void require_report_dir(const std::string& dir);
+
 // Each file of subcommands registers its commands on the top-level app.
 void add_color_commands(CLI::App& app, const GlobalOptions& options);
 void add_spectrum_commands(CLI::App& app, const GlobalOptions& options);

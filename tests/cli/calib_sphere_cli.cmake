@@ -6,7 +6,7 @@
 set(RV_SPH_OUT ${RV_CLI_OUT}/sphere)
 set(RV_SPH_A ${PROJECT_SOURCE_DIR}/calib/data/spectra/cie-illuminant-a.csv)
 add_test(NAME cli.calib_sphere_setup
-         COMMAND sh -c "rm -rf '${RV_SPH_OUT}' && mkdir -p '${RV_SPH_OUT}' && \
+         COMMAND sh -c "rm -rf '${RV_SPH_OUT}' && mkdir -p '${RV_SPH_OUT}/report' && \
 '$<TARGET_FILE:rview>' simulate sphere --rig '${PROJECT_SOURCE_DIR}/rigs/sim.toml' --out '${RV_SPH_OUT}/sim' \
 --scale 0.04 --levels 6e-6 2.4e-5 --no-previews > /dev/null && \
 awk -F, 'NR == 1 { print \"wavelength_nm,low,high\"; next } { printf \"%s,%.9g,%.9g\\n\", $1, $2 * 6e-6 / 100, $2 * 2.4e-5 / 100 }' \
@@ -51,6 +51,14 @@ rv_cli_test(calib_sphere_cert_nan 1 "sphere-nan\\.csv:7:"
   NO_FILE ${RV_SPH_OUT}/nan.json
   COMMAND ${RVIEW} calib sphere --series ${RV_SPH_OUT}/sim --source ${RV_CLI_OUT}/sphere-nan.csv
           --camera-response nikon-d70 -o ${RV_SPH_OUT}/nan.json)
+# A missing --report-dir is refused before any decoding or fitting, as by the other calib
+# commands, and not created behind a misspelt path.
+rv_cli_test(calib_sphere_missing_report_dir 1 "no-such-report: field '--report-dir': report directory does not exist"
+  NO_FILE ${RV_SPH_OUT}/no-such-report
+  COMMAND ${RVIEW} calib sphere --series ${RV_SPH_OUT}/sim --source ${RV_SPH_OUT}/cert.csv
+          --camera-response nikon-d70 -o ${RV_SPH_OUT}/no-report.json --report-dir ${RV_SPH_OUT}/no-such-report)
+rv_cli_test(calib_ptc_missing_report_dir 1 "field '--report-dir': report directory does not exist"
+  COMMAND ${RVIEW} calib ptc --stats ${RV_SPH_OUT}/none.csv -o ${RV_SPH_OUT}/ptc.json --report-dir ${RV_SPH_OUT}/no-such-report)
 rv_cli_test(calib_sphere_missing_series 1 "nope: field '--series'.*series directory does not exist"
   NO_FILE ${RV_SPH_OUT}/missing.json
   COMMAND ${RVIEW} calib sphere --series ${RV_SPH_OUT}/nope --source ${RV_SPH_OUT}/cert.csv

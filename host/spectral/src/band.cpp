@@ -81,8 +81,8 @@ BandSet camera_rgb_band_set(std::string name, std::vector<Spectrum> rgb_sensitiv
 }
 
 BandSet hyperspectral_band_set(double first_nm, double last_nm, double step_nm) {
-  if (!(step_nm > 0.0) || !(last_nm >= first_nm) || !(first_nm - step_nm > 0.0)) {
-    throw Error({.field = "hyperspectral", .expected = "0 < FIRST−STEP, FIRST ≤ LAST, STEP > 0"},
+  if (!(step_nm > 0.0) || !(last_nm >= first_nm) || !(first_nm > 0.0)) {
+    throw Error({.field = "hyperspectral", .expected = "0 < FIRST ≤ LAST, STEP > 0"},
                 "invalid hyperspectral band set " + std::to_string(first_nm) + ":" +
                     std::to_string(last_nm) + ":" + std::to_string(step_nm));
   }
@@ -90,10 +90,25 @@ BandSet hyperspectral_band_set(double first_nm, double last_nm, double step_nm) 
                   format_nm(step_nm),
               BandSetKind::hyperspectral,
               {}};
-  for (const double centre : uniform_grid_nm(first_nm, last_nm + 0.5 * step_nm, step_nm)) {
+  const std::vector<double> centres = uniform_grid_nm(first_nm, last_nm + 0.5 * step_nm, step_nm);
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const double centre = centres[i];
     if (centre > last_nm + 1e-9) break;
-    Spectrum triangle("b" + format_nm(centre), {centre - step_nm, centre, centre + step_nm},
-                      {0.0, 1.0, 0.0}, "relative", "built-in");
+    // The end bands are half triangles, so that the set covers exactly FIRST–LAST: a table
+    // measured from FIRST to LAST (e.g. 400–700 nm) is enough for every band, and the sum of
+    // the responses is still 1 everywhere in between. One band (FIRST = LAST) is a full one.
+    const bool first = i == 0 && centres.size() > 1 && centre + step_nm <= last_nm + 1e-9;
+    const bool last = i + 1 == centres.size() || centres[i + 1] > last_nm + 1e-9;
+    std::vector<double> nm{centre - step_nm, centre, centre + step_nm};
+    std::vector<double> value{0.0, 1.0, 0.0};
+    if (first) {
+      nm.erase(nm.begin());
+      value.erase(value.begin());
+    } else if (last && i > 0) {
+      nm.pop_back();
+      value.pop_back();
+    }
+    Spectrum triangle("b" + format_nm(centre), nm, value, "relative", "built-in");
     set.bands.push_back(make_band(triangle.name(), triangle));
   }
   return set;

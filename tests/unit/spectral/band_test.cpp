@@ -4,6 +4,7 @@
 
 #include "rv/core/error.hpp"
 #include "rv/spectral/band.hpp"
+#include "rv/spectral/band_average.hpp"
 #include "rv/spectral/spectral_library.hpp"
 
 using namespace rv::spectral;
@@ -34,6 +35,17 @@ TEST_CASE("hyperspectral triangles are a partition of unity between the end cent
     CAPTURE(wavelength);
     CHECK(sum == doctest::Approx(1.0).epsilon(1e-12));
   }
+  // The end bands are half triangles: the set covers exactly 400–700 nm, so a table measured
+  // over that range serves every band (issue 22, also found: it was refused).
+  CHECK(hs.bands.front().response.wavelengths_nm().front() == doctest::Approx(400.0));
+  CHECK(hs.bands.back().response.wavelengths_nm().back() == doctest::Approx(700.0));
+  CHECK(hs.band("b400").centre_nm() == doctest::Approx(400.0 + 10.0 / 3.0).epsilon(1e-12));
+  const Spectrum measured("measured", {400.0, 700.0}, {0.2, 0.8});
+  for (const auto& band : hs.bands) {
+    CAPTURE(band.name);
+    CHECK(std::isfinite(band_average(measured, band).value));
+  }
+  CHECK(band_average(measured, hs.band("b550")).value == doctest::Approx(0.5).epsilon(1e-12));
   CHECK_THROWS_AS(load_band_set("hyperspectral:400:700"), rv::Error);
   CHECK_THROWS_AS(load_band_set("hyperspectral:700:400:10"), rv::Error);
 }
