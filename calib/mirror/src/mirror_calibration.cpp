@@ -82,6 +82,10 @@ void check_input(const std::vector<CalibrationView>& views, int width_px, int he
   }
 }
 
+// Two views whose corners all agree this closely show one board pose (detector noise on a
+// still board is ~0.05 px; a moved board shifts its corners by many pixels).
+constexpr double kSamePosePx = 0.5;
+
 std::string rejected_list(const std::vector<RejectedView>& rejected) {
   std::string s;
   for (const RejectedView& r : rejected)
@@ -139,6 +143,26 @@ MirrorCalibration calibrate_unified(const std::vector<CalibrationView>& all_view
       result.rejected.push_back(
           {v.name, fmt::format("a corner lies within {} px of the image border (board cut off)",
                                options.edge_margin_px)});
+      continue;
+    }
+    // The same board pose twice (a repeated file, a board that did not move) adds residuals
+    // but no information: counted as a view it would let one pose pass for the three a fit
+    // needs (one pose thrice gave ξ 0.82 ± 0.07 and a σ that shrinks as √copies, against
+    // 0.90 ± 0.04 from twelve poses: virtual_rig_test.cpp, "degenerate views").
+    const auto same_pose = std::find_if(views.begin(), views.end(), [&](const CalibrationView& u) {
+      if (u.image.size() != v.image.size())
+        return false;
+      for (std::size_t i = 0; i < v.image.size(); ++i)
+        if (std::hypot(u.image[i].u_px - v.image[i].u_px, u.image[i].v_px - v.image[i].v_px) >
+            kSamePosePx)
+          return false;
+      return true;
+    });
+    if (same_pose != views.end()) {
+      result.rejected.push_back(
+          {v.name,
+           fmt::format("one board pose with {} (every corner within {} px): it adds no information",
+                       same_pose->name, kSamePosePx)});
       continue;
     }
     views.push_back(v);

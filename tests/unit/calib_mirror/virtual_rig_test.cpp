@@ -170,3 +170,29 @@ TEST_CASE("a view rejected at the edge leaves the others to calibrate and says s
   CHECK(c.views.size() == data.views.size() - 1);
   CHECK(c.rms_px < 0.2);
 }
+
+TEST_CASE("degenerate views: one board pose repeated cannot determine the intrinsics") {
+  // Degeneracy suite (issue 22): three or six copies of one view hold the information of a
+  // single pose, which cannot separate ξ, γ and the distortion; the fit must not return
+  // them with a small (or zero) σ.
+  const rv::sim::MirrorView view = rig_view();
+  const Synthetic data = synthetic_views(view, 12, 7, 0.1);
+  REQUIRE(data.views.size() >= 3);
+  for (const std::size_t copies : {std::size_t{3}, std::size_t{6}}) {
+    CAPTURE(copies);
+    std::vector<CalibrationView> same(copies, data.views[0]);
+    for (std::size_t k = 0; k < copies; ++k)
+      same[k].name = fmt::format("copy-{}", k);
+    try {
+      const MirrorCalibration c = calibrate_unified(same, kWidth, kHeight, CalibrationOptions{});
+      MESSAGE(fmt::format("{} copies: ok {} xi {} ± {}, gamma {} ± {}, note {}", copies,
+                          c.covariance_ok, c.intrinsics.xi, c.sigma.xi, c.intrinsics.gamma1_px,
+                          c.sigma.gamma1_px, c.covariance_note));
+      FAIL("a repeated view was calibrated");
+    } catch (const rv::Error& e) {
+      const std::string message = e.what();
+      CHECK(message.find("too few views to calibrate the mirror") != std::string::npos);
+      CHECK(message.find("copy-1: one board pose with copy-0") != std::string::npos);
+    }
+  }
+}
