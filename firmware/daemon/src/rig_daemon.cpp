@@ -263,10 +263,15 @@ void RigDaemon::run() {
     update_readiness();
   });
   io_.run();
+  shutdown_step(kShutdownSteps[1]);
   worker_->stop();
+  shutdown_step(kShutdownSteps[2]);
   server_.reset();  // closes the connections left and removes the socket file
+  shutdown_step(kShutdownSteps[3]);
   sensors_->stop();
+  shutdown_step(kShutdownSteps[4]);
   store_sensor_batch(sensors_->take_batch(transport::monotonic_now_ns(), false));  // the last samples
+  shutdown_step(kShutdownSteps[5]);
   if (coordinator_->settle_refused_captures() > 0)
     spdlog::error(
         "rigd: stopping with {} capture(s) the store would not settle; the next start settles them",
@@ -275,14 +280,23 @@ void RigDaemon::run() {
     spdlog::error(
         "rigd: stopping with {} GNSS fix(es) and {} met sample(s) the store would not take ({})",
         history_->held_fixes(), history_->held_met(), *history_->problem());
+  shutdown_step(kShutdownSteps[6]);
   gpio_->set_status_led(false);
   gpio_->set_buzzer(false);
+  shutdown_step(kShutdownSteps[7]);
   try {
     session_->log_event("daemon_stopped", nlohmann::json::object());
   } catch (const std::exception& error) {
     // A full store: the next start will not find this clean stop and says "interrupted".
     spdlog::error("rigd: cannot record the stop in the session ({})", error.what());
   }
+  shutdown_step(kShutdownSteps[8]);
+}
+
+void RigDaemon::shutdown_step(std::string_view step) {
+  spdlog::debug("rigd: stopping: {}", step);
+  if (options_.shutdown_step_hook)
+    options_.shutdown_step_hook(step);
 }
 
 void RigDaemon::sensor_tick() {
@@ -350,6 +364,7 @@ void RigDaemon::request_stop() {
 void RigDaemon::stop_on_loop() {
   if (stopped_ || !server_) return;
   stopped_ = true;
+  shutdown_step(kShutdownSteps[0]);
   notifier_.stopping();
   sensor_timer_.cancel();
   sensors_->stop();  // its reads and retry timers would keep the event loop running

@@ -1,5 +1,7 @@
 #include "rv/firmware/sensor_hub.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string_view>
@@ -35,6 +37,15 @@ struct SensorHub::Channel {
   std::optional<std::int64_t> last_good_ns;    // newest usable one (GNSS: with a position)
   std::optional<std::int64_t> first_good_in_gap_ns;
   bool gap_open = false;
+  // Lines received, and how many since the newest record: a device that talks but is not
+  // understood (a wrong baud rate, another protocol) is "garbled", not "stale".
+  std::optional<std::int64_t> last_line_ns;
+  std::uint64_t lines_since_sample = 0;
+  // GNSS: jumps of the receiver's clock against the monotonic clock between timed fixes, and
+  // the consistent fixes since the newest one (its times are suspect until kSteadyFixes).
+  std::uint64_t time_jumps = 0;
+  double last_jump_s = 0.0;
+  std::uint64_t steady_since_jump = 0;
   // When the gap was seen open: a sample stamped before it (an epoch the NMEA reader held and
   // emits only when the next sentence comes) belongs before the outage and does not end it.
   std::int64_t gap_seen_ns = 0;
@@ -49,6 +60,17 @@ struct SensorHub::Channel {
 };
 
 namespace {
+
+// A receiver's clock that runs ahead of the rig's monotonic clock by more than this between two
+// timed fixes, or goes backwards, has jumped (a receiver keeps UTC to well under a millisecond;
+// the fixes are stamped at arrival). Falling behind is not a jump: a serial stall delays the
+// epochs and then delivers them in a burst, so the first after it has arrived late — and the
+// burst's later ones, arriving together, each run ahead by about their 1 s spacing, below this.
+constexpr double kTimeJumpS = 2.0;
+// After a jump, this many consistent fixes in a row before the receiver's times are trusted.
+constexpr std::uint64_t kSteadyFixes = 10;
+// Lines since the newest record before a talking device counts as garbled.
+constexpr std::uint64_t kGarbledLines = 3;
 
 std::string seconds_text(std::int64_t ns) {
   char text[32];
@@ -94,6 +116,22 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
   auto on_fix = [this](const sensors::GnssFix& fix) {
     pending_.fixes.push_back(fix);
     gnss_->last_sample_ns = fix.monotonic_ns;
+    gnss_->lines_since_sample = 0;
+    if (fix.utc_unix_ms && latest_timed_fix_ && latest_timed_fix_->utc_unix_ms) {
+      const double utc_s =
+          static_cast<double>(*fix.utc_unix_ms - *latest_timed_fix_->utc_unix_ms) / 1e3;
+      const double monotonic_s =
+          static_cast<double>(fix.monotonic_ns - latest_timed_fix_->monotonic_ns) / 1e9;
+      if (utc_s - monotonic_s > kTimeJumpS || utc_s < 0.0) {
+        ++gnss_->time_jumps;
+        gnss_->last_jump_s = utc_s - monotonic_s;
+        gnss_->steady_since_jump = 0;
+        spdlog::warn("rigd: the GNSS receiver's clock jumped by {:+.1f} s against the rig's clock",
+                     gnss_->last_jump_s);
+      } else if (gnss_->time_jumps > 0) {
+        ++gnss_->steady_since_jump;
+      }
+    }
     if (fix.utc_unix_ms) latest_timed_fix_ = fix;
     if (fix.has_position()) {
       latest_fix_ = fix;
@@ -105,6 +143,7 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
   auto on_met = [this](const sensors::MetSample& sample) {
     pending_.met.push_back(sample);
     met_->last_sample_ns = sample.monotonic_ns;
+    met_->lines_since_sample = 0;
     met_->last_good_ns = sample.monotonic_ns;
     if (met_->gap_open && !met_->first_good_in_gap_ns && sample.monotonic_ns >= met_->gap_seen_ns)
       met_->first_good_in_gap_ns = sample.monotonic_ns;
@@ -121,8 +160,10 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
     serial_options.baud = static_cast<unsigned>(baud);
     channel.link = std::make_unique<tr::SerialLineSource>(
         io, serial_options,
-        [this, feed](std::string_view line, std::int64_t received_ns) {
+        [this, feed, &channel](std::string_view line, std::int64_t received_ns) {
           std::lock_guard lock(mutex_);
+          channel.last_line_ns = received_ns;
+          ++channel.lines_since_sample;
           feed(line, received_ns);
         },
         status_handler(&channel));
@@ -141,6 +182,8 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
           io, gpsd_options,
           [this](std::string_view line, std::int64_t received_ns) {
             std::lock_guard lock(mutex_);
+            gnss_->last_line_ns = received_ns;
+            ++gnss_->lines_since_sample;
             gnss_->gpsd->feed_line(line, received_ns);
           },
           status_handler(gnss_.get()));
@@ -199,12 +242,16 @@ std::string SensorHub::state_locked(const Channel& channel, std::int64_t now_ns)
     case tr::LinkState::disconnected: return "disconnected";
     case tr::LinkState::connected: break;
   }
-  if (!channel.last_sample_ns) return "waiting";
+  const bool lines_current =
+      channel.last_line_ns && now_ns - *channel.last_line_ns <= channel.stale_ns;
+  const bool garbled = lines_current && channel.lines_since_sample >= kGarbledLines;
+  if (!channel.last_sample_ns)
+    return garbled ? "garbled" : "waiting";
   const bool good_is_current = channel.last_good_ns && now_ns - *channel.last_good_ns <= channel.stale_ns;
   if (good_is_current) return "ok";
   const bool talking = now_ns - *channel.last_sample_ns <= channel.stale_ns;
   if (channel.sensor == HistorySensor::gnss && talking) return "no-fix";
-  return "stale";
+  return garbled ? "garbled" : "stale";
 }
 
 std::string SensorHub::state(HistorySensor sensor, std::int64_t now_ns) const {
@@ -223,12 +270,30 @@ std::vector<std::string> SensorHub::problems(std::int64_t now_ns) const {
     else if (state == "disconnected") sentence += "disconnected: " + channel->link_status.reason;
     else if (state == "waiting")
       sentence += "no sample yet after " + seconds_text(now_ns - channel->started_ns);
-    else if (state == "no-fix")
+    else if (state == "garbled") {
+      const auto* counters = channel->counters();
+      std::uint64_t rejected = 0;
+      if (counters)
+        for (const auto count : counters->rejected)
+          rejected += count;
+      sentence += "receiving but not understood: " + std::to_string(channel->lines_since_sample) +
+                  " line(s) since the last sample, " + std::to_string(rejected) +
+                  " rejected by the parser (a wrong baud rate or protocol?)";
+    } else if (state == "no-fix")
       sentence += "no position fix for " +
                   seconds_text(now_ns - channel->last_good_ns.value_or(channel->started_ns));
     else
       sentence += "stale: the newest sample is " + seconds_text(now_ns - *channel->last_sample_ns) + " old";
     out.push_back(std::move(sentence));
+  }
+  if (gnss_->time_jumps > 0 && gnss_->steady_since_jump < kSteadyFixes) {
+    char jump[32];
+    std::snprintf(jump, sizeof jump, "%+.1f", gnss_->last_jump_s);
+    out.push_back(gnss_->label + " (" + gnss_->source_name + ", " + gnss_->where +
+                  "): the receiver's clock jumped by " + jump +
+                  " s against the rig's clock; its times are suspect until it runs steadily (" +
+                  std::to_string(gnss_->steady_since_jump) + " of " + std::to_string(kSteadyFixes) +
+                  " consistent fixes)");
   }
   return out;
 }
@@ -268,6 +333,13 @@ nlohmann::json SensorHub::status(std::int64_t now_ns) const {
                                 : nlohmann::json(nullptr);
     if (channel->link) entry["link"] = tr::to_json(channel->link->stats());
     if (const auto* counters = channel->counters()) entry["parser"] = counters_json(*counters);
+    entry["lines_since_sample"] = channel->lines_since_sample;
+    if (channel->sensor == HistorySensor::gnss)
+      entry["time_jumps"] = {
+          {"count", channel->time_jumps},
+          {"last_jump_s", channel->time_jumps > 0 ? nlohmann::json(channel->last_jump_s)
+                                                  : nlohmann::json(nullptr)},
+          {"steady_fixes_since", channel->steady_since_jump}};
     out[channel->sensor == HistorySensor::gnss ? "gnss" : "met"] = std::move(entry);
   }
   if (latest_fix_) {

@@ -3,6 +3,8 @@
 // black-subtracted values are zero or negative, bad input.
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -107,10 +109,18 @@ TEST_CASE("bad series input is refused with a clear error") {
                        rv::Error);
   // Odd block size.
   CHECK_THROWS_AS(rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 7}), rv::Error);
-  // A non-positive band radiance.
+  // A non-positive band radiance, and a NaN one.
   auto bad = sim.band_radiance;
   bad[0][1] = 0.0;
   CHECK_THROWS_AS(rv::calib::fit_sphere(sim.frames, bad), rv::Error);
+  bad[0][1] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(rv::calib::fit_sphere(sim.frames, bad), rv::Error);
+  // Every lit frame saturated (degeneracy suite, issue 22): a named refusal, not a fit.
+  rv::test::SphereSimSetup bright = setup;
+  bright.first_level_fraction = 20.0;  // the shortest exposure of the dimmest setting clips
+  const auto clipped = rv::test::simulate_sphere_series(bright, rv::test::test_sensor(9));
+  CHECK_THROWS_WITH_AS(rv::calib::fit_sphere(clipped.frames, clipped.band_radiance),
+                       doctest::Contains("saturated"), rv::Error);
 }
 
 TEST_CASE("one source setting at many speeds: the non-linearity is reported unidentifiable, the shutter table is not") {

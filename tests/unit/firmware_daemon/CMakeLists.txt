@@ -5,7 +5,7 @@ rv_add_test_suite(rv_test_rigd
   SOURCES control_protocol_test.cpp capture_coordinator_test.cpp rig_worker_test.cpp
           rig_daemon_test.cpp rig_daemon_faults_test.cpp rig_indicators_test.cpp
           session_startup_test.cpp service_notifier_test.cpp sensor_hub_test.cpp
-          capture_clock_test.cpp sensor_history_writer_test.cpp
+          capture_clock_test.cpp sensor_history_writer_test.cpp rig_daemon_shutdown_test.cpp
   LIBS rv_rigd util)
 target_include_directories(rv_test_rigd PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
                                                 ${PROJECT_SOURCE_DIR}/tests/unit/firmware_transport)

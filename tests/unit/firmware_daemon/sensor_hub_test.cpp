@@ -206,3 +206,158 @@ TEST_CASE("sensor hub: a rig without sensors has nothing to report") {
   CHECK(hub.problems(now()).empty());
   CHECK(hub.take_batch(now()).empty());
 }
+
+TEST_CASE("sensor hub: a babbling receiver is garbled, not stale, and its gap says so") {
+  // Issue 22's outages of every shape: a receiver at the wrong baud rate (or speaking another
+  // protocol) sends lines all the time, none of them a sentence. It must not look "waiting"
+  // for ever, nor "stale" as if it had gone quiet: the technician is told it is garbled.
+  boost::asio::io_context io;
+  Rig rig;
+  fw::SensorHubOptions options;
+  options.gnss_stale_ns = 80'000'000;  // 80 ms
+  fw::SensorHub hub(io, rig.config, options);
+  hub.start();
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
+  // Line noise from the start: wrong baud rate.
+  REQUIRE(rv::test::write_all(io, rig.gnss_pty,
+                              "\x8f\xfe~x\x01\n$G\xd0G\xaa,,\n\xf0\xf0\xf0\n?~~??\n"));
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "garbled"; }));
+  bool told = false;
+  for (const auto& problem : hub.problems(now()))
+    told |= problem.find("receiving but not understood") != std::string::npos &&
+            problem.find("wrong baud rate") != std::string::npos;
+  CHECK(told);
+  // It comes right (the baud rate fixed): ok, with the epoch recorded.
+  REQUIRE(rv::test::write_all(
+      io, rig.gnss_pty,
+      "$GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000*7D\n"
+      "$GPRMC,030719.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,A*7D\n"
+      "$GPGGA,030720.000,3747.0875,S,17518.8938,E,1,08,1.1,59.8,M,23.7,M,,0000*70\n"));
+  REQUIRE(
+      rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "ok"; }));
+  (void)hub.take_batch(now());
+  // Then it babbles again (a loose connector): the gap opened is "garbled", at the last fix.
+  const std::int64_t babble_from = now();
+  for (int i = 0; i < 12; ++i) {
+    REQUIRE(rv::test::write_all(io, rig.gnss_pty, "\xfe\xfe\x13garbage\xff\n"));
+    std::this_thread::sleep_for(10ms);
+  }
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "garbled"; }));
+  const fw::SensorBatch batch = hub.take_batch(now());
+  REQUIRE(batch.gaps.size() == 1);
+  CHECK(batch.gaps[0].opened);
+  CHECK(batch.gaps[0].reason == "garbled");
+  CHECK(batch.gaps[0].at_ns < babble_from);  // the history stops at the last good fix
+  CHECK(batch.fixes.empty());                // nothing was made of the noise
+  const auto status = hub.status(now());
+  CHECK(status["gnss"]["state"] == "garbled");
+  CHECK(status["gnss"]["lines_since_sample"].get<int>() >= 3);
+  MESSAGE(
+      "fault figures: a babbling receiver: 2 babbles injected, state garbled both times, 1 gap "
+      "recorded as garbled, 0 fixes made of noise");
+  hub.stop();
+}
+
+TEST_CASE("sensor hub: a jump of the receiver's clock is reported until it runs steadily") {
+  // The other shape: the receiver's UTC leaps (a week-number rollover, a bad almanac) while
+  // its positions stay good. The jump is measured against the rig's monotonic clock; the
+  // fixes are kept as given (the history keeps samples as received) and the rig is told.
+  boost::asio::io_context io;
+  Rig rig;
+  fw::SensorHub hub(io, rig.config);
+  hub.start();
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
+  const auto epoch = [](int second, const char* date) {
+    // GGA + RMC for 03:07:00 + `second` on `date` (checksums computed here).
+    const auto with_checksum = [](const std::string& body) {
+      unsigned char sum = 0;
+      for (char c : body)
+        sum ^= static_cast<unsigned char>(c);
+      char tail[8];
+      std::snprintf(tail, sizeof tail, "*%02X\n", sum);
+      return "$" + body + tail;
+    };
+    const int t = 3 * 3600 + 7 * 60 + second;
+    char hhmmss[16];
+    std::snprintf(hhmmss, sizeof hhmmss, "%02d%02d%02d.000", (t / 3600) % 24, (t / 60) % 60,
+                  t % 60);
+    return with_checksum(std::string("GPGGA,") + hhmmss +
+                         ",3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000") +
+           with_checksum(std::string("GPRMC,") + hhmmss +
+                         ",A,3747.0873,S,17518.8938,E,0.69,181.39," + date + ",,,A");
+  };
+  // Three steady epochs, 100 ms apart in the rig's time but 1 s apart in the receiver's: the
+  // test runs faster than a receiver; the jump threshold (2 s) is well above that skew.
+  for (int s = 0; s < 3; ++s) {
+    REQUIRE(rv::test::write_all(io, rig.gnss_pty, epoch(s, "311214")));
+    std::this_thread::sleep_for(100ms);
+  }
+  REQUIRE(
+      rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "ok"; }));
+  for (const auto& problem : hub.problems(now()))
+    CHECK(problem.find("jumped") == std::string::npos);
+  // One hour forward, then steady again.
+  for (int s = 3; s < 3 + 12; ++s) {
+    REQUIRE(rv::test::write_all(io, rig.gnss_pty, epoch(s + 3600, "311214")));
+    std::this_thread::sleep_for(20ms);
+    if (s == 5) {
+      (void)rv::test::run_until(
+          io, [&] { return hub.status(now())["gnss"]["time_jumps"]["count"] == 1; });
+      bool told = false;
+      for (const auto& problem : hub.problems(now()))
+        told |= problem.find("clock jumped by +") != std::string::npos;
+      CHECK(told);
+    }
+  }
+  REQUIRE(rv::test::run_until(io, [&] {
+    return hub.status(now())["gnss"]["time_jumps"]["steady_fixes_since"].get<int>() >= 10;
+  }));
+  const auto status = hub.status(now());
+  CHECK(status["gnss"]["time_jumps"]["count"] == 1);
+  CHECK(status["gnss"]["time_jumps"]["last_jump_s"].get<double>() > 3000.0);
+  for (const auto& problem : hub.problems(now()))
+    CHECK(problem.find("jumped") == std::string::npos);
+  MESSAGE("fault figures: a receiver clock jump of +1 h: 1 injected, 1 detected ("
+          << status["gnss"]["time_jumps"]["last_jump_s"].get<double>()
+          << " s), reported until 10 steady fixes, then cleared");
+  hub.stop();
+}
+
+TEST_CASE("sensor hub: a clock that goes backwards is a jump, a serial stall is not") {
+  boost::asio::io_context io;
+  Rig rig;
+  fw::SensorHub hub(io, rig.config);
+  hub.start();
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
+  const auto rmc = [](int second) {
+    const int t = 3 * 3600 + 7 * 60 + second;
+    char body[160];
+    std::snprintf(body, sizeof body,
+                  "GPRMC,%02d%02d%02d.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,A",
+                  (t / 3600) % 24, (t / 60) % 60, t % 60);
+    unsigned char sum = 0;
+    for (const char* c = body; *c != '\0'; ++c)
+      sum ^= static_cast<unsigned char>(*c);
+    char line[200];
+    std::snprintf(line, sizeof line, "$%s*%02X\n", body, sum);
+    return std::string(line);
+  };
+  const auto jumps = [&] { return hub.status(now())["gnss"]["time_jumps"]["count"].get<int>(); };
+  // A stall: epoch 0, then 2.5 s of rig time with nothing, then epochs 1-4 in one burst.
+  REQUIRE(rv::test::write_all(io, rig.gnss_pty, rmc(0)));
+  std::this_thread::sleep_for(2500ms);
+  REQUIRE(rv::test::write_all(io, rig.gnss_pty, rmc(1) + rmc(2) + rmc(3) + rmc(4)));
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.status(now())["gnss"]["parser"]["decoded"].get<int>() >= 4; }));
+  CHECK(jumps() == 0);
+  // Backwards by a minute: a jump.
+  REQUIRE(rv::test::write_all(io, rig.gnss_pty, rmc(-60) + rmc(-59)));
+  REQUIRE(rv::test::run_until(io, [&] { return jumps() == 1; }));
+  CHECK(hub.status(now())["gnss"]["time_jumps"]["last_jump_s"].get<double>() < -60.0);
+  hub.stop();
+}

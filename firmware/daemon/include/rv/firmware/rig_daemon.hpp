@@ -12,10 +12,13 @@
 #include <boost/asio/steady_timer.hpp>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -56,7 +59,16 @@ struct DaemonOptions {
   std::int64_t sensor_flush_ns = 1'000'000'000;       // samples into the store this often
   bool handle_signals = true;                         // SIGTERM/SIGINT stop the daemon
   std::uint64_t sim_seed = 1;
+  // Called at each step of the stop, in order, with the step's name (kShutdownSteps): the
+  // fault campaign delivers signals and kills there (tests only; rigd leaves it empty).
+  std::function<void(std::string_view step)> shutdown_step_hook{};
 };
+
+// The steps of a stop, in the order rigd takes them (RigDaemon::stop_on_loop, then run()).
+inline constexpr std::array<std::string_view, 9> kShutdownSteps = {
+    "stop requested",        "event loop finished", "rig thread stopped",
+    "control socket closed", "sensors stopped",     "last sensor samples stored",
+    "captures settled",      "indicators off",      "stop recorded"};
 
 class RigDaemon {
  public:
@@ -97,6 +109,7 @@ class RigDaemon {
   // Rig thread, after the fire sequence: the sensors at the capture, recorded; its flags.
   std::vector<std::string> record_capture_sensors(CaptureId id);
   void stop_on_loop();
+  void shutdown_step(std::string_view step);  // logs it and calls the options' hook
 
   RigConfig config_;
   DaemonOptions options_;
