@@ -5,6 +5,7 @@
 
 #include <boost/asio/io_context.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -51,6 +52,30 @@ struct Rig {
 };
 
 std::int64_t now() { return fw::transport::monotonic_now_ns(); }
+
+// "$BODY*hh\n" with the NMEA checksum (XOR of the body's bytes, NMEA 0183 §5.2.1).
+std::string nmea_sentence(const std::string& body) {
+  unsigned char sum = 0;
+  for (const char c : body)
+    sum ^= static_cast<unsigned char>(c);
+  char tail[8];
+  std::snprintf(tail, sizeof tail, "*%02X\n", sum);
+  return "$" + body + tail;
+}
+
+// hhmmss.sss of 03:07:00 UTC + `second` (negative: earlier).
+std::string utc_text(int second) {
+  const int t = 3 * 3600 + 7 * 60 + second;
+  char text[16];
+  std::snprintf(text, sizeof text, "%02d%02d%02d.000", (t / 3600) % 24, (t / 60) % 60, t % 60);
+  return text;
+}
+
+// An RMC with a valid fix at 03:07:00 + `second` on 31 Dec 2014.
+std::string rmc_sentence(int second) {
+  return nmea_sentence("GPRMC," + utc_text(second) +
+                       ",A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,A");
+}
 
 }  // namespace
 
@@ -271,29 +296,15 @@ TEST_CASE("sensor hub: a jump of the receiver's clock is reported until it runs 
   hub.start();
   REQUIRE(rv::test::run_until(
       io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
-  const auto epoch = [](int second, const char* date) {
-    // GGA + RMC for 03:07:00 + `second` on `date` (checksums computed here).
-    const auto with_checksum = [](const std::string& body) {
-      unsigned char sum = 0;
-      for (char c : body)
-        sum ^= static_cast<unsigned char>(c);
-      char tail[8];
-      std::snprintf(tail, sizeof tail, "*%02X\n", sum);
-      return "$" + body + tail;
-    };
-    const int t = 3 * 3600 + 7 * 60 + second;
-    char hhmmss[16];
-    std::snprintf(hhmmss, sizeof hhmmss, "%02d%02d%02d.000", (t / 3600) % 24, (t / 60) % 60,
-                  t % 60);
-    return with_checksum(std::string("GPGGA,") + hhmmss +
+  const auto epoch = [](int second) {
+    return nmea_sentence(std::string("GPGGA,") + utc_text(second) +
                          ",3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000") +
-           with_checksum(std::string("GPRMC,") + hhmmss +
-                         ",A,3747.0873,S,17518.8938,E,0.69,181.39," + date + ",,,A");
+           rmc_sentence(second);
   };
   // Three steady epochs, 100 ms apart in the rig's time but 1 s apart in the receiver's: the
   // test runs faster than a receiver; the jump threshold (2 s) is well above that skew.
   for (int s = 0; s < 3; ++s) {
-    REQUIRE(rv::test::write_all(io, rig.gnss_pty, epoch(s, "311214")));
+    REQUIRE(rv::test::write_all(io, rig.gnss_pty, epoch(s)));
     std::this_thread::sleep_for(100ms);
   }
   REQUIRE(
@@ -302,7 +313,7 @@ TEST_CASE("sensor hub: a jump of the receiver's clock is reported until it runs 
     CHECK(problem.find("jumped") == std::string::npos);
   // One hour forward, then steady again.
   for (int s = 3; s < 3 + 12; ++s) {
-    REQUIRE(rv::test::write_all(io, rig.gnss_pty, epoch(s + 3600, "311214")));
+    REQUIRE(rv::test::write_all(io, rig.gnss_pty, epoch(s + 3600)));
     std::this_thread::sleep_for(20ms);
     if (s == 5) {
       (void)rv::test::run_until(
@@ -334,19 +345,7 @@ TEST_CASE("sensor hub: a clock that goes backwards is a jump, a serial stall is 
   hub.start();
   REQUIRE(rv::test::run_until(
       io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
-  const auto rmc = [](int second) {
-    const int t = 3 * 3600 + 7 * 60 + second;
-    char body[160];
-    std::snprintf(body, sizeof body,
-                  "GPRMC,%02d%02d%02d.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,A",
-                  (t / 3600) % 24, (t / 60) % 60, t % 60);
-    unsigned char sum = 0;
-    for (const char* c = body; *c != '\0'; ++c)
-      sum ^= static_cast<unsigned char>(*c);
-    char line[200];
-    std::snprintf(line, sizeof line, "$%s*%02X\n", body, sum);
-    return std::string(line);
-  };
+  const auto rmc = rmc_sentence;
   const auto jumps = [&] { return hub.status(now())["gnss"]["time_jumps"]["count"].get<int>(); };
   // A stall: epoch 0, then 2.5 s of rig time with nothing, then epochs 1-4 in one burst.
   REQUIRE(rv::test::write_all(io, rig.gnss_pty, rmc(0)));
