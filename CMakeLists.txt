@@ -18,6 +18,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RenderViewWarnings)
 include(RenderViewSanitizers)
 include(RenderViewFuzzing)
+include(RenderViewLibraryGraph)
 
 # Where the built-in reference data (calib/data) lives. The executables look here unless
 # RV_DATA_DIR is set in the environment; installed trees use share/renderview.
@@ -51,3 +52,6 @@ endif()
 if(RV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# The library graph against the layering docs/architecture.md states (issue 23).
+rv_check_library_layering()

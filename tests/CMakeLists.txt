@@ -22,6 +22,42 @@ function(rv_add_test_suite name)
     PROPERTIES ENVIRONMENT "RV_DATA_DIR=${RV_SOURCE_DATA_DIR}")
 endfunction()
 
+# The layering of docs/architecture.md (issue 23): the configure checks this build's library
+# graph (cmake/RenderViewLibraryGraph.cmake) and so does this test; the pre-split graph of the
+# tree (tests/data/layering) must fail it, naming the chain, or the check could not fail.
+set(RV_LAYERING_CHECK -DRULES=${PROJECT_SOURCE_DIR}/cmake/layering-rules.txt
+                      -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set(RV_LAYERING_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+add_test(NAME architecture.layering_holds
+         COMMAND ${RV_LAYERING_EXPECT} 0 "^[0-9]+ rules hold over [0-9]+ targets" --
+                 ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/library-graph.txt ${RV_LAYERING_CHECK})
+add_test(NAME architecture.layering_refuses_a_fitter_in_the_render_node
+         COMMAND ${RV_LAYERING_EXPECT} 1
+                 "^broken: render, unwarp, bundle and composite link models only: rv_render_scene -> rv_calib_color -> Ceres::ceres"
+                 -- ${CMAKE_COMMAND} -DGRAPH=${CMAKE_CURRENT_SOURCE_DIR}/data/layering/pre-split-graph.txt
+                 ${RV_LAYERING_CHECK})
+add_test(NAME architecture.layering_refuses_calib3d_behind_unwarp
+         COMMAND ${RV_LAYERING_EXPECT} 1
+                 "^broken: render, unwarp, bundle and composite link models only: rv_unwarp -> rv_calib_mirror -> opencv_calib3d"
+                 -- ${CMAKE_COMMAND} -DGRAPH=${CMAKE_CURRENT_SOURCE_DIR}/data/layering/pre-split-graph.txt
+                 ${RV_LAYERING_CHECK})
+add_test(NAME architecture.layering_refuses_host_code_in_the_firmware
+         COMMAND ${RV_LAYERING_EXPECT} 1
+                 "^broken: the firmware links no host code beyond core: rigd -> rv_rigd -> rv_image"
+                 -- ${CMAKE_COMMAND} -DGRAPH=${CMAKE_CURRENT_SOURCE_DIR}/data/layering/pre-split-graph.txt
+                 ${RV_LAYERING_CHECK})
+
+if(RV_BUILD_HOST)
+  # The picture of docs/architecture.md is the build's graph (tools/library_graph.py).
+  add_test(NAME architecture.graph_document_current
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/library_graph.py ${CMAKE_BINARY_DIR}/library-graph.txt
+                   --check ${PROJECT_SOURCE_DIR}/docs/architecture/library-graph.dot)
+endif()
+
+# No source comment points to a document that is not in the repository.
+add_test(NAME architecture.doc_references_exist
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_doc_references.py ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(unit/core)
 add_subdirectory(unit/firmware)
 add_subdirectory(unit/firmware_gpio)

@@ -11,7 +11,7 @@ firmware_packages=(
   cmake ninja-build g++ pkg-config git
   libgpiod-dev libgphoto2-dev libboost-dev libgeographiclib-dev libsqlite3-dev
   nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libspdlog-dev doctest-dev
-  libsystemd-dev
+  libsystemd-dev libssl-dev
   gpsd gpsd-clients python3-gps
   clang libclang-rt-14-dev
 )

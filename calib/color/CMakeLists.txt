@@ -5,6 +5,14 @@
 # refinement, the illuminant estimate at the chart, OpenCV's ccm as a peer, and the report.
 # Models and sources: docs/reference/colour-calibration.md; format:
 # docs/formats/colour-calibration.md.
+# rv_calib_color_model: the fitted model alone (types, rv.calib.colour/1 read/write, apply), so
+# that a render or composite applies a colour calibration without linking the fitters (issue
+# 23). Depends on core and colour only.
+add_library(rv_calib_color_model STATIC model/src/colour_model.cpp model/src/colour_model_json.cpp)
+target_include_directories(rv_calib_color_model PUBLIC model/include)
+target_link_libraries(rv_calib_color_model PUBLIC rv_core rv_color nlohmann_json::nlohmann_json)
+rv_set_warnings(rv_calib_color_model)
+
 find_package(Ceres REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs mcc)
 add_library(rv_calib_color STATIC
@@ -22,6 +30,6 @@ add_library(rv_calib_color STATIC
   src/checker_report.cpp)
 target_include_directories(rv_calib_color PUBLIC include PRIVATE src)
 target_link_libraries(rv_calib_color
-  PUBLIC rv_core rv_spectral rv_color rv_image nlohmann_json::nlohmann_json
+  PUBLIC rv_calib_color_model rv_core rv_spectral rv_color rv_image nlohmann_json::nlohmann_json
   PRIVATE rv_report Ceres::ceres opencv_core opencv_imgproc opencv_imgcodecs opencv_mcc)
 rv_set_warnings(rv_calib_color)

@@ -5,22 +5,31 @@
 # to raw frames (band radiance with per-pixel uncertainty). Model and sources:
 # docs/reference/radiometric-calibration.md; formats: docs/formats/radiometric-calibration.md.
 # The fit never reuses the virtual rig's sensor model (DESIGN.md, "Honest validation").
+# rv_calib_radiometric_model: the calibration as its file holds it (types, JSON read/write, the
+# flat field, the source certificate and camera responses) and its application to raw frames
+# with the propagated uncertainty — what the bundle links, without the Ceres fit (issue 23).
+add_library(rv_calib_radiometric_model STATIC
+  model/src/source_certificate.cpp
+  model/src/vignetting_model.cpp
+  model/src/radiometric_json.cpp
+  model/src/radiometric_json_read.cpp
+  model/src/calibration_covariance.cpp
+  model/src/flat_field.cpp
+  model/src/apply_calibration.cpp)
+target_include_directories(rv_calib_radiometric_model PUBLIC model/include PRIVATE model/src)
+target_link_libraries(rv_calib_radiometric_model
+  PUBLIC rv_core rv_raw rv_image rv_spectral nlohmann_json::nlohmann_json)
+rv_set_warnings(rv_calib_radiometric_model)
+
 find_package(Ceres REQUIRED)
 add_library(rv_calib_radiometric STATIC
-  src/source_certificate.cpp
   src/sphere_blocks.cpp
-  src/vignetting_model.cpp
   src/variance_model.cpp
   src/sphere_covariance.cpp
   src/sphere_fit.cpp
-  src/radiometric_json.cpp
-  src/radiometric_json_read.cpp
-  src/calibration_covariance.cpp
-  src/flat_field.cpp
-  src/apply_calibration.cpp
   src/sphere_report.cpp)
 target_include_directories(rv_calib_radiometric PUBLIC include PRIVATE src)
 target_link_libraries(rv_calib_radiometric
-  PUBLIC rv_core rv_raw rv_image rv_spectral rv_calib_ptc nlohmann_json::nlohmann_json
+  PUBLIC rv_calib_radiometric_model rv_core rv_raw rv_image rv_spectral nlohmann_json::nlohmann_json
   PRIVATE rv_report Ceres::ceres)
 rv_set_warnings(rv_calib_radiometric)

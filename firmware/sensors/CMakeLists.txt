@@ -6,7 +6,6 @@
 add_library(rv_sensors
   src/sensor_records.cpp
   src/parse_counters.cpp
-  src/line_splitter.cpp
   src/utc_time.cpp
   src/nmea_fields.cpp
   src/nmea_sentence.cpp
@@ -20,6 +19,6 @@ target_include_directories(rv_sensors PUBLIC include)
 target_link_libraries(rv_sensors PUBLIC rv_core PRIVATE nlohmann_json::nlohmann_json)
 rv_set_warnings(rv_sensors)
 
-rv_add_fuzzer(nmea_fuzz SOURCES fuzz/nmea_fuzz.cpp LIBS rv_sensors)
-rv_add_fuzzer(wxt_fuzz SOURCES fuzz/wxt_fuzz.cpp LIBS rv_sensors)
-rv_add_fuzzer(gpsd_json_fuzz SOURCES fuzz/gpsd_json_fuzz.cpp LIBS rv_sensors)
+rv_add_fuzzer(nmea_fuzz SOURCES fuzz/nmea_fuzz.cpp LIBS rv_sensors rv_transport)
+rv_add_fuzzer(wxt_fuzz SOURCES fuzz/wxt_fuzz.cpp LIBS rv_sensors rv_transport)
+rv_add_fuzzer(gpsd_json_fuzz SOURCES fuzz/gpsd_json_fuzz.cpp LIBS rv_sensors rv_transport)

@@ -2,7 +2,6 @@
 # synchronous=FULL, per-capture directories written through a durable-file writer on an I/O
 # seam, recovery on open, SHA-256 of every image). Depends only on rv_core and SQLite.
 add_library(rv_session_store
-  src/sha256.cpp
   src/file_hash.cpp
   src/file_system.cpp
   src/fault_injecting_file_system.cpp
@@ -14,6 +13,7 @@ add_library(rv_session_store
   src/session.cpp
   src/session_capture.cpp
   src/session_read.cpp
+  src/session_reader.cpp
   src/session_recovery.cpp
   src/sensor_history.cpp
   src/sensor_tables.cpp

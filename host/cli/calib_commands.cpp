@@ -28,6 +28,7 @@
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
 #include "rv/raw/isolated_decode.hpp"
+#include "rv/raw/raw_series.hpp"
 #include "rv/report/stopwatch.hpp"
 
 namespace rv::cli {
@@ -43,30 +44,6 @@ struct PtcArgs {
   bool constant_irradiance = false;
 };
 
-// "sphere-10" after "sphere-9": digit runs compare as numbers.
-bool natural_less(const std::string& a, const std::string& b) {
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
-      std::size_t ie = i, je = j;
-      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
-      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
-      const std::string na = a.substr(i, ie - i), nb = b.substr(j, je - j);
-      const std::string ta = na.substr(std::min(na.find_first_not_of('0'), na.size()));
-      const std::string tb = nb.substr(std::min(nb.find_first_not_of('0'), nb.size()));
-      if (ta.size() != tb.size()) return ta.size() < tb.size();
-      if (ta != tb) return ta < tb;
-      i = ie;
-      j = je;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i;
-      ++j;
-    }
-  }
-  return a.size() - i < b.size() - j;
-}
-
 struct SeriesInput {
   std::vector<calib::PairRecord> bright, dark;
   nlohmann::json inputs;
@@ -76,12 +53,10 @@ SeriesInput read_series(const fs::path& dir) {
   if (!fs::is_directory(dir))
     throw Error({.file = dir.string(), .field = "--series", .expected = "a directory of raw files", .got = "none"},
                 "series directory does not exist");
-  const fs::path raw_dir = fs::is_directory(dir / "raw") ? dir / "raw" : dir;
+  const fs::path raw_dir = raw::raw_series_folder(dir);
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(raw_dir))
-    if (entry.is_regular_file() && entry.path().filename().string().front() != '.')
-      names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end(), natural_less);
+  for (const fs::path& file : raw::list_raw_series(dir))
+    names.push_back(file.filename().string());
   SeriesInput in;
   in.inputs = {{"series", dir.string()}, {"raw_dir", raw_dir.string()}, {"files", names.size()}};
   if (names.empty())

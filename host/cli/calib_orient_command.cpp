@@ -32,6 +32,7 @@
 #include "rv/core/parse.hpp"
 #include "rv/image/sidecar.hpp"
 #include "rv/raw/isolated_decode.hpp"
+#include "rv/raw/raw_series.hpp"
 #include "rv/report/stopwatch.hpp"
 
 namespace rv::cli {
@@ -139,14 +140,8 @@ void run_orient(const GlobalOptions& options, const OrientArgs& args) {
                 "the frames' UTC offset is unknown");
   }
 
-  const fs::path raw_dir = fs::is_directory(dir / "raw") ? dir / "raw" : dir;
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(raw_dir)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name.front() != '.' && name != "manifest.json")
-      files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  const fs::path raw_dir = raw::raw_series_folder(dir);
+  const std::vector<fs::path> files = raw::list_raw_series(dir);
   if (files.empty())
     throw Error({.file = raw_dir.string(), .expected = "raw frames", .got = "none"},
                 "empty day folder");

@@ -25,14 +25,15 @@
 #include "cli_support.hpp"
 #include "rv/calib/flat_field.hpp"
 #include "rv/calib/radiometric_json.hpp"
-#include "rv/calib/sphere_report.hpp"
 #include "rv/calib/source_certificate.hpp"
 #include "rv/calib/sphere_fit.hpp"
+#include "rv/calib/sphere_report.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
 #include "rv/core/parse.hpp"
 #include "rv/image/exr_io.hpp"
 #include "rv/raw/isolated_decode.hpp"
+#include "rv/raw/raw_series.hpp"
 #include "rv/report/stopwatch.hpp"
 
 namespace rv::cli {
@@ -83,11 +84,8 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
   if (!fs::is_directory(dir))
     throw Error({.file = dir.string(), .field = "--series", .expected = "a directory of raw files"},
                 "series directory does not exist");
-  const fs::path raw_dir = fs::is_directory(dir / "raw") ? dir / "raw" : dir;
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(raw_dir))
-    if (entry.is_regular_file() && entry.path().filename().string().front() != '.') files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
+  const fs::path raw_dir = raw::raw_series_folder(dir);
+  const std::vector<fs::path> files = raw::list_raw_series(dir);
   // Two decoding processes at once (this machine class has two cores): the 50-exposure
   // benchmark's decode time halves (docs/benchmarks.md).
   const unsigned processes = std::clamp(std::thread::hardware_concurrency(), 1U, 2U);

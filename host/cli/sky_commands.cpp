@@ -49,7 +49,7 @@ std::optional<double> optional_number(const std::string& text, const char* optio
 // The fill's one discretisation: the disk's sub-pixels. Its error is the rendering's
 // conservation, max over bands |∫ L_disk dΩ / E_dn,model − 1| (the model's own beam, so the
 // error is the rendering's alone), against the fill's wall time, at 4 … 256 sub-pixels per
-// side. Writes STEM.json/.csv/.png (docs/formats/convergence-report.md); returns the JSON.
+// side. Writes STEM.json/.csv/.png (docs/formats/run-report.md); returns the JSON.
 nlohmann::json disk_convergence(const image::RadianceImage& input,
                                 const skyfill::FillInputs& inputs, const std::string& stem) {
   report::ConvergenceReport convergence{

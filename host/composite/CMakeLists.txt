@@ -27,5 +27,5 @@ add_library(rv_composite
 target_include_directories(rv_composite PUBLIC include)
 target_link_libraries(rv_composite
   PUBLIC rv_composite_atmosphere rv_render rv_render_scene rv_image nlohmann_json::nlohmann_json
-  PRIVATE rv_bundle rv_geodesy rv_calib_color opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+  PRIVATE rv_bundle_reader rv_geodesy rv_calib_color_model opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
 rv_set_warnings(rv_composite)

@@ -17,7 +17,8 @@ add_library(rv_raw STATIC
   src/raw_decoder.cpp
   src/decoded_image.cpp
   src/isolated_decode.cpp
-  src/raw_identity.cpp)
+  src/raw_identity.cpp
+  src/raw_series.cpp)
 target_include_directories(rv_raw PUBLIC include)
 target_link_libraries(rv_raw
   PUBLIC rv_core rv_image

@@ -24,8 +24,8 @@ add_library(rv_render_scene STATIC
   src/scene_loader.cpp
   src/render_outputs.cpp)
 target_include_directories(rv_render_scene PUBLIC include)
-target_link_libraries(rv_render_scene PUBLIC rv_render rv_calib_color nlohmann_json::nlohmann_json
-                      PRIVATE rv_bundle rv_color rv_report rv_image rv_sphere rv_thermal)
+target_link_libraries(rv_render_scene PUBLIC rv_render rv_calib_color_model nlohmann_json::nlohmann_json
+                      PRIVATE rv_bundle_reader rv_color rv_report rv_image rv_sphere rv_thermal)
 rv_set_warnings(rv_render_scene)
 
 # rv_render_validation: `rview validate furnace|thermal` (seed §2.5 and Table 1) and

@@ -10,8 +10,8 @@ add_library(rv_unwarp STATIC
   src/resample.cpp
   src/hemisphere_merge.cpp)
 target_include_directories(rv_unwarp PUBLIC include)
-target_link_libraries(rv_unwarp PUBLIC rv_core rv_image rv_sphere rv_calib_mirror
-                      PRIVATE rv_session_store Threads::Threads opencv_core opencv_imgcodecs)
+target_link_libraries(rv_unwarp PUBLIC rv_core rv_image rv_sphere rv_calib_mirror_model
+                      PRIVATE Threads::Threads opencv_core opencv_imgcodecs)
 rv_set_warnings(rv_unwarp)
 
 # rv_bench_unwarp: against cv::remap on the same map (tools/bench/unwarp_bench.sh).

@@ -20,7 +20,7 @@ rv_cli_test(calib_orient_no_dir 1 "nope: day folder does not exist"
   NO_FILE ${RV_ORIENT_OUT}/no-dir.json
   COMMAND ${RVIEW} calib orient ${RV_ORIENT_OUT}/nope --mirror ${RV_ORIENT_OUT}/mirror.json
           -o ${RV_ORIENT_OUT}/no-dir.json)
-rv_cli_test(calib_orient_no_mirror 1 "missing\\.json: cannot open file"
+rv_cli_test(calib_orient_no_mirror 1 "missing\\.json: cannot open JSON file"
   NO_FILE ${RV_ORIENT_OUT}/no-mirror.json
   COMMAND ${RVIEW} calib orient ${RV_ORIENT_OUT}/empty --mirror ${RV_ORIENT_OUT}/missing.json
           -o ${RV_ORIENT_OUT}/no-mirror.json)

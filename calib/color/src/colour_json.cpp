@@ -40,38 +40,27 @@ nlohmann::json finite_or_null(double v) {
 }  // namespace
 
 nlohmann::json to_json(const ColourFit& fit) {
-  nlohmann::json matrix = nlohmann::json::array();
-  for (std::size_t i = 0; i < 3; ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (const auto& column : fit.model.columns)
-      row.push_back(column[i]);
-    matrix.push_back(row);
-  }
-  return {
-      {"name", to_string(fit.options.kind) + "/" + to_string(fit.options.objective)},
-      {"model", to_string(fit.options.kind)},
-      {"objective", to_string(fit.options.objective)},
-      {"terms", term_names(fit.options.kind)},
-      {"input_scale", fit.model.input_scale},
-      {"matrix", matrix},
-      {"y_row_covariance", fit.model.y_row_covariance ? nlohmann::json(*fit.model.y_row_covariance)
-                                                      : nlohmann::json(nullptr)},
-      {"training",
-       {{"delta_e_ab", summary_json(fit.train_ab)}, {"delta_e_00", summary_json(fit.train_00)}}},
-      {"leave_one_out",
-       {{"delta_e_ab", summary_json(fit.loo_ab)}, {"delta_e_00", summary_json(fit.loo_00)}}},
-      {"exposure_check",
-       {{"half_exposure_mean_delta_e_00", fit.half_exposure_mean_de00},
-        {"change_delta_e_00", fit.exposure_change_de00},
-        {"exposure_invariant", fit.exposure_invariant}}},
-      {"condition_number", fit.condition_number},
-      {"solver",
-       {{"iterations", fit.iterations},
-        {"initial_cost", fit.initial_cost},
-        {"final_cost", fit.final_cost},
-        {"message", fit.solver_message}}},
-      {"patches", patches_json(fit.patches)},
-      {"warnings", fit.warnings}};
+  nlohmann::json out = colour_model_json(fit.model);
+  out.update(
+      {{"name", to_string(fit.options.kind) + "/" + to_string(fit.options.objective)},
+       {"objective", to_string(fit.options.objective)},
+       {"training",
+        {{"delta_e_ab", summary_json(fit.train_ab)}, {"delta_e_00", summary_json(fit.train_00)}}},
+       {"leave_one_out",
+        {{"delta_e_ab", summary_json(fit.loo_ab)}, {"delta_e_00", summary_json(fit.loo_00)}}},
+       {"exposure_check",
+        {{"half_exposure_mean_delta_e_00", fit.half_exposure_mean_de00},
+         {"change_delta_e_00", fit.exposure_change_de00},
+         {"exposure_invariant", fit.exposure_invariant}}},
+       {"condition_number", fit.condition_number},
+       {"solver",
+        {{"iterations", fit.iterations},
+         {"initial_cost", fit.initial_cost},
+         {"final_cost", fit.final_cost},
+         {"message", fit.solver_message}}},
+       {"patches", patches_json(fit.patches)},
+       {"warnings", fit.warnings}});
+  return out;
 }
 
 nlohmann::json to_json(const PeerFit& peer) {
@@ -144,87 +133,6 @@ nlohmann::json to_json(const CheckerCalibration& c) {
     out["illuminant_estimate"] = nullptr;
   }
   return out;
-}
-
-ColourModel read_colour_model(const std::filesystem::path& path, const std::string& name) {
-  std::ifstream in(path);
-  if (!in)
-    throw Error({.file = path.string(), .expected = "a readable rv.calib.colour/1 file"},
-                "cannot open the colour calibration");
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error({.file = path.string(), .expected = "JSON"},
-                std::string("malformed JSON: ") + e.what());
-  }
-  if (!doc.is_object() || doc.value("schema", "") != kColourSchema) {
-    throw Error({.file = path.string(), .field = "schema", .expected = kColourSchema},
-                "not a colour calibration");
-  }
-  const auto& models = doc.value("models", nlohmann::json::array());
-  for (const auto& m : models) {
-    if (!name.empty() && m.value("name", "") != name)
-      continue;
-    ColourModel model;
-    const std::string kind = m.value("model", "");
-    if (kind == "linear-3x3")
-      model.kind = ColourModelKind::linear3x3;
-    else if (kind == "root-polynomial-2")
-      model.kind = ColourModelKind::root_polynomial2;
-    else if (kind == "polynomial-2")
-      model.kind = ColourModelKind::polynomial2;
-    else
-      throw Error({.file = path.string(),
-                   .field = "models[].model",
-                   .expected = "linear-3x3, root-polynomial-2 or polynomial-2",
-                   .got = kind},
-                  "unknown colour model");
-    model.input_scale = m.at("input_scale").get<double>();
-    const auto& matrix = m.at("matrix");
-    const std::size_t t = term_count(model.kind);
-    if (!matrix.is_array() || matrix.size() != 3)
-      throw Error({.file = path.string(), .field = "matrix", .expected = "3 rows"},
-                  "malformed colour model");
-    model.columns.assign(t, {});
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (!matrix[i].is_array() || matrix[i].size() != t)
-        throw Error(
-            {.file = path.string(), .field = "matrix", .expected = std::to_string(t) + " columns"},
-            "malformed colour model");
-      for (std::size_t j = 0; j < t; ++j)
-        model.columns[j][i] = matrix[i][j].get<double>();
-    }
-    if (!(model.input_scale > 0) || !std::isfinite(model.input_scale))
-      throw Error({.file = path.string(), .field = "input_scale", .expected = "> 0"},
-                  "malformed colour model");
-    if (m.contains("y_row_covariance") && !m["y_row_covariance"].is_null()) {
-      const auto& c = m["y_row_covariance"];
-      std::array<std::array<double, 3>, 3> cov{};
-      bool ok = c.is_array() && c.size() == 3;
-      for (std::size_t i = 0; ok && i < 3; ++i) {
-        ok = c[i].is_array() && c[i].size() == 3;
-        for (std::size_t j = 0; ok && j < 3; ++j) {
-          ok = c[i][j].is_number() && std::isfinite(c[i][j].get<double>());
-          if (ok)
-            cov[i][j] = c[i][j].get<double>();
-        }
-      }
-      if (!ok || cov[0][0] < 0 || cov[1][1] < 0 || cov[2][2] < 0)
-        throw Error({.file = path.string(),
-                     .field = "models[].y_row_covariance",
-                     .expected = "a 3 × 3 array of finite numbers with a non-negative diagonal"},
-                    "malformed colour model");
-      model.y_row_covariance = cov;
-    }
-    return model;
-  }
-  throw Error({.file = path.string(),
-               .field = "models",
-               .expected = name.empty() ? "at least one model" : "a model named " + name},
-              "no such colour model");
 }
 
 }  // namespace rv::calib

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/build_info.hpp"
@@ -14,45 +12,10 @@
 #include "iteration_report.hpp"
 
 namespace rv::calib::mirror {
-namespace {
-
-struct Field {
-  const char* name;
-  double UnifiedIntrinsics::*member;
-  const char* unit;
-};
-constexpr Field kFields[] = {
-    {"xi", &UnifiedIntrinsics::xi, "1"},
-    {"gamma1_px", &UnifiedIntrinsics::gamma1_px, "px"},
-    {"gamma2_px", &UnifiedIntrinsics::gamma2_px, "px"},
-    {"u0_px", &UnifiedIntrinsics::u0_px, "px"},
-    {"v0_px", &UnifiedIntrinsics::v0_px, "px"},
-    {"skew", &UnifiedIntrinsics::skew, "px"},
-    {"k1", &UnifiedIntrinsics::k1, "1"},
-    {"k2", &UnifiedIntrinsics::k2, "1"},
-    {"p1", &UnifiedIntrinsics::p1, "1"},
-    {"p2", &UnifiedIntrinsics::p2, "1"},
-};
-
-double finite_number(const nlohmann::json& j, const std::string& file, const std::string& field) {
-  if (!j.is_number())
-    throw Error({.file = file,
-                 .field = field,
-                 .expected = "a number",
-                 .got = j.is_null() ? "missing" : j.dump()},
-                "bad mirror calibration");
-  const double v = j.get<double>();
-  if (!std::isfinite(v))
-    throw Error({.file = file, .field = field, .expected = "a finite number", .got = j.dump()},
-                "bad mirror calibration");
-  return v;
-}
-
-}  // namespace
 
 nlohmann::json to_json(const MirrorCalibration& c, const nlohmann::json& inputs) {
   nlohmann::json intrinsics = nlohmann::json::object();
-  for (const Field& f : kFields) {
+  for (const IntrinsicField& f : intrinsic_fields()) {
     const bool fixed = std::find(c.fixed.begin(), c.fixed.end(), f.name) != c.fixed.end();
     intrinsics[f.name] = {{"value", c.intrinsics.*f.member},
                           {"sigma", c.sigma.*f.member},
@@ -107,68 +70,6 @@ nlohmann::json to_json(const MirrorCalibration& c, const nlohmann::json& inputs)
         {"time_s", c.solve_time_s},
         {"iterations", iterations}}},
       {"inputs", inputs}};
-}
-
-MirrorCalibrationFile mirror_calibration_from_json(const nlohmann::json& j,
-                                                   const std::string& file) {
-  if (!j.is_object() || !j.contains("schema") || j["schema"] != kMirrorCalibrationSchema)
-    throw Error({.file = file,
-                 .field = "schema",
-                 .expected = std::string("\"") + kMirrorCalibrationSchema + "\"",
-                 .got = j.is_object() && j.contains("schema") ? j["schema"].dump() : "missing"},
-                "not a mirror calibration");
-  if (!j.contains("schema_version") || j["schema_version"] != kMirrorCalibrationSchemaVersion)
-    throw Error({.file = file,
-                 .field = "schema_version",
-                 .expected = std::to_string(kMirrorCalibrationSchemaVersion),
-                 .got = j.contains("schema_version") ? j["schema_version"].dump() : "missing"},
-                "unsupported mirror calibration version");
-  MirrorCalibrationFile out;
-  const nlohmann::json& in = j.contains("intrinsics") ? j["intrinsics"] : nlohmann::json();
-  if (!in.is_object())
-    throw Error({.file = file, .field = "intrinsics", .expected = "an object", .got = "missing"},
-                "bad mirror calibration");
-  for (const Field& f : kFields) {
-    const std::string field = std::string("intrinsics.") + f.name;
-    if (!in.contains(f.name) || !in[f.name].is_object())
-      throw Error({.file = file, .field = field, .expected = "{value, sigma}", .got = "missing"},
-                  "bad mirror calibration");
-    out.intrinsics.*f.member =
-        finite_number(in[f.name].value("value", nlohmann::json()), file, field + ".value");
-    out.sigma.*f.member =
-        finite_number(in[f.name].value("sigma", nlohmann::json()), file, field + ".sigma");
-  }
-  const nlohmann::json image = j.value("image", nlohmann::json::object());
-  out.width_px = static_cast<int>(
-      finite_number(image.value("width_px", nlohmann::json()), file, "image.width_px"));
-  out.height_px = static_cast<int>(
-      finite_number(image.value("height_px", nlohmann::json()), file, "image.height_px"));
-  out.rms_px = finite_number(j.value("rms_px", nlohmann::json()), file, "rms_px");
-  try {
-    validate(out.intrinsics);
-  } catch (const Error& e) {
-    throw Error({.file = file,
-                 .field = "intrinsics." + e.context().field,
-                 .expected = e.context().expected,
-                 .got = e.context().got},
-                "bad mirror calibration");
-  }
-  return out;
-}
-
-MirrorCalibrationFile read_mirror_calibration(const std::filesystem::path& file) {
-  std::ifstream stream(file);
-  if (!stream)
-    throw Error({.file = file.string(), .expected = "a readable file", .got = "cannot open"},
-                "cannot open file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(stream);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error({.file = file.string(), .expected = "JSON", .got = e.what()},
-                "malformed mirror calibration");
-  }
-  return mirror_calibration_from_json(j, file.string());
 }
 
 std::vector<std::filesystem::path> write_mirror_report(const MirrorCalibration& c,

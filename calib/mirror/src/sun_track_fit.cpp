@@ -10,14 +10,13 @@
 #include <limits>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/report/stopwatch.hpp"
 #include "rv/sun/solar_position.hpp"
 
 namespace rv::calib::mirror {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using Mat3 = Eigen::Matrix3d;
 
@@ -128,7 +127,7 @@ double spread_deg(const std::vector<Eigen::Vector3d>& d) {
   for (const auto& v : d)
     m += v * v.transpose() / static_cast<double>(d.size());
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(m);
-  return std::asin(std::sqrt(std::clamp(1.0 - eig.eigenvalues()(2), 0.0, 1.0))) / kDeg;
+  return std::asin(std::sqrt(std::clamp(1.0 - eig.eigenvalues()(2), 0.0, 1.0))) / kRadiansPerDegree;
 }
 
 }  // namespace
@@ -139,17 +138,18 @@ RigAngles rig_angles(const Matrix3& world_to_camera, MirrorRole role) {
   const Mat3 a =
       to_eigen(world_to_camera).transpose() * to_eigen(nominal_orientation(role).world_to_camera);
   RigAngles out;
-  out.pitch_deg = std::asin(std::clamp(a(2, 1), -1.0, 1.0)) / kDeg;
-  out.roll_deg = std::atan2(-a(2, 0), a(2, 2)) / kDeg;
-  out.heading_deg = std::atan2(a(0, 1), a(1, 1)) / kDeg;
+  out.pitch_deg = std::asin(std::clamp(a(2, 1), -1.0, 1.0)) / kRadiansPerDegree;
+  out.roll_deg = std::atan2(-a(2, 0), a(2, 2)) / kRadiansPerDegree;
+  out.heading_deg = std::atan2(a(0, 1), a(1, 1)) / kRadiansPerDegree;
   return out;
 }
 
 Matrix3 world_to_camera_from_angles(const RigAngles& angles, MirrorRole role) {
-  const Mat3 a = (Eigen::AngleAxisd(-angles.heading_deg * kDeg, Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(angles.pitch_deg * kDeg, Eigen::Vector3d::UnitX()) *
-                  Eigen::AngleAxisd(angles.roll_deg * kDeg, Eigen::Vector3d::UnitY()))
-                     .toRotationMatrix();
+  const Mat3 a =
+      (Eigen::AngleAxisd(-angles.heading_deg * kRadiansPerDegree, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(angles.pitch_deg * kRadiansPerDegree, Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(angles.roll_deg * kRadiansPerDegree, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   return from_eigen(to_eigen(nominal_orientation(role).world_to_camera) * a.transpose());
 }
 
@@ -231,7 +231,7 @@ SunTrackResult fit_sun_track(const std::vector<SunObservation>& observations,
     const double angle = std::atan2(p.cross(lifted[i]).norm(), p.dot(lifted[i]));
     wahba2 += angle * angle;
   }
-  result.wahba_rms_deg = std::sqrt(wahba2 / static_cast<double>(n)) / kDeg;
+  result.wahba_rms_deg = std::sqrt(wahba2 / static_cast<double>(n)) / kRadiansPerDegree;
 
   // 3. Ceres over the rotation (and the intrinsics under priors).
   Eigen::Vector3d rotation = matrix_to_angle_axis(r0);

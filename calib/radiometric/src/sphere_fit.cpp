@@ -65,12 +65,6 @@ void SphereFitOptions::validate() const {
                 "invalid sphere-fit option");
 }
 
-std::size_t parameter_index(const SphereFitResult& result, const std::string& name) {
-  for (std::size_t i = 0; i < result.parameter_names.size(); ++i)
-    if (result.parameter_names[i] == name) return i;
-  throw Error({.field = name, .expected = "a fitted parameter"}, "parameter not in the calibration");
-}
-
 SphereFitResult fit_sphere(const std::vector<SphereFrame>& frames,
                            const std::vector<std::array<double, kRadiometricChannels>>& band_radiance,
                            const SphereFitOptions& options) {

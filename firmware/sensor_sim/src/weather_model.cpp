@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/firmware/sensor_sim/utc_clock.hpp"
 
@@ -12,7 +13,6 @@ namespace rv::firmware::sensor_sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 
 // Saturation vapour pressure over water, hPa (Magnus; Alduchov & Eskridge 1996, eq. 21).
 double saturation_hpa(double t_c) { return 6.1094 * std::exp(17.625 * t_c / (t_c + 243.04)); }
@@ -60,10 +60,10 @@ double WeatherModel::solar_hour(std::int64_t utc_unix_ms) const noexcept {
 
 double WeatherModel::sunrise_solar_hour(std::int64_t utc_unix_ms) const noexcept {
   const int day = utc_breakdown(utc_unix_ms).day_of_year;
-  const double declination = -23.44 * kDeg * std::cos(2.0 * kPi * (day + 10) / 365.0);
-  const double cos_h0 =
-      std::clamp(-std::tan(options_.latitude_deg * kDeg) * std::tan(declination), -1.0, 1.0);
-  const double h0_hours = std::acos(cos_h0) / kDeg / 15.0;
+  const double declination = -23.44 * kRadiansPerDegree * std::cos(2.0 * kPi * (day + 10) / 365.0);
+  const double cos_h0 = std::clamp(
+      -std::tan(options_.latitude_deg * kRadiansPerDegree) * std::tan(declination), -1.0, 1.0);
+  const double h0_hours = std::acos(cos_h0) / kRadiansPerDegree / 15.0;
   return 12.0 - h0_hours;  // polar day: 0; polar night: 12
 }
 

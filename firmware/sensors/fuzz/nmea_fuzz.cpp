@@ -6,10 +6,11 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "rv/firmware/sensors/line_splitter.hpp"
 #include "rv/firmware/sensors/nmea_reader.hpp"
+#include "rv/firmware/transport/line_splitter.hpp"
 
 using namespace rv::firmware::sensors;
+using rv::firmware::transport::LineSplitter;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

@@ -3,31 +3,17 @@
 #include <charconv>
 #include <cstdio>
 
+#include "rv/core/civil_calendar.hpp"
+
 namespace rv::firmware::sensors {
 
 std::int64_t days_from_civil(const CivilDate& date) noexcept {
-  const std::int64_t y = date.year - (date.month <= 2 ? 1 : 0);
-  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const std::int64_t year_of_era = y - era * 400;
-  const std::int64_t m = date.month;
-  const std::int64_t day_of_year = (153 * (m > 2 ? m - 3 : m + 9) + 2) / 5 + date.day - 1;
-  const std::int64_t day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
-  return era * 146097 + day_of_era - 719468;
+  return rv::days_from_civil(date.year, date.month, date.day);
 }
 
 CivilDate civil_from_days(std::int64_t days) noexcept {
-  days += 719468;
-  const std::int64_t era = (days >= 0 ? days : days - 146096) / 146097;
-  const std::int64_t day_of_era = days - era * 146097;
-  const std::int64_t year_of_era =
-      (day_of_era - day_of_era / 1460 + day_of_era / 36524 - day_of_era / 146096) / 365;
-  const std::int64_t day_of_year = day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
-  const std::int64_t mp = (5 * day_of_year + 2) / 153;
-  const std::int64_t day = day_of_year - (153 * mp + 2) / 5 + 1;
-  const std::int64_t month = mp < 10 ? mp + 3 : mp - 9;
-  const std::int64_t year = year_of_era + era * 400 + (month <= 2 ? 1 : 0);
-  return CivilDate{.year = static_cast<int>(year), .month = static_cast<int>(month),
-                   .day = static_cast<int>(day)};
+  const CivilDay d = rv::civil_from_days(days);
+  return CivilDate{.year = static_cast<int>(d.year), .month = d.month, .day = d.day};
 }
 
 std::int64_t unix_ms_from_utc(const CivilDate& date, std::int32_t time_of_day_ms) noexcept {

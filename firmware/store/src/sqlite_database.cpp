@@ -6,21 +6,54 @@
 
 namespace rv::firmware::detail {
 
-Database::Database(const std::filesystem::path& path, bool create, bool read_only, const char* vfs)
-    : path_(path) {
-  const int access =
-      read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
-  const int flags = access | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, vfs);
+namespace {
+
+// RFC 3986 percent-encoding of the characters an SQLite URI path treats specially
+// (https://www.sqlite.org/uri.html, "URI Format"): '%', '?' and '#'.
+std::string uri_path(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (c == '%')
+      out += "%25";
+    else if (c == '?')
+      out += "%3f";
+    else if (c == '#')
+      out += "%23";
+    else
+      out += c;
+  }
+  return out;
+}
+
+// sqlite3_open_v2, or rv::Error naming `path` with SQLite's message.
+sqlite3* open_database(const std::filesystem::path& path, const std::string& name, int flags,
+                       const char* vfs) {
+  sqlite3* db = nullptr;
+  const int rc =
+      sqlite3_open_v2(name.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE, vfs);
   if (rc != SQLITE_OK) {
-    const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-    sqlite3_close(db_);
-    db_ = nullptr;
+    const std::string message = db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    sqlite3_close(db);
     throw Error({.file = path.string()}, "cannot open the session database: " + message);
   }
   // Another process (rigctl reading captures) may hold the lock for a moment.
-  sqlite3_busy_timeout(db_, 2000);
+  sqlite3_busy_timeout(db, 2000);
+  return db;
 }
+
+}  // namespace
+
+Database::Database(const std::filesystem::path& path, bool create, bool read_only, const char* vfs)
+    : path_(path),
+      db_(open_database(path, path.string(),
+                        read_only ? SQLITE_OPEN_READONLY
+                                  : SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0),
+                        vfs)) {}
+
+Database::Database(const std::filesystem::path& path, std::string_view uri_query)
+    : path_(path),
+      db_(open_database(path, "file:" + uri_path(path.string()) + "?" + std::string(uri_query),
+                        SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr)) {}
 
 Database::~Database() {
   sqlite3_close_v2(db_);

@@ -22,6 +22,9 @@ class Database {
   // `vfs`: the SQLite VFS to open with (null: the default; FileSystem::database_vfs).
   Database(const std::filesystem::path& path, bool create, bool read_only = false,
            const char* vfs = nullptr);
+  // Opens `path` read-only as an SQLite URI with `uri_query` ("immutable=1", "mode=ro"): for
+  // SessionReader, which must leave a card's session directory as it found it.
+  Database(const std::filesystem::path& path, std::string_view uri_query);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;

@@ -8,12 +8,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 
 namespace rv::atmosphere {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 void require_range(double value, double lo, double hi, const char* field, const char* unit) {
   if (std::isfinite(value) && value >= lo && value <= hi)
@@ -34,7 +33,7 @@ double kasten_young_1989_air_mass(double apparent_zenith_deg) {
                              .got = fmt::format("{}", apparent_zenith_deg)},
                 "no relative air mass");
   // Kasten & Young (1989), eq. 3 (a = 0.50572, b = 6.07995°, c = 1.6364).
-  return 1.0 / (std::cos(apparent_zenith_deg * kDegToRad) +
+  return 1.0 / (std::cos(apparent_zenith_deg * kRadiansPerDegree) +
                 0.50572 * std::pow(96.07995 - apparent_zenith_deg, -1.6364));
 }
 

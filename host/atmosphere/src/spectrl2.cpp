@@ -12,13 +12,13 @@
 #include <numbers>
 
 #include "rv/atmosphere/air_mass.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "spectrl2_table.hpp"
 
 namespace rv::atmosphere {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kReferencePressurePa = 101300.0;  // P0 = 1013 mb in the report and the code
 constexpr double kOzoneLayerHeightKm = 22.0;       // h_o, eq. 2-10
 constexpr double kEarthRadiusKm = 6370.0;
@@ -110,9 +110,9 @@ Spectrl2Spectra spectrl2(const Spectrl2Input& in) {
   const double air_mass = in.relative_air_mass ? *in.relative_air_mass
                                                : kasten_young_1989_air_mass(in.apparent_zenith_deg);
   out.relative_air_mass = air_mass;
-  const double cos_zenith = std::cos(in.apparent_zenith_deg * kDegToRad);
-  const double cos_incidence = std::max(std::cos(in.incidence_deg * kDegToRad), 0.0);
-  const double cos_tilt = std::cos(in.tilt_deg * kDegToRad);
+  const double cos_zenith = std::cos(in.apparent_zenith_deg * kRadiansPerDegree);
+  const double cos_incidence = std::max(std::cos(in.incidence_deg * kRadiansPerDegree), 0.0);
+  const double cos_tilt = std::cos(in.tilt_deg * kRadiansPerDegree);
 
   // Eq. 2-10, ozone air mass for a layer at h_o = 22 km.
   const double h = kOzoneLayerHeightKm / kEarthRadiusKm;

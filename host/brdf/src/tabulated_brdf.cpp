@@ -10,14 +10,13 @@
 #include "parameter_checks.hpp"
 #include "rv/brdf/hemisphere.hpp"
 #include "rv/brdf/quadrature.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/core/toml_reader.hpp"
 
 namespace rv::brdf {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kGridTolerance_deg = 1e-6;  // a grid angle may differ from i·step by this
 
 std::vector<std::string> split_csv(const std::string& line) {
@@ -242,10 +241,10 @@ TabulatedBrdf::TabulatedBrdf(TabulatedGrid grid, std::string source) : grid_(std
         double sum = 0.0;
         for (std::size_t p = 0; p + 1 < n_phi_; ++p)
           sum += 0.5 * (at(i, o, p, k) + at(i, o, p + 1, k));
-        azimuthal[i] = 2.0 * sum * phi_step_deg_ * kDeg;
+        azimuthal[i] = 2.0 * sum * phi_step_deg_ * kRadiansPerDegree;
       }
       double total = 0.0;
-      const double h = theta_step_deg_ * kDeg;
+      const double h = theta_step_deg_ * kRadiansPerDegree;
       for (std::size_t i = 0; i + 1 < n_theta_; ++i) {
         for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
           const double s = 0.5 * (rule.nodes[q] + 1.0);
@@ -282,13 +281,13 @@ void TabulatedBrdf::evaluate(const Vec3& wi, const Vec3& wo, std::span<double> o
     std::fill(out.begin(), out.end(), 0.0);
     return;
   }
-  const double ti = std::acos(std::min(1.0, wi.z)) / kDeg / theta_step_deg_;
-  const double to = std::acos(std::min(1.0, wo.z)) / kDeg / theta_step_deg_;
+  const double ti = std::acos(std::min(1.0, wi.z)) / kRadiansPerDegree / theta_step_deg_;
+  const double to = std::acos(std::min(1.0, wo.z)) / kRadiansPerDegree / theta_step_deg_;
   const double cross_z = wi.x * wo.y - wi.y * wo.x;
   const double dot_xy = wi.x * wo.x + wi.y * wo.y;
   const double phi =
       (cross_z == 0.0 && dot_xy == 0.0) ? 0.0 : std::atan2(std::abs(cross_z), dot_xy);
-  const double tp = phi / kDeg / phi_step_deg_;
+  const double tp = phi / kRadiansPerDegree / phi_step_deg_;
   auto cell = [](double x, std::size_t n, std::size_t& i) {
     i = std::min(static_cast<std::size_t>(std::max(0.0, x)), n - 2);
     return std::clamp(x - static_cast<double>(i), 0.0, 1.0);
@@ -320,7 +319,7 @@ double TabulatedBrdf::pdf_sr(const Vec3& wi, const Vec3& wo) const {
 
 double TabulatedBrdf::directional_hemispherical_reflectance(double cos_theta,
                                                             std::size_t band) const {
-  const double x = std::acos(std::clamp(cos_theta, 0.0, 1.0)) / kDeg / theta_step_deg_;
+  const double x = std::acos(std::clamp(cos_theta, 0.0, 1.0)) / kRadiansPerDegree / theta_step_deg_;
   const std::size_t o = std::min(static_cast<std::size_t>(x), n_theta_ - 2);
   const double f = std::clamp(x - static_cast<double>(o), 0.0, 1.0);
   return (1.0 - f) * dhr_[o * bands_ + band] + f * dhr_[(o + 1) * bands_ + band];

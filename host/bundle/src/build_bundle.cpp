@@ -8,7 +8,7 @@
 
 #include "rv/bundle/bundle.hpp"
 #include "rv/calib/apply_calibration.hpp"
-#include "rv/calib/mirror/mirror_calibration_json.hpp"
+#include "rv/calib/mirror/mirror_calibration_file.hpp"
 #include "rv/calib/mirror/mirror_orientation.hpp"
 #include "rv/calib/radiometric_json.hpp"
 #include "rv/calib/source_certificate.hpp"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/report/line_plot.hpp"
 #include "rv/sphere/sphere_map.hpp"
@@ -12,7 +13,6 @@
 namespace rv::bundle {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kFirstDeg = 0.05, kLastDeg = 10.0;
 constexpr int kRings = 24;
 
@@ -29,14 +29,14 @@ nlohmann::json sun_profile(const image::RadianceImage& sphere, const Vec3& sun, 
   std::vector<std::vector<double>> sum_measured(nb, std::vector<double>(kRings, 0.0)),
       sum_model(nb, std::vector<double>(kRings, 0.0));
   std::vector<double> n_measured(kRings, 0.0), n_model(kRings, 0.0);
-  const double cos_last = std::cos(kLastDeg * kDeg);
+  const double cos_last = std::cos(kLastDeg * kRadiansPerDegree);
   for (std::size_t y = 0; y < grid.height(); ++y)
     for (std::size_t x = 0; x < grid.width(); ++x) {
       const auto d = grid.direction(x, y);
       const double c = d[0] * sun.x + d[1] * sun.y + d[2] * sun.z;
       if (c < cos_last)
         continue;
-      const double chi_deg = std::acos(std::fmin(1.0, c)) / kDeg;
+      const double chi_deg = std::acos(std::fmin(1.0, c)) / kRadiansPerDegree;
       if (chi_deg < kFirstDeg)
         continue;
       const int k = static_cast<int>(std::floor(kRings * std::log(chi_deg / kFirstDeg) / std::log(kLastDeg / kFirstDeg)));

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "rv/core/civil_calendar.hpp"
+
 namespace rv::bundle {
 
 sun::CivilTime civil_utc_from_ns(std::int64_t utc_ns) {
@@ -14,17 +16,11 @@ sun::CivilTime civil_utc_from_ns(std::int64_t utc_ns) {
     rest_ns += 86'400'000'000'000;
     --days;
   }
-  // Shift the epoch to 0000-03-01 so that leap days fall at the end of each year.
-  const std::int64_t z = days + 719468;
-  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const std::int64_t doe = z - era * 146097;                                   // [0, 146096]
-  const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;  // [0, 399]
-  const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);           // [0, 365]
-  const std::int64_t mp = (5 * doy + 2) / 153;                                // [0, 11], March = 0
+  const CivilDay date = civil_from_days(days);
   sun::CivilTime t;
-  t.day = static_cast<int>(doy - (153 * mp + 2) / 5 + 1);
-  t.month = static_cast<int>(mp < 10 ? mp + 3 : mp - 9);
-  t.year = static_cast<int>(yoe + era * 400 + (t.month <= 2 ? 1 : 0));
+  t.day = date.day;
+  t.month = date.month;
+  t.year = static_cast<int>(date.year);
   t.hour = static_cast<int>(rest_ns / 3'600'000'000'000);
   t.minute = static_cast<int>(rest_ns / 60'000'000'000 % 60);
   t.second = static_cast<double>(rest_ns % 60'000'000'000) * 1e-9;

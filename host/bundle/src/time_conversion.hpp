@@ -1,8 +1,7 @@
 #pragma once
 // UTC nanoseconds since 1970-01-01T00:00:00Z (no leap seconds, as the session stores them)
-// to a civil UTC date and time, and its ISO 8601 text. Days to a civil date by the
-// proleptic Gregorian calendar's 400-year cycle of 146097 days (the era arithmetic of
-// H. Hinnant, "chrono-Compatible Low-Level Date Algorithms", 2013).
+// to a civil UTC date and time, and its ISO 8601 text; days to a civil date by the core's
+// calendar (rv/core/civil_calendar.hpp).
 #include <cstdint>
 #include <string>
 

@@ -6,13 +6,11 @@
 #include <sstream>
 #include <string>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 
 namespace rv::color {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 void require_finite(const char* function, const char* name, double value) {
   if (!std::isfinite(value)) {
@@ -55,7 +53,7 @@ double chroma_weight(double chroma) {
 double hue_degrees(double b, double a_prime) {
   if (b == 0.0 && a_prime == 0.0)
     return 0.0;
-  double h = std::atan2(b, a_prime) * kDegPerRad;
+  double h = std::atan2(b, a_prime) * kDegreesPerRadian;
   if (h < 0.0)
     h += 360.0;
   if (h >= 360.0)
@@ -127,7 +125,7 @@ double delta_e_ciede2000(const Lab& lab1, const Lab& lab2, double kL, double kC,
     }
   }
   const double delta_big_hp =
-      2.0 * std::sqrt(chroma_product) * std::sin(0.5 * delta_hp * kRadPerDeg);
+      2.0 * std::sqrt(chroma_product) * std::sin(0.5 * delta_hp * kRadiansPerDegree);
 
   // Step 3: means, weighting functions, rotation term.
   const double l_mean = 0.5 * (lab1.L + lab2.L);
@@ -145,10 +143,10 @@ double delta_e_ciede2000(const Lab& lab1, const Lab& lab2, double kL, double kC,
       h_mean_p = 0.5 * (h1p + h2p - 360.0);
     }
   }
-  const double t = 1.0 - 0.17 * std::cos((h_mean_p - 30.0) * kRadPerDeg) +
-                   0.24 * std::cos(2.0 * h_mean_p * kRadPerDeg) +
-                   0.32 * std::cos((3.0 * h_mean_p + 6.0) * kRadPerDeg) -
-                   0.20 * std::cos((4.0 * h_mean_p - 63.0) * kRadPerDeg);
+  const double t = 1.0 - 0.17 * std::cos((h_mean_p - 30.0) * kRadiansPerDegree) +
+                   0.24 * std::cos(2.0 * h_mean_p * kRadiansPerDegree) +
+                   0.32 * std::cos((3.0 * h_mean_p + 6.0) * kRadiansPerDegree) -
+                   0.20 * std::cos((4.0 * h_mean_p - 63.0) * kRadiansPerDegree);
   const double hue_offset = (h_mean_p - 275.0) / 25.0;
   const double delta_theta = 30.0 * std::exp(-hue_offset * hue_offset);  // degrees
   const double r_c = 2.0 * chroma_weight(c_mean_p);
@@ -156,7 +154,7 @@ double delta_e_ciede2000(const Lab& lab1, const Lab& lab2, double kL, double kC,
   const double s_l = 1.0 + 0.015 * l_offset_2 / std::sqrt(20.0 + l_offset_2);
   const double s_c = 1.0 + 0.045 * c_mean_p;
   const double s_h = 1.0 + 0.015 * c_mean_p * t;
-  const double r_t = -std::sin(2.0 * delta_theta * kRadPerDeg) * r_c;
+  const double r_t = -std::sin(2.0 * delta_theta * kRadiansPerDegree) * r_c;
 
   const double l_term = delta_lp / (kL * s_l);
   const double c_term = delta_cp / (kC * s_c);

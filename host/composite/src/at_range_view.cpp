@@ -3,34 +3,23 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
+#include "rv/core/json_reader.hpp"
 #include "rv/image/exr_io.hpp"
-#include "rv/image/sidecar.hpp"
 
 namespace rv::composite {
 namespace {
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
-double number(const nlohmann::json& j, const char* key, const fs::path& file) {
-  if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>()))
-    throw Error({.file = file.string(), .field = key, .expected = "a finite number"}, "bad at-range camera model");
-  return j[key].get<double>();
-}
-
-BandNoise band_noise(const nlohmann::json& bands, const char* band, const fs::path& file) {
-  if (!bands.contains(band) || !bands[band].is_object())
-    throw Error({.file = file.string(), .field = std::string("noise.bands.") + band, .expected = "the band's noise model"},
-                "bad at-range noise model");
-  const nlohmann::json& b = bands[band];
-  BandNoise n{.signal_dn_per_radiance = number(b, "signal_dn_per_radiance", file),
-              .shot_dn_per_e = number(b, "shot_dn_per_e", file),
-              .read_variance_dn2 = number(b, "read_variance_dn2", file),
-              .prnu_rel = number(b, "prnu_rel", file)};
+BandNoise band_noise(const JsonReader& bands, const char* band) {
+  const JsonReader b = bands.object(band);
+  BandNoise n{.signal_dn_per_radiance = b.number("signal_dn_per_radiance"),
+              .shot_dn_per_e = b.number("shot_dn_per_e"),
+              .read_variance_dn2 = b.number("read_variance_dn2"),
+              .prnu_rel = b.number("prnu_rel")};
   if (!(n.signal_dn_per_radiance > 0) || n.shot_dn_per_e < 0 || n.read_variance_dn2 < 0 || n.prnu_rel < 0)
-    throw Error({.file = file.string(), .field = std::string("noise.bands.") + band,
-                 .expected = "signal_dn_per_radiance > 0 and non-negative noise terms"},
-                "bad at-range noise model");
+    b.bad("", "signal_dn_per_radiance > 0 and non-negative noise terms");
   return n;
 }
 
@@ -43,7 +32,7 @@ double BandNoise::sigma(double radiance) const noexcept {
 }
 
 Vec3 optical_axis(const CameraPointing& p) {
-  const double az = p.azimuth_deg * kDeg, dep = p.depression_deg * kDeg;
+  const double az = p.azimuth_deg * kRadiansPerDegree, dep = p.depression_deg * kRadiansPerDegree;
   return {std::sin(az) * std::cos(dep), std::cos(az) * std::cos(dep), -std::sin(dep)};
 }
 
@@ -74,47 +63,44 @@ AtRangeView AtRangeView::load(const fs::path& image_file, const fs::path& camera
   v.photo_.invalid_mask() = raw.invalid_mask();
   v.photo_.saturated_mask() = raw.saturated_mask();
 
-  const nlohmann::json cam = image::read_json_file(camera_file);
-  if (cam.value("schema", "") != "rv.camera/1")
-    throw Error({.file = camera_file.string(), .field = "schema", .expected = "rv.camera/1"}, "not an at-range camera model");
-  const double full_width = number(cam, "width_px", camera_file), full_height = number(cam, "height_px", camera_file);
+  const JsonReader cam = JsonReader::parse_file(camera_file, "at-range camera model");
+  cam.expect_schema("schema", "rv.camera/1");
+  const double full_width = cam.number("width_px"), full_height = cam.number("height_px");
   if (!(full_width > 0 && full_height > 0))
-    throw Error({.file = camera_file.string(), .field = "width_px", .expected = "> 0"}, "bad at-range camera model");
+    cam.bad("width_px", "width_px and height_px > 0");
   // The model is in full-resolution photosites with pixel centres at integers (OpenCV); the
   // image has one pixel per 2 × 2 block: x_image = (x_photosite + 0.5) · scale.
   const double sx = static_cast<double>(raw.width()) / full_width, sy = static_cast<double>(raw.height()) / full_height;
-  v.intrinsics_ = {.fx_px = number(cam, "fx_px", camera_file) * sx,
-                   .fy_px = number(cam, "fy_px", camera_file) * sy,
-                   .cx_px = (number(cam, "cx_px", camera_file) + 0.5) * sx,
-                   .cy_px = (number(cam, "cy_px", camera_file) + 0.5) * sy};
+  v.intrinsics_ = {.fx_px = cam.number("fx_px") * sx,
+                   .fy_px = cam.number("fy_px") * sy,
+                   .cx_px = (cam.number("cx_px") + 0.5) * sx,
+                   .cy_px = (cam.number("cy_px") + 0.5) * sy};
   if (!(v.intrinsics_.fx_px > 0 && v.intrinsics_.fy_px > 0))
-    throw Error({.file = camera_file.string(), .field = "fx_px", .expected = "> 0"}, "bad at-range camera model");
-  if (cam.contains("noise") && cam["noise"].is_object()) {
-    const nlohmann::json& bands = cam["noise"]["bands"];
-    std::array<BandNoise, 3> n{band_noise(bands, "R", camera_file), band_noise(bands, "G1", camera_file),
-                               band_noise(bands, "B", camera_file)};
+    cam.bad("fx_px", "fx_px and fy_px > 0");
+  if (const auto noise = cam.optional_object("noise")) {
+    const JsonReader bands = noise->object("bands");
+    std::array<BandNoise, 3> n{band_noise(bands, "R"), band_noise(bands, "G1"),
+                               band_noise(bands, "B")};
     n[1].photosites = 2;  // G is the mean of the block's two green photosites
     v.noise_ = n;
   }
-  if (cam.contains("calibration_uncertainty") && cam["calibration_uncertainty"].is_object()) {
-    const nlohmann::json& rel =
-        cam["calibration_uncertainty"].value("relative_sigma", nlohmann::json::object());
+  if (const auto uncertainty = cam.optional_object("calibration_uncertainty")) {
+    const JsonReader rel = uncertainty->object("relative_sigma");
     std::array<double, 3> sigma{};
     const char* bands[3] = {"R", "G1", "B"};  // G1 and G2 share the green channel's calibration
     for (std::size_t k = 0; k < 3; ++k) {
-      sigma[k] = number(rel, bands[k], camera_file);
+      sigma[k] = rel.number(bands[k]);
       if (!(sigma[k] >= 0))
-        throw Error({.file = camera_file.string(),
-                     .field = std::string("calibration_uncertainty.relative_sigma.") + bands[k],
-                     .expected = ">= 0"},
-                    "bad at-range camera model");
+        rel.bad(bands[k], ">= 0");
     }
     v.calibration_sigma_ = sigma;
   }
   return v;
 }
 
-double AtRangeView::pixels_per_degree() const noexcept { return intrinsics_.fx_px * kDeg; }
+double AtRangeView::pixels_per_degree() const noexcept {
+  return intrinsics_.fx_px * kRadiansPerDegree;
+}
 
 render::PinholeCamera AtRangeView::camera() const {
   return render::PinholeCamera({0, 0, 0}, forward_, {0, 0, 1}, intrinsics_, width(), height());

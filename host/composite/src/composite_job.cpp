@@ -14,7 +14,7 @@
 
 #include "composite_metrics.hpp"
 #include "composite_stages.hpp"
-#include "rv/bundle/bundle.hpp"
+#include "rv/bundle/bundle_reader.hpp"
 #include "rv/composite/at_range_view.hpp"
 #include "rv/composite/atmosphere_fit.hpp"
 #include "rv/composite/compositor.hpp"

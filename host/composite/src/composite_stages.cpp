@@ -8,18 +8,19 @@
 
 #include "rv/composite/atmosphere_fit.hpp"
 #include "rv/composite/region_statistics.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 
 namespace rv::composite {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // L_h for Koschmieder: the map just above the horizon along the camera's azimuth (the sky
 // behind a far horizontal path), averaged over ±2° in azimuth.
 PathModel koschmieder_from_map(double visibility_m, const AtRangeView& view, const render::EnvironmentLight& field) {
   std::vector<double> l(field.band_count()), sum(field.band_count(), 0.0);
   for (int k = -2; k <= 2; ++k) {
-    const double az = (view.pointing().azimuth_deg + k) * kDeg, el = 0.5 * kDeg;
+    const double az = (view.pointing().azimuth_deg + k) * kRadiansPerDegree,
+                 el = 0.5 * kRadiansPerDegree;
     field.radiance({std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)}, l);
     for (std::size_t b = 0; b < l.size(); ++b) sum[b] += l[b] / 5.0;
   }

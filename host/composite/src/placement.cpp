@@ -3,19 +3,20 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/firmware/geodesy/geodesic_range.hpp"
 
 namespace rv::composite {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Placement on_terrain(const AtRangeView& view, double azimuth_deg, double ground_range_m, double depression_m) {
   Placement p;
   p.azimuth_deg = std::fmod(azimuth_deg + 360.0, 360.0);
   p.ground_range_m = ground_range_m;
   p.depression_m = depression_m;
-  p.origin_m = {ground_range_m * std::sin(azimuth_deg * kDeg), ground_range_m * std::cos(azimuth_deg * kDeg),
+  p.origin_m = {ground_range_m * std::sin(azimuth_deg * kRadiansPerDegree),
+                ground_range_m * std::cos(azimuth_deg * kRadiansPerDegree),
                 view.terrain_z_m() - depression_m};
   p.slant_range_m = norm(p.origin_m);
   return p;
@@ -43,7 +44,7 @@ Placement place_at_pixel(const AtRangeView& view, double x, double y, double ran
   if (!(range_m > 0) || !std::isfinite(range_m))
     throw Error({.field = "composite.range_m", .expected = "a finite range > 0 m"}, "bad range");
   const Vec3 d = view.camera().ray_direction(x, y);
-  Placement p = on_terrain(view, std::atan2(d.x, d.y) / kDeg, range_m, depression_m);
+  Placement p = on_terrain(view, std::atan2(d.x, d.y) / kRadiansPerDegree, range_m, depression_m);
   p.method = "pixel";
   p.detail["pixel"] = {x, y};
   // Where that pixel's own ray meets the terrain: a pixel on the terrain at the given range

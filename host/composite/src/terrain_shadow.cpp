@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
 #include "rv/render/exact_irradiance.hpp"
 #include "rv/render/sampling.hpp"
 
@@ -122,35 +123,32 @@ ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamer
   const std::size_t bands = shadow.band_count();
   f.ratio.assign(bands, std::vector<float>(width * height, 1.0f));
   f.sun_visible.assign(width * height, 1.0f);
-  std::atomic<std::size_t> next_row{0};
-  const auto work = [&] {
+  const auto work_row = [&](std::size_t y) {
     std::vector<double> r(bands), sum(bands);
-    for (std::size_t y = next_row++; y < height; y = next_row++)
-      for (std::size_t x = 0; x < width; ++x) {
-        std::fill(sum.begin(), sum.end(), 0.0);
-        double sun_sum = 0;
-        for (std::size_t k = 0; k < rays; ++k) {
-          const double sy = static_cast<double>(y0 + y) + (static_cast<double>(k) + 0.5) / static_cast<double>(rays);
-          const Vec3 d = camera.ray_direction(static_cast<double>(x0 + x) + 0.5, sy);
-          const Vec3 o = camera.position_m();
-          double sun_visible = 1;
-          if (d.z < 0 && o.z > terrain_z_m) {
-            shadow.ratio(o + d * ((terrain_z_m - o.z) / d.z), r, sun_visible);
-          } else {
-            std::fill(r.begin(), r.end(), 1.0);  // above the horizon: no terrain
-          }
-          for (std::size_t b = 0; b < bands; ++b) sum[b] += r[b];
-          sun_sum += sun_visible;
+    for (std::size_t x = 0; x < width; ++x) {
+      std::fill(sum.begin(), sum.end(), 0.0);
+      double sun_sum = 0;
+      for (std::size_t k = 0; k < rays; ++k) {
+        const double sy = static_cast<double>(y0 + y) +
+                          (static_cast<double>(k) + 0.5) / static_cast<double>(rays);
+        const Vec3 d = camera.ray_direction(static_cast<double>(x0 + x) + 0.5, sy);
+        const Vec3 o = camera.position_m();
+        double sun_visible = 1;
+        if (d.z < 0 && o.z > terrain_z_m) {
+          shadow.ratio(o + d * ((terrain_z_m - o.z) / d.z), r, sun_visible);
+        } else {
+          std::fill(r.begin(), r.end(), 1.0);  // above the horizon: no terrain
         }
-        for (std::size_t b = 0; b < bands; ++b) f.ratio[b][y * width + x] = static_cast<float>(sum[b] / double(rays));
-        f.sun_visible[y * width + x] = static_cast<float>(sun_sum / double(rays));
+        for (std::size_t b = 0; b < bands; ++b)
+          sum[b] += r[b];
+        sun_sum += sun_visible;
       }
+      for (std::size_t b = 0; b < bands; ++b)
+        f.ratio[b][y * width + x] = static_cast<float>(sum[b] / double(rays));
+      f.sun_visible[y * width + x] = static_cast<float>(sun_sum / double(rays));
+    }
   };
-  const unsigned n = std::max(1u, threads == 0 ? std::thread::hardware_concurrency() : threads);
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < n; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  parallel_for(height, threads, work_row);  // 0: the CPUs the job was given
   f.minimum.assign(bands, 1.0);
   f.umbra_mean.assign(bands, 0.0);
   for (std::size_t i = 0; i < width * height; ++i) {

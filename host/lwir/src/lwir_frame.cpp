@@ -3,12 +3,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 
 namespace rv::lwir {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double dot(const sphere::Direction& a, const sphere::Direction& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -31,8 +30,9 @@ FrameProjection::FrameProjection(const LwirFrame& f) {
   height_ = static_cast<double>(g.height_px);
   cx_ = g.cx_px.value_or(0.5 * width_);
   cy_ = g.cy_px.value_or(0.5 * height_);
-  focal_px_ = 0.5 * width_ / std::tan(0.5 * g.horizontal_fov_deg * kDeg);
-  const double a = p.azimuth_deg * kDeg, e = p.elevation_deg * kDeg, r = p.roll_deg * kDeg;
+  focal_px_ = 0.5 * width_ / std::tan(0.5 * g.horizontal_fov_deg * kRadiansPerDegree);
+  const double a = p.azimuth_deg * kRadiansPerDegree, e = p.elevation_deg * kRadiansPerDegree,
+               r = p.roll_deg * kRadiansPerDegree;
   forward_ = {std::cos(e) * std::sin(a), std::cos(e) * std::cos(a), std::sin(e)};
   // Unrolled: right is horizontal (defined by the azimuth even when looking straight up) and
   // up = right × forward, so that right × up = −forward (x right, y up, z backwards).

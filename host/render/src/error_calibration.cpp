@@ -12,6 +12,7 @@
 #include "rv/brdf/lambertian.hpp"
 #include "rv/brdf/microfacet_ggx.hpp"
 #include "rv/brdf/sandford_robertson.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/geometry/rigid_transform.hpp"
 #include "rv/geometry/tank_model.hpp"
 #include "rv/render/integrator.hpp"
@@ -22,7 +23,6 @@
 
 namespace rv::render {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kFieldHeight = 64;
 
 // A sky brightening towards the horizon over a darker ground: enough structure that neither
@@ -43,7 +43,7 @@ std::unique_ptr<EnvironmentLight> sky_and_ground(double zenith, double horizon, 
 }
 
 Vec3 sun_direction() {
-  const double z = 40 * kDeg, a = 200 * kDeg;
+  const double z = 40 * kRadiansPerDegree, a = 200 * kRadiansPerDegree;
   return {std::sin(z) * std::sin(a), std::sin(z) * std::cos(a), std::cos(z)};
 }
 
@@ -64,7 +64,8 @@ std::vector<Scene> scenes() {
     auto owned = detail::make_owned_scene(tank(), std::move(coating),
                                           sky_and_ground(0.03, 0.08, 0.02, "R", unit), {"R"},
                                           {unit}, nullptr, placement);
-    owned->scene.groups.front().sun = SunDisk{sun_direction(), 0.2666 * kDeg, {sun_radiance}};
+    owned->scene.groups.front().sun =
+        SunDisk{sun_direction(), 0.2666 * kRadiansPerDegree, {sun_radiance}};
     owned->scene.ray_offset_m = 1e-5;
     out.push_back({std::move(name), std::move(owned)});
   };

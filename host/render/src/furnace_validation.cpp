@@ -5,13 +5,13 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "rv/brdf/lambertian.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/render/integrator.hpp"
 #include "rv/render/validation.hpp"
 #include "validation_scenes.hpp"
 
 namespace rv::render {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 // A field radiance exactly representable in float (the map stores floats), so that R·B is the
 // exact answer and not R·float(B).
 constexpr double kFieldRadiance = 0.8125;
@@ -35,7 +35,8 @@ FurnaceValidation validate_furnace(const FurnaceOptions& options) {
     for (const double angle : {0.0, 45.0, 80.0, 89.0}) {
       // The north face's centre seen from `angle` off its normal, from above.
       const Vec3 target{0.0, 0.5, 1.0};
-      const Vec3 towards_eye{0.0, std::cos(angle * kDeg), std::sin(angle * kDeg)};
+      const Vec3 towards_eye{0.0, std::cos(angle * kRadiansPerDegree),
+                             std::sin(angle * kRadiansPerDegree)};
       const Vec3 eye = target + towards_eye * 10.0;
       const Vec3 d = -towards_eye;
       FurnaceRow row{.reflectance = r, .view_angle_deg = angle, .expected = expected};

@@ -58,21 +58,15 @@ unsigned thread_count(const RenderSettings& settings) {
 
 // Runs body(row) for every row on `threads` threads.
 template <typename Body>
-void parallel_rows(std::size_t rows, unsigned threads, ProgressReporter* progress, std::size_t progress_base,
-                   Body&& body) {
-  std::atomic<std::size_t> next{0};
+void parallel_rows(std::size_t rows, unsigned threads, ProgressReporter* progress,
+                   std::size_t progress_base, Body&& body) {
   std::atomic<std::size_t> done{0};
-  const auto worker = [&] {
-    for (std::size_t row = next++; row < rows; row = next++) {
-      body(row);
-      const std::size_t finished = ++done;
-      if (progress != nullptr && threads == 1) progress->update(progress_base + finished);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& thread : pool) thread.join();
+  parallel_for(rows, threads, [&](std::size_t row) {
+    body(row);
+    const std::size_t finished = ++done;
+    if (progress != nullptr && threads == 1)
+      progress->update(progress_base + finished);
+  });
   if (progress != nullptr) progress->update(progress_base + rows);
 }
 

@@ -6,7 +6,7 @@
 
 #include <unistd.h>
 
-#include "rv/calib/checker_calibration.hpp"
+#include "rv/calib/colour_model.hpp"
 #include "rv/color/color_spaces.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/build_info.hpp"

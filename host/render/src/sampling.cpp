@@ -4,14 +4,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/splitmix64.hpp"
+
 namespace rv::render {
 namespace {
-constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ull;
+constexpr std::uint64_t kGolden = kSplitMix64Gamma;  // rv/core/splitmix64.hpp
 
-std::uint64_t mix(std::uint64_t z) noexcept {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+constexpr std::uint64_t mix(std::uint64_t z) noexcept {
+  return splitmix64_finalizer(z);
 }
 }  // namespace
 
@@ -20,8 +20,7 @@ RandomStream::RandomStream(std::uint64_t pixel, std::uint64_t sample, std::uint6
 
 double RandomStream::uniform() noexcept {
   state_ += kGolden;
-  // The top 53 bits as a double in [0, 1).
-  return static_cast<double>(mix(state_) >> 11) * 0x1.0p-53;
+  return unit_interval(mix(state_));  // [0, 1)
 }
 
 namespace {

@@ -8,7 +8,8 @@
 #include <sstream>
 
 #include "rv/brdf/coating_database.hpp"
-#include "rv/bundle/bundle.hpp"
+#include "rv/bundle/bundle_reader.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/core/data_path.hpp"
 #include "rv/core/error.hpp"
 #include "rv/geometry/coating_map.hpp"
@@ -24,7 +25,6 @@
 namespace rv::render {
 namespace {
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr const char* kLwirBand = "LWIR";
 constexpr const char* kLwirUnit = "W m-2 sr-1";
 constexpr std::size_t kUniformFieldHeight = 32;
@@ -73,44 +73,27 @@ struct BundleFacts {
 // plan_only: the sky map's header is checked, its pixels are neither read nor kept.
 BundleFacts read_bundle_facts(const fs::path& dir, bool plan_only) {
   BundleFacts f;
-  const bundle::BundleSummary summary = plan_only ? bundle::read_bundle(dir, nullptr, bundle::SkyCheck::header)
-                                                  : bundle::read_bundle(dir, &f.sky_map);  // validated
-  const fs::path file = dir / "bundle.json";
-  const nlohmann::json j = image::read_json_file(file);
+  const bundle::BundleSummary summary =
+      plan_only ? bundle::read_bundle(dir, nullptr, bundle::SkyCheck::header)
+                : bundle::read_bundle(dir, &f.sky_map);  // validated
   f.bands = summary.bands;
   f.sky = summary.sky;
   f.sun_zenith_deg = summary.sun_zenith_deg;
-  const double z = summary.sun_zenith_deg * kDeg, a = summary.sun_azimuth_deg * kDeg;
+  const double z = summary.sun_zenith_deg * kRadiansPerDegree,
+               a = summary.sun_azimuth_deg * kRadiansPerDegree;
   f.sun_direction = {std::sin(z) * std::sin(a), std::sin(z) * std::cos(a), std::cos(z)};
-  for (const auto& band : j.at("bands")) {
+  for (std::size_t k = 0; k < summary.bands.size(); ++k) {
     brdf::BandSpec spec;
-    spec.name = band.at("name").get<std::string>();
-    spec.weight_wavelength_nm = band.at("spectral_response").at("wavelength_nm").get<std::vector<double>>();
-    spec.weight = band.at("spectral_response").at("response").get<std::vector<double>>();
+    spec.name = summary.bands[k];
+    spec.weight_wavelength_nm = summary.responses[k].wavelength_nm;
+    spec.weight = summary.responses[k].response;
     spec.lower_nm = spec.weight_wavelength_nm.front();
     spec.upper_nm = spec.weight_wavelength_nm.back();
     f.specs.push_back(std::move(spec));
   }
-  // The disk the sky fill painted (docs/formats/sky-fill-report.md): closure.sky_fill.sun.
-  const nlohmann::json* sun = nullptr;
-  if (j.contains("closure") && j["closure"].contains("sky_fill") && j["closure"]["sky_fill"].is_object() &&
-      j["closure"]["sky_fill"].contains("sun") && j["closure"]["sky_fill"]["sun"].is_object())
-    sun = &j["closure"]["sky_fill"]["sun"];
-  if (sun != nullptr && sun->contains("angular_radius_deg") && sun->contains("bands")) {
-    f.sun_radius_deg = sun->at("angular_radius_deg").get<double>();
-    for (const auto& name : f.bands) {
-      const auto& b = sun->at("bands");
-      if (!b.contains(name) || !b[name].contains("mean_radiance"))
-        throw Error({.file = file.string(), .field = "closure.sky_fill.sun.bands." + name + ".mean_radiance",
-                     .expected = "the disk's radiance", .got = "missing"},
-                    "incomplete bundle");
-      const double value = b[name]["mean_radiance"].get<double>();
-      if (!std::isfinite(value) || value < 0)
-        throw Error({.file = file.string(), .field = "closure.sky_fill.sun.bands." + name + ".mean_radiance",
-                     .expected = "a finite radiance >= 0"},
-                    "bad bundle");
-      f.sun_radiance.push_back(value);
-    }
+  if (summary.filled_sun) {
+    f.sun_radius_deg = summary.filled_sun->angular_radius_deg;
+    f.sun_radiance = summary.filled_sun->mean_radiance;
   }
   return f;
 }
@@ -471,7 +454,7 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   if (!visible.empty()) {
     image::RadianceImage sky = std::move(bundle.sky_map);
     if (analytic_sun) {
-      SunDisk disk{bundle.sun_direction, *bundle.sun_radius_deg * kDeg, {}};
+      SunDisk disk{bundle.sun_direction, *bundle.sun_radius_deg * kRadiansPerDegree, {}};
       for (const std::size_t i : visible) disk.radiance.push_back(bundle.sun_radiance[i]);
       const SunRemoval removal = remove_sun_disk(sky, visible_names, disk);
       s.facts["sun"]["bundle_disk_radiance"] = disk.radiance;

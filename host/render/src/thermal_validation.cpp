@@ -7,15 +7,15 @@
 #include "rv/brdf/lambertian.hpp"
 #include "rv/brdf/microfacet_ggx.hpp"
 #include "rv/brdf/quadrature.hpp"
-#include "rv/render/sampling.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/render/integrator.hpp"
+#include "rv/render/sampling.hpp"
 #include "rv/render/validation.hpp"
 #include "rv/thermal/planck.hpp"
 #include "validation_scenes.hpp"
 
 namespace rv::render {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kFieldHeight = 32;  // the horizon is a row boundary
 constexpr double kCameraElevationDeg = 10.0;
 
@@ -101,8 +101,10 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
   const auto specular = std::make_shared<const brdf::MicrofacetGgxBrdf>(brdf::GgxParameters{.alpha = {kAlpha}, .n = {1.5}});
   double glacis_diffuse = 0, glacis_specular = 0, wall_diffuse = 0, wall_specular = 0;
   for (const Case& c : cases) {
-    const Vec3 normal{0.0, std::cos(c.normal_elevation_deg * kDeg), std::sin(c.normal_elevation_deg * kDeg)};
-    const Vec3 towards_eye{0.0, std::cos(kCameraElevationDeg * kDeg), std::sin(kCameraElevationDeg * kDeg)};
+    const Vec3 normal{0.0, std::cos(c.normal_elevation_deg * kRadiansPerDegree),
+                      std::sin(c.normal_elevation_deg * kRadiansPerDegree)};
+    const Vec3 towards_eye{0.0, std::cos(kCameraElevationDeg * kRadiansPerDegree),
+                           std::sin(kCameraElevationDeg * kRadiansPerDegree)};
     const double cos_view = dot(towards_eye, normal);
     // The specular coating first; the diffuse one gets the same emissivity at this view
     // angle, so that the two differ only in where they look for the reflected field.
@@ -117,15 +119,20 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
                                             two_temperature_field(band, c.sky_k, c.ground_k), {"LWIR"},
                                             {"W m-2 sr-1"}, std::move(emission));
       const Vec3 eye = Vec3{0, 0, 1} + towards_eye * 20.0;
-      ThermalRow row{.coating = coating_name, .facet = c.facet, .physical_k = c.physical_k, .sky_k = c.sky_k,
-                     .ground_k = c.ground_k, .view_angle_deg = std::acos(cos_view) / kDeg};
+      ThermalRow row{.coating = coating_name,
+                     .facet = c.facet,
+                     .physical_k = c.physical_k,
+                     .sky_k = c.sky_k,
+                     .ground_k = c.ground_k,
+                     .view_angle_deg = std::acos(cos_view) / kRadiansPerDegree};
       const brdf::Brdf& brdf = *owned->coating;
       row.emissivity = brdf.directional_emissivity(cos_view, 0);
       // The reflected field, independently of the integrator: ρ_sky B(T_sky) + ρ_ground B(T_ground).
       double reflected = 0;
       if (coating_name == "diffuse") {
-        row.sky_share = (1.0 + std::sin(c.normal_elevation_deg * kDeg)) / 2.0;
-        const double f_sky = (1.0 + std::sin(c.normal_elevation_deg * kDeg)) / 2.0;  // view factor to the sky
+        row.sky_share = (1.0 + std::sin(c.normal_elevation_deg * kRadiansPerDegree)) / 2.0;
+        const double f_sky = (1.0 + std::sin(c.normal_elevation_deg * kRadiansPerDegree)) /
+                             2.0;  // view factor to the sky
         reflected = specular_dhr * (f_sky * stored(band, c.sky_k) + (1.0 - f_sky) * stored(band, c.ground_k));
       } else {
         // GGX has long tails: part of a narrow lobe still reaches across the horizon.

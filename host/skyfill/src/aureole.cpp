@@ -5,12 +5,11 @@
 #include <numbers>
 #include <string>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 
 namespace rv::skyfill {
-namespace {
-constexpr double kOneDegreeRad = std::numbers::pi / 180.0;
-}
+namespace {}
 
 AureoleFit::AureoleFit(const std::vector<AureoleSample>& samples, double disk_radius_rad,
                        std::size_t min_samples)
@@ -31,7 +30,7 @@ AureoleFit::AureoleFit(const std::vector<AureoleSample>& samples, double disk_ra
     if (!(chi > 0.0) || !std::isfinite(chi) || samples[i].radiance.size() != bands)
       throw Error({.field = "aureole ring", .expected = "positive angles, one radiance per band"},
                   "bad aureole sample");
-    x[i] = std::log(chi / kOneDegreeRad);
+    x[i] = std::log(chi / kRadiansPerDegree);
     x_mean_ += x[i] / n;
     min_angle_rad_ = std::min(min_angle_rad_, chi);
     max_angle_rad_ = std::max(max_angle_rad_, chi);
@@ -76,12 +75,12 @@ AureoleFit::AureoleFit(const std::vector<AureoleSample>& samples, double disk_ra
 
 double AureoleFit::radiance(std::size_t band, double chi) const {
   const auto& f = fits_.at(band);
-  return f.amplitude * std::pow(std::max(chi, disk_radius_rad_) / kOneDegreeRad, -f.exponent);
+  return f.amplitude * std::pow(std::max(chi, disk_radius_rad_) / kRadiansPerDegree, -f.exponent);
 }
 
 double AureoleFit::relative_sigma(std::size_t band, double chi) const {
   const auto& f = fits_.at(band);
-  const double x = std::log(std::max(chi, disk_radius_rad_) / kOneDegreeRad);
+  const double x = std::log(std::max(chi, disk_radius_rad_) / kRadiansPerDegree);
   const double prediction =
       f.rms_log * f.rms_log *
       (1.0 / static_cast<double>(count_) + (x - x_mean_) * (x - x_mean_) / sxx_);

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/sphere/sphere_map.hpp"
 
 namespace rv::skyfill {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kQuadraticTerms = 6;
 constexpr std::size_t kMinRingPerTerm = 3;
 
@@ -194,9 +194,10 @@ BlindSpotFill fill_blind_spot(image::RadianceImage& map, const sphere::LatLongGr
       radius = std::max(
           radius, std::acos(std::clamp(dot3(centre, grid.direction(p % w, p / w)), -1.0, 1.0)));
     radius += 0.5 * pixel_rad;
-    result.radius_deg = radius / kDeg;
-    result.centre_elevation_deg = std::asin(std::clamp(centre[2], -1.0, 1.0)) / kDeg;
-    result.centre_azimuth_deg = std::fmod(std::atan2(centre[0], centre[1]) / kDeg + 360.0, 360.0);
+    result.radius_deg = radius / kRadiansPerDegree;
+    result.centre_elevation_deg = std::asin(std::clamp(centre[2], -1.0, 1.0)) / kRadiansPerDegree;
+    result.centre_azimuth_deg =
+        std::fmod(std::atan2(centre[0], centre[1]) / kRadiansPerDegree + 360.0, 360.0);
   } else {
     result.radius_deg = 180.0;
   }
@@ -208,8 +209,9 @@ BlindSpotFill fill_blind_spot(image::RadianceImage& map, const sphere::LatLongGr
   }
 
   // Ring of measured sky pixels around the hole.
-  const double radius = result.radius_deg * kDeg;
-  const double outer = radius + std::max(options.ring_width_deg * kDeg, 3.0 * pixel_rad);
+  const double radius = result.radius_deg * kRadiansPerDegree;
+  const double outer =
+      radius + std::max(options.ring_width_deg * kRadiansPerDegree, 3.0 * pixel_rad);
   // Tangent basis at the centre.
   const Direction helper = std::abs(centre[2]) < 0.9 ? Direction{0, 0, 1} : Direction{1, 0, 0};
   Direction e1{helper[1] * centre[2] - helper[2] * centre[1],

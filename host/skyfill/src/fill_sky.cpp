@@ -18,6 +18,7 @@
 
 #include "closure.hpp"
 #include "rv/atmosphere/spectrl2.hpp"
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/skyfill/aureole.hpp"
 #include "rv/skyfill/blind_spot.hpp"
@@ -29,8 +30,6 @@
 
 namespace rv::skyfill {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::vector<spectral::Band> bands_in_map_order(const image::RadianceImage& map,
                                                const std::vector<spectral::Band>& given) {
@@ -201,7 +200,8 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
     saturated_count += map.is_saturated(p) ? 1U : 0U;
   }
   const Vec3 sun = normalized(inputs.sun.direction_enu);
-  const double radius = sun::sun_angular_radius_deg(inputs.sun.earth_sun_distance_au) * kDeg;
+  const double radius =
+      sun::sun_angular_radius_deg(inputs.sun.earth_sun_distance_au) * kRadiansPerDegree;
   const bool sun_up = inputs.sun.apparent_zenith_deg < 90.0;
   detail::SunRegion region;
   std::string no_sun_reason;
@@ -209,7 +209,8 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
     no_sun_reason = "the sun is below the horizon (apparent zenith " +
                     std::to_string(inputs.sun.apparent_zenith_deg) + " deg): no disk or aureole";
   } else {
-    region = detail::find_sun_region(grid, fillable, sun, radius, opt.aureole_max_deg * kDeg);
+    region = detail::find_sun_region(grid, fillable, sun, radius,
+                                     opt.aureole_max_deg * kRadiansPerDegree);
     if (region.disk_pixels_fillable == 0)
       no_sun_reason = region.disk_pixels == 0
                           ? "the sun's disk falls on no sky pixel"
@@ -230,7 +231,8 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
   if (sun_fill) {
     const double pixel = std::numbers::pi / static_cast<double>(grid.height());
     const double inner = std::max(region.edge_rad, radius);
-    const double outer = inner + std::max(opt.aureole_ring_width_deg * kDeg, 3.0 * pixel);
+    const double outer =
+        inner + std::max(opt.aureole_ring_width_deg * kRadiansPerDegree, 3.0 * pixel);
     std::vector<AureoleSample> samples;
     for (std::size_t p = 0; p < grid.pixel_count(); ++p) {
       if (!known[p] || !is_sky_row(grid, p / w))
@@ -248,8 +250,8 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
         samples.push_back(std::move(s));
     }
     aureole_json = {{"law", "power law in scattering angle, L = A (chi / 1 deg)^-n"},
-                    {"ring_inner_deg", inner / kDeg},
-                    {"ring_outer_deg", outer / kDeg},
+                    {"ring_inner_deg", inner / kRadiansPerDegree},
+                    {"ring_outer_deg", outer / kRadiansPerDegree},
                     {"ring_pixels", samples.size()}};
     try {
       aureole.emplace(samples, radius);
@@ -360,7 +362,7 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
                                : 1.0;
       beam = band_averages(dni, bands);
       for (double& v : beam)
-        v *= scale * std::cos(inputs.sun.apparent_zenith_deg * kDeg);
+        v *= scale * std::cos(inputs.sun.apparent_zenith_deg * kRadiansPerDegree);
     }
     band_albedo.assign(nb, 0.0);
     double mean = 0;
@@ -445,7 +447,7 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
       {"direction_enu", {sun.x, sun.y, sun.z}},
       {"apparent_zenith_deg", inputs.sun.apparent_zenith_deg},
       {"earth_sun_distance_au", inputs.sun.earth_sun_distance_au},
-      {"angular_radius_deg", radius / kDeg},
+      {"angular_radius_deg", radius / kRadiansPerDegree},
       {"solid_angle_sr", disk_solid_angle_sr(radius)},
       {"limb_darkening", "Hestroffer & Magnan (1998), I(mu)/I(1) = mu^alpha(lambda)"}};
   std::vector<double> model_dni(nb, 0.0), model_diffuse(nb, 0.0), model_ghi(nb, 0.0);
@@ -473,7 +475,7 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
     model_dni = band_averages(dni, bands);
     dni_used = dni;
     model_diffuse = band_averages(diffuse, bands);
-    const double cos_zenith = std::cos(inputs.sun.apparent_zenith_deg * kDeg);
+    const double cos_zenith = std::cos(inputs.sun.apparent_zenith_deg * kRadiansPerDegree);
     for (std::size_t b = 0; b < nb; ++b)
       model_ghi[b] = model_dni[b] * cos_zenith + model_diffuse[b];
     if (!inputs.met.pyrheliometer_dni_w_m2) {
@@ -562,7 +564,7 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
   // --- 7. closure -------------------------------------------------------------------------
   detail::ClosureModel closure_model{
       model_dni, model_diffuse, model_ghi,
-      sun_up ? std::cos(inputs.sun.apparent_zenith_deg * kDeg) : 0.0};
+      sun_up ? std::cos(inputs.sun.apparent_zenith_deg * kRadiansPerDegree) : 0.0};
   j["closure"] = detail::closure_json(map, closure_model, sun_fill ? &direct_h : nullptr, report);
   stage("closure", true,
         sun_up ? "filled sphere against SPECTRL2"

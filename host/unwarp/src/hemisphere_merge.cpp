@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/sphere/sphere_map.hpp"
 #include "rv/unwarp/resample.hpp"
@@ -11,8 +12,6 @@
 
 namespace rv::unwarp {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 bool measured(const image::RadianceImage& m, std::size_t p) {
   return sphere::provenance_at(m, p) == sphere::Provenance::measured;
@@ -66,7 +65,7 @@ image::RadianceImage merge_hemispheres(const image::RadianceImage& sky, const st
   std::vector<std::size_t> diff_n(nb, 0);
   const double delta = options.seam_half_width_deg;
   for (std::size_t y = 0; y < grid.height(); ++y) {
-    const double e_deg = grid.elevation_rad(y) / kDeg;
+    const double e_deg = grid.elevation_rad(y) / kRadiansPerDegree;
     const double w_sky_nominal = std::clamp((e_deg + delta) / (2.0 * delta), 0.0, 1.0);
     for (std::size_t x = 0; x < cols; ++x) {
       const std::size_t p = y * cols + x;

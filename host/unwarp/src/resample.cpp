@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
 #include "rv/sphere/sphere_map.hpp"
 
 namespace rv::unwarp {
@@ -47,19 +48,10 @@ inline bool taps_at(double u, double v, const ChannelSampling& s, std::size_t w,
   return true;
 }
 
+// The core's parallel-for over rows; `threads` 0 means one, as the callers have always had it.
 template <class F>
 void parallel_rows(std::size_t rows, unsigned threads, F&& body) {
-  const unsigned workers = std::max(1U, threads);
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < workers; ++t)
-    pool.emplace_back([&, t] {
-      for (std::size_t y = t; y < rows; y += workers)
-        body(y);
-    });
-  for (std::size_t y = 0; y < rows; y += workers)
-    body(y);
-  for (auto& t : pool)
-    t.join();
+  parallel_for(rows, std::max(1U, threads), std::forward<F>(body));
 }
 
 std::array<std::size_t, 2> cfa_position(const std::string& pattern, char colour, int which) {

@@ -8,14 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
-#include "rv/firmware/sha256.hpp"
+#include "rv/core/parallel_for.hpp"
+#include "rv/core/sha256.hpp"
 
 namespace rv::unwarp {
 namespace {
 
 using calib::mirror::Direction3;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Error bad_option(const std::string& field, const std::string& expected, const std::string& got) {
   return Error({.field = field, .expected = expected, .got = got}, "invalid unwarp option");
@@ -46,16 +47,16 @@ class Sampler {
         width_(width),
         height_(height),
         options_(options),
-        cos_rim_(std::cos((options.rim_zenith_deg - options.rim_margin_deg) * kDeg)),
-        cos_blind_(std::cos(options.blind_spot_deg * kDeg)) {
+        cos_rim_(std::cos((options.rim_zenith_deg - options.rim_margin_deg) * kRadiansPerDegree)),
+        cos_blind_(std::cos(options.blind_spot_deg * kRadiansPerDegree)) {
     // The mount azimuths are world azimuths in the nominal orientation: turn them into the
     // unified frame's azimuth about its axis once, with the nominal orientation of the role.
     const auto nominal = calib::mirror::nominal_orientation(orientation.role);
     for (const MountWedge& m : options.mounts) {
-      const double az = m.azimuth_deg * kDeg;
+      const double az = m.azimuth_deg * kRadiansPerDegree;
       const Direction3 w{std::sin(az), std::cos(az), 0.0};  // horizontal, towards the strut
       const Direction3 u = calib::mirror::world_to_unified(nominal, w);
-      mount_axis_deg_.push_back(std::atan2(u.y, u.x) / kDeg);
+      mount_axis_deg_.push_back(std::atan2(u.y, u.x) / kRadiansPerDegree);
     }
   }
 
@@ -67,7 +68,7 @@ class Sampler {
     if (d.z < cos_rim_)
       return {MapCategory::beyond_rim};
     if (!mount_axis_deg_.empty()) {
-      const double az = std::atan2(d.y, d.x) / kDeg;
+      const double az = std::atan2(d.y, d.x) / kRadiansPerDegree;
       for (std::size_t k = 0; k < mount_axis_deg_.size(); ++k)
         if (std::abs(wrap_deg(az - mount_axis_deg_[k])) <= options_.mounts[k].half_width_deg)
           return {MapCategory::mount};
@@ -182,24 +183,25 @@ double UnwarpMap::solid_angle_sr(MapCategory c) const {
 std::string unwarp_map_key(const calib::mirror::UnifiedIntrinsics& i,
                            const calib::mirror::MirrorOrientation& o, int w, int h,
                            const UnwarpMapOptions& opt) {
-  nlohmann::json j{{"version", 1},
-                   {"intrinsics", {i.xi, i.gamma1_px, i.gamma2_px, i.u0_px, i.v0_px, i.skew, i.k1,
-                                   i.k2, i.p1, i.p2}},
-                   {"orientation", o.world_to_camera},
-                   {"role", calib::mirror::to_string(o.role)},
-                   {"frame", {w, h}},
-                   {"height", opt.height},
-                   {"supersample", opt.supersample},
-                   {"rim", {opt.rim_zenith_deg, opt.rim_margin_deg}},
-                   {"blind_spot_deg", opt.blind_spot_deg},
-                   {"frame_margin_px", opt.frame_margin_px},
-                   {"mounts", nlohmann::json::array()},
-                   {"frame_mask", firmware::sha256_hex(std::string_view(
-                                      reinterpret_cast<const char*>(opt.frame_mask.data()),
-                                      opt.frame_mask.size()))}};
+  nlohmann::json j{
+      {"version", 1},
+      {"intrinsics",
+       {i.xi, i.gamma1_px, i.gamma2_px, i.u0_px, i.v0_px, i.skew, i.k1, i.k2, i.p1, i.p2}},
+      {"orientation", o.world_to_camera},
+      {"role", calib::mirror::to_string(o.role)},
+      {"frame", {w, h}},
+      {"height", opt.height},
+      {"supersample", opt.supersample},
+      {"rim", {opt.rim_zenith_deg, opt.rim_margin_deg}},
+      {"blind_spot_deg", opt.blind_spot_deg},
+      {"frame_margin_px", opt.frame_margin_px},
+      {"mounts", nlohmann::json::array()},
+      {"frame_mask",
+       rv::sha256_hex(std::string_view(reinterpret_cast<const char*>(opt.frame_mask.data()),
+                                       opt.frame_mask.size()))}};
   for (const MountWedge& m : opt.mounts)
     j["mounts"].push_back({m.azimuth_deg, m.half_width_deg});
-  return firmware::sha256_hex(j.dump());
+  return rv::sha256_hex(j.dump());
 }
 
 UnwarpMap build_unwarp_map(const calib::mirror::UnifiedIntrinsics& intrinsics,
@@ -224,8 +226,8 @@ UnwarpMap build_unwarp_map(const calib::mirror::UnifiedIntrinsics& intrinsics,
   const std::size_t rows = map.grid.height(), cols = map.grid.width();
   std::vector<double> spacing(rows, 0.0);
 
-  const auto do_rows = [&](std::size_t first, std::size_t step) {
-    for (std::size_t y = first; y < rows; y += step) {
+  const auto do_row = [&](std::size_t y) {
+    {
       const double s_top = std::sin(map.grid.elevation_top_rad(y));
       const double s_bottom = std::sin(map.grid.elevation_bottom_rad(y));
       for (std::size_t x = 0; x < cols; ++x) {
@@ -272,13 +274,7 @@ UnwarpMap build_unwarp_map(const calib::mirror::UnifiedIntrinsics& intrinsics,
       }
     }
   };
-  const unsigned workers = std::max(1U, threads);
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < workers; ++t)
-    pool.emplace_back(do_rows, t, workers);
-  do_rows(0, workers);
-  for (auto& t : pool)
-    t.join();
+  parallel_for(rows, std::max(1U, threads), do_row);
   map.max_sample_spacing_px = *std::max_element(spacing.begin(), spacing.end());
   return map;
 }

@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "rv/firmware/sensors/gpsd_json.hpp"
-#include "rv/firmware/sensors/line_splitter.hpp"
 #include "rv/firmware/sensors/nmea_reader.hpp"
 #include "rv/firmware/sensors/wxt_parser.hpp"
+#include "rv/firmware/transport/line_splitter.hpp"
 #include "sensor_test_support.hpp"
 
 using namespace rv::firmware::sensors;
+using rv::firmware::transport::LineSplitter;
 
 namespace {
 
@@ -127,12 +128,18 @@ TEST_CASE("truncated lines are rejected, the line after them decodes") {
 }
 
 TEST_CASE("a 10 kB line is rejected as too long without holding 10 kB") {
+  // Through the transport's splitter (the one rigd uses) the line is dropped and counted
+  // there, holding at most its limit; the reader, handed such a line directly, rejects it
+  // as too long. Either way the epoch after it decodes.
   Nmea n;
-  n.stream("$GPGGA," + std::string(10'240, '1') + "*00\r\n");
+  const std::string long_line = "$GPGGA," + std::string(10'240, '1') + "*00";
+  n.stream(long_line + "\r\n");
+  CHECK(n.splitter.overlong_lines() == 1);
+  CHECK(n.splitter.pending_bytes() == 0);
+  CHECK(n.reader.feed_line(long_line, n.t += 100'000'000) == LineOutcome::rejected);
+  CHECK(n.reader.counters().rejected_for(RejectReason::too_long) == 1);
   n.stream(good_epoch);
   n.reader.flush();
-  CHECK(n.reader.counters().rejected_for(RejectReason::too_long) == 1);
-  CHECK(n.splitter.overlong_lines() == 1);
   CHECK(n.fixes.size() == 1);
   WxtParser wxt([](const MetSample&) {});
   CHECK(wxt.feed_line("0R0," + std::string(10'240, 'x'), 0) == LineOutcome::rejected);

@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "rv/firmware/sensors/line_splitter.hpp"
 #include "rv/firmware/sensors/nmea_fields.hpp"
 #include "rv/firmware/sensors/nmea_sentence.hpp"
 #include "rv/firmware/sensors/utc_time.hpp"
@@ -176,23 +175,4 @@ TEST_CASE("UTC conversions agree with known epochs") {
   CHECK_FALSE(parse_iso8601_utc_ms("2014-02-30T03:07:19Z"));
   CHECK_FALSE(parse_iso8601_utc_ms("2014-12-31T03:07:19.2x5Z"));
   CHECK(format_iso8601_utc_ms(1'419'995'239'250) == "2014-12-31T03:07:19.250Z");
-}
-
-TEST_CASE("the line splitter bounds overlong lines and strips CR") {
-  LineSplitter splitter(16);
-  std::vector<std::string> lines;
-  const auto sink = [&](std::string_view line) { lines.emplace_back(line); };
-  splitter.feed("$A*00\r\n$B", sink);
-  splitter.feed("*00\n" + std::string(100, 'x') + "\nlast", sink);
-  REQUIRE(lines.size() == 3);
-  CHECK(lines[0] == "$A*00");
-  CHECK(lines[1] == "$B*00");
-  CHECK(lines[2].size() == 17);  // limit + 1: the parser sees it is too long
-  CHECK(splitter.overlong_lines() == 1);
-  CHECK(splitter.discarded_bytes() == 83);
-  CHECK(splitter.pending() == "last");
-  // Noise without any LF never grows the buffer past the limit.
-  splitter.clear();
-  splitter.feed(std::string(100000, '\x55'), sink);
-  CHECK(splitter.pending().size() == 17);
 }

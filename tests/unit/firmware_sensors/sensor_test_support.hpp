@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "rv/firmware/sensors/line_splitter.hpp"
+#include "rv/firmware/transport/line_splitter.hpp"
 
 namespace rv::firmware::sensors::test {
 
@@ -29,7 +29,7 @@ inline constexpr std::int64_t line_interval_ns = 100'000'000;
 // Feeds every line that is not a gpsd log comment ('#') to feed(line, monotonic_ns).
 template <typename Feed>
 void replay(std::string_view log, Feed&& feed) {
-  LineSplitter splitter(4096);
+  rv::firmware::transport::LineSplitter splitter(4096);
   std::int64_t monotonic_ns = 0;
   splitter.feed(log, [&](std::string_view line) {
     if (!line.empty() && line.front() == '#') return;

@@ -89,7 +89,9 @@ TEST_CASE("drop_partial forgets an unfinished line after the stream broke") {
   std::vector<std::string> lines;
   const auto sink = [&](std::string_view line) { lines.emplace_back(line); };
   splitter.feed("$GPGGA,half", sink);
+  CHECK(splitter.pending() == "$GPGGA,half");  // what a reader flushes at end of stream
   CHECK(splitter.drop_partial());
+  CHECK(splitter.pending().empty());
   CHECK_FALSE(splitter.drop_partial());
   splitter.feed("$GPRMC,whole\n", sink);
   CHECK(lines == std::vector<std::string>{"$GPRMC,whole"});

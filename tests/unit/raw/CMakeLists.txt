@@ -16,7 +16,7 @@ target_include_directories(rv_test_raw PRIVATE ${PROJECT_SOURCE_DIR}/host/raw/sr
 set(RV_SHARED_RAW_DIR "${PROJECT_SOURCE_DIR}/../shared/data/raw" CACHE PATH
     "Real raw files for the decoder tests (../shared/data/raw)")
 rv_add_test_suite(rv_test_raw_decode
-  SOURCES raw_decoder_test.cpp raw_decoder_rejects_test.cpp isolated_decode_test.cpp
+  SOURCES raw_decoder_test.cpp raw_decoder_rejects_test.cpp isolated_decode_test.cpp raw_series_test.cpp
           decoded_image_test.cpp raw_identity_test.cpp
   LIBS rv_raw rv_image)
 if(EXISTS "${RV_SHARED_RAW_DIR}/canon-powershot-s40.crw")

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
 #include "rv/sim/aluminium_reflectance.hpp"
 #include "rv/sim/cfa_layout.hpp"
 #include "rv/sim/channel_conversion.hpp"
@@ -87,23 +88,10 @@ void check_components(const Field& world) {
 template <class Body>
 RenderStats run_rows(std::size_t height, unsigned threads, Body body) {
   const auto start = std::chrono::steady_clock::now();
-  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(height)));
-  std::vector<RenderStats> partial(threads);
-  std::vector<std::thread> workers;
-  std::vector<std::exception_ptr> errors(threads);
-  for (unsigned t = 0; t < threads; ++t) {
-    workers.emplace_back([&, t] {
-      try {
-        body(height * t / threads, height * (t + 1) / threads, partial[t]);
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-    });
-  }
-  for (auto& w : workers) w.join();
-  for (auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  // One row at a time through the core's parallel-for (its stats per row: integer counts, so
+  // the sums do not depend on the thread count either).
+  std::vector<RenderStats> partial(height);
+  parallel_for(height, std::max(1u, threads), [&](std::size_t y) { body(y, y + 1, partial[y]); });
   RenderStats total;
   for (const auto& p : partial) {
     total.rays += p.rays;

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <string>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/sim/at_range_scene.hpp"
 #include "rv/spectral/spectral_library.hpp"
@@ -12,7 +13,6 @@ namespace rv::sim {
 namespace {
 
 constexpr double kMm = 1e-3;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 const firmware::CameraOptics& optics_of(const firmware::CameraConfig& camera,
                                         const std::string& rig_file) {
@@ -64,8 +64,8 @@ MirrorView mirror_view_for(const firmware::CameraConfig& camera,
   spec.occluder_radius_m = sim.occluder_radius_mm * kMm;
   spec.misalignment = {.decentre_x_m = sim.decentre_x_mm * kMm,
                        .decentre_y_m = sim.decentre_y_mm * kMm,
-                       .tilt_x_rad = sim.tilt_x_deg * kDeg,
-                       .tilt_y_rad = sim.tilt_y_deg * kDeg};
+                       .tilt_x_rad = sim.tilt_x_deg * kRadiansPerDegree,
+                       .tilt_y_rad = sim.tilt_y_deg * kRadiansPerDegree};
   MirrorView view = make_mirror_view(spec);
   if (sim.mount_arm_radius_mm > 0.0) {
     // The strut that holds the camera over the mirror: a rod on the east side, from beside
@@ -133,7 +133,7 @@ VirtualRig make_virtual_rig(const firmware::RigConfig& config) {
   // The at-range camera at the rig origin looking north (+y), tilted down by the at-range
   // scene's depression so that its targets and the horizon are in the frame: camera x
   // (right) = east, z (forward) = north pitched down by δ, y (down) = z × x.
-  const double depression_rad = kAtRangeDepressionDeg * kDeg;
+  const double depression_rad = kAtRangeDepressionDeg * kRadiansPerDegree;
   rig.range_camera = camera_intrinsics(rig.range.config, rig_file);
   rig.range_camera.position_m = {0.0, 0.0, 0.0};
   rig.range_camera.orientation = Rotation::from_columns(

@@ -4,22 +4,13 @@
 #include <string>
 
 #include "rv/core/error.hpp"
+#include "rv/core/splitmix64.hpp"
 
 namespace rv::sim {
 namespace {
 
-// SplitMix64 (Steele, Lea & Flood 2014; constants of S. Vigna's splitmix64.c).
-constexpr std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// The top 53 bits as a double in [0, 1).
-constexpr double unit_interval(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
+using rv::splitmix64;  // rv/core/splitmix64.hpp
+using rv::unit_interval;
 
 }  // namespace
 

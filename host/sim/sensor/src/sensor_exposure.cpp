@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
 #include "rv/sim/sensor_noise.hpp"
 #include "rv/sim/sensor_response.hpp"
 
@@ -172,22 +173,9 @@ RawFrame SensorSimulator::expose(const ExposureInput& input) const {
     }
   };
 
-  int threads =
-      input.threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : input.threads;
-  threads = std::clamp(threads, 1, height_);
-  if (threads == 1) {
-    for (int y = 0; y < height_; ++y)
-      simulate_row(y);
-  } else {
-    std::vector<std::jthread> workers;
-    workers.reserve(static_cast<std::size_t>(threads));
-    for (int k = 0; k < threads; ++k) {
-      workers.emplace_back([&, k] {
-        for (int y = k; y < height_; y += threads)
-          simulate_row(y);
-      });
-    }
-  }  // the jthreads join here
+  // 0: the CPUs the job was given (the core's parallel-for); rows are independent.
+  parallel_for(static_cast<std::size_t>(height_), static_cast<unsigned>(std::max(0, input.threads)),
+               [&](std::size_t y) { simulate_row(static_cast<int>(y)); });
 
   // Reduce in row order so the sums do not depend on the thread count.
   std::array<double, 3> expected{};

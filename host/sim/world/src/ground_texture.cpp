@@ -5,27 +5,21 @@
 #include <string>
 
 #include "rv/core/error.hpp"
+#include "rv/core/splitmix64.hpp"
 
 namespace rv::sim {
 namespace {
 
 constexpr double kClampM = 1e9;
 
-// SplitMix64 finaliser (Steele, Lea & Flood 2014, "Fast splittable pseudorandom number
-// generators", OOPSLA).
-constexpr std::uint64_t splitmix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
+using rv::splitmix64;  // rv/core/splitmix64.hpp
 
 // One SplitMix64 round of the octave key and the lattice point, the point folded in with two
 // large odd multipliers (Weyl-sequence style) so that neighbouring points decorrelate.
 double lattice_value(std::uint64_t key, std::int64_t i, std::int64_t j) {
   const std::uint64_t point = static_cast<std::uint64_t>(i) * 0xD1B54A32D192ED03ULL +
                               static_cast<std::uint64_t>(j) * 0xABC98388FB8FAC03ULL;
-  return static_cast<double>(splitmix64(key ^ point) >> 11) * 0x1.0p-53;  // [0, 1)
+  return rv::unit_interval(splitmix64(key ^ point));  // [0, 1)
 }
 
 double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }

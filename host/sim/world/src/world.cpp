@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "rv/core/angles.hpp"
 #include "rv/core/error.hpp"
 #include "rv/sim/astm_g173.hpp"
 #include "rv/sim/atmosphere.hpp"
@@ -19,7 +20,6 @@
 namespace rv::sim {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kLuminousEfficacyLmPerW = 683.0;  // K_m, CIE 15:2004 §7.3 (photopic)
 constexpr std::size_t kPolarNodes = 96;
 constexpr std::size_t kAzimuthNodes = 192;
@@ -52,7 +52,7 @@ double ies_diffuse_illuminance_lx(int cie_type, double elevation_deg) {
     a = 0.3, b = 45.0, c = 1.0;
   }
   if (elevation_deg < 0.0) return 1000.0 * a * std::pow(10.0, 0.4 * elevation_deg);
-  return 1000.0 * (a + b * std::pow(std::sin(elevation_deg / kDegPerRad), c));
+  return 1000.0 * (a + b * std::pow(std::sin(elevation_deg / kDegreesPerRadian), c));
 }
 
 void require_finite(const std::vector<double>& values, const char* what) {
@@ -73,7 +73,7 @@ World::World(const WorldConfig& config)
 
   // --- Sun: direction, disk, direct spectrum ---------------------------------------------
   sun_direction_ = normalized(config.sun_direction_enu);
-  sun_elevation_deg_ = std::asin(std::clamp(sun_direction_.z, -1.0, 1.0)) * kDegPerRad;
+  sun_elevation_deg_ = std::asin(std::clamp(sun_direction_.z, -1.0, 1.0)) * kDegreesPerRadian;
   sun_has_beam_ = cie && sun_elevation_deg_ >= 0.0;
   air_mass_ = kasten_young_air_mass(std::clamp(90.0 - sun_elevation_deg_, 0.0, 90.0));
   sun_radius_rad_ = rv::sim::sun_angular_radius_rad(config.earth_sun_distance_au);

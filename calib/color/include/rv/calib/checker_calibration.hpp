@@ -21,8 +21,6 @@
 
 namespace rv::calib {
 
-inline constexpr const char* kColourSchema = "rv.calib.colour/1";
-
 struct CheckerOptions {
   std::optional<ChartCorners> corners{};  // given: no detection
   SamplingOptions sampling{};
@@ -55,8 +53,5 @@ std::vector<std::array<double, 3>> measured_values(const std::vector<PatchSample
 nlohmann::json to_json(const ColourFit& fit);
 nlohmann::json to_json(const PeerFit& peer);
 nlohmann::json to_json(const CheckerCalibration& calibration);  // without "inputs"
-
-// Reads the recommended model ("models"[0] or the one named) back from a colour.json.
-ColourModel read_colour_model(const std::filesystem::path& path, const std::string& name = "");
 
 }  // namespace rv::calib

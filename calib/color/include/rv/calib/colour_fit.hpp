@@ -29,30 +29,13 @@
 #include <string>
 #include <vector>
 
+#include "rv/calib/colour_model.hpp"
 #include "rv/color/color_spaces.hpp"
 
 namespace rv::calib {
 
-enum class ColourModelKind { linear3x3, root_polynomial2, polynomial2 };
 enum class FitObjective { xyz_least_squares, ciede2000 };
-std::string to_string(ColourModelKind kind);
 std::string to_string(FitObjective objective);
-std::size_t term_count(ColourModelKind kind);
-std::vector<std::string> term_names(ColourModelKind kind);
-// f(x); negative inputs (noise on a black patch) are clipped at 0 under the square roots.
-std::vector<double> model_terms(ColourModelKind kind, const std::array<double, 3>& x);
-
-struct ColourModel {
-  ColourModelKind kind = ColourModelKind::linear3x3;
-  double input_scale = 1.0;                      // x = measured / input_scale
-  std::vector<std::array<double, 3>> columns{};  // M, one column of 3 per term
-  // The linear XYZ least-squares model's Y row's covariance (in x's units), s² (XᵀX)⁻¹ with
-  // s² the Y residuals' variance over n − 3 (the ordinary least-squares covariance, e.g.
-  // Seber & Lee 2003, "Linear regression analysis", §3.3): what the composite's luminance
-  // contrast inherits from the chart (issue 21). Empty for the other models and objectives.
-  std::optional<std::array<std::array<double, 3>, 3>> y_row_covariance{};
-  color::XYZ apply(const std::array<double, 3>& measured) const;
-};
 
 struct ErrorSummary {
   double mean = 0, median = 0, p95 = 0, max = 0;

@@ -6,14 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace rv::calib {
+#include "rv/core/fit_iteration.hpp"
 
-struct FitIteration {
-  int iteration = 0;
-  double cost = 0.0;          // ½ Σ r², Ceres' cost
-  double time_s = 0.0;        // cumulative solver time
-  double step_norm = 0.0;     // |Δparameters| of the step
-};
+namespace rv::calib {
 
 struct LinearFitResult {
   bool through_origin = false;

@@ -15,11 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "rv/calib/radiometric_calibration.hpp"
 #include "rv/raw/raw_mosaic.hpp"
 
 namespace rv::calib {
-
-inline constexpr int kRadiometricChannels = 3;  // r, g, b
 
 // One raw frame of the series.
 struct SphereFrame {

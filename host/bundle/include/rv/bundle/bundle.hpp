@@ -13,13 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rv/bundle/bundle_reader.hpp"
 #include "rv/bundle/calibration_set.hpp"
 #include "rv/bundle/capture_context.hpp"
 
 namespace rv::bundle {
-
-inline constexpr const char* kBundleSchema = "rv.bundle";
-inline constexpr int kBundleSchemaVersion = 1;
 
 struct BundleOptions {
   std::size_t height = 1024;  // sphere rows
@@ -54,29 +52,5 @@ struct BundleResult {
 BundleResult build_bundle(const CaptureContext& capture, const CalibrationSet& calibrations,
                           const std::filesystem::path& rig_file, const std::filesystem::path& out_dir,
                           const BundleOptions& options);
-
-// What a consumer (the renderer) needs from a bundle, validated: the schema and version,
-// time, place, the sun, the bands with their responses, and sky.exr as a sphere map with
-// those bands (check_sphere_map). rv::Error naming the file and field otherwise.
-struct BundleSummary {
-  std::filesystem::path dir;
-  std::string utc;
-  double latitude_deg = 0, longitude_deg = 0, height_m = 0;
-  double sun_zenith_deg = 0, sun_azimuth_deg = 0;
-  std::vector<std::string> bands;
-  std::filesystem::path sky, at_range, at_range_camera;  // at_range empty when left out
-  // The filled sphere's horizontal irradiance and its standard uncertainty per band
-  // (closure.horizontal_irradiance[_sigma]): the bundle's radiometric scale and its σ (issue 21).
-  // Empty when the bundle does not state them.
-  std::vector<double> horizontal_irradiance{}, horizontal_irradiance_sigma{};
-};
-// With `sky_map`, the validated sky.exr is handed back too, so that a reader that needs its
-// pixels (the renderer) does not read the file a second time. SkyCheck::header checks only
-// sky.exr's header (it exists, is an EXR, holds the bands bundle.json lists) without decoding
-// its pixels: for planning (a render's --plan, the compositor's placement), where the map is
-// read — and validated whole — later or not at all; `sky_map` must then be null.
-enum class SkyCheck { pixels, header };
-BundleSummary read_bundle(const std::filesystem::path& dir, image::RadianceImage* sky_map = nullptr,
-                          SkyCheck check = SkyCheck::pixels);
 
 }  // namespace rv::bundle

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rv/calib/checker_calibration.hpp"
+#include "rv/calib/colour_model.hpp"
 #include "rv/render/integrator.hpp"
 #include "rv/render/scene_loader.hpp"
 

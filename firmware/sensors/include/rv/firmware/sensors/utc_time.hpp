@@ -12,8 +12,7 @@ namespace rv::firmware::sensors {
 
 inline constexpr std::int64_t ms_per_day = 86'400'000;
 
-// Days from 1970-01-01 to the date (proleptic Gregorian; H. Hinnant, "chrono-compatible
-// low-level date algorithms", days_from_civil).
+// Days from 1970-01-01 to the date and back (the core's calendar, rv/core/civil_calendar.hpp).
 std::int64_t days_from_civil(const CivilDate& date) noexcept;
 CivilDate civil_from_days(std::int64_t days) noexcept;
 

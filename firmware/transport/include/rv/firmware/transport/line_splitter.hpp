@@ -1,5 +1,7 @@
 #pragma once
-// Splits a byte stream (a serial port, a gpsd socket) into text lines with bounded memory.
+// Splits a byte stream (a serial port, a gpsd socket) into text lines with bounded memory:
+// the project's one line splitter (issue 23), used by the transports, the parsers' fuzz
+// targets and their tests alike.
 // A line ends at LF or CR, so LF, CRLF and bare-CR endings all work; the empty "lines"
 // between the CR and LF of a CRLF (and blank lines) are skipped. Bytes are passed through
 // unchanged (NUL, 8-bit noise at a wrong baud rate): the parser above rejects them.
@@ -27,6 +29,8 @@ class LineSplitter {
 
   std::size_t max_line_bytes() const noexcept { return max_line_bytes_; }
   std::size_t pending_bytes() const noexcept { return buffer_.size(); }
+  // The unfinished line so far (empty inside an overlong one), e.g. to flush at end of stream.
+  std::string_view pending() const noexcept { return buffer_; }
   std::uint64_t overlong_lines() const noexcept { return overlong_lines_; }
 
  private:

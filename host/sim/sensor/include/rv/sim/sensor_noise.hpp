@@ -4,26 +4,22 @@
 // standard libraries, so a seed gives the same frame with any compiler and library.
 #include <cstdint>
 
+#include "rv/core/splitmix64.hpp"
+
 namespace rv::sim {
 
-// SplitMix64 output function (Steele, Lea & Flood, "Fast splittable pseudorandom number
-// generators", OOPSLA 2014): a bijective 64-bit mixer used to derive independent seeds.
-inline constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ULL;
+// The SplitMix64 mixer (rv/core/splitmix64.hpp) derives independent seeds.
+inline constexpr std::uint64_t kGoldenGamma = kSplitMix64Gamma;
 constexpr std::uint64_t splitmix_finalizer(std::uint64_t z) noexcept {
-  z = (z ^ (z >> 30U)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27U)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31U);
+  return splitmix64_finalizer(z);
 }
 constexpr std::uint64_t mix64(std::uint64_t z) noexcept {
-  return splitmix_finalizer(z + kGoldenGamma);
+  return splitmix64(z);
 }
 constexpr std::uint64_t hash_combine(std::uint64_t a, std::uint64_t b) noexcept {
   return mix64(a ^ mix64(b));
 }
-// The top 53 bits of `bits` as a double in [0, 1).
-constexpr double unit_interval(std::uint64_t bits) noexcept {
-  return static_cast<double>(bits >> 11U) * 0x1.0p-53;
-}
+using rv::unit_interval;
 // A standard normal from two independent 64-bit words (Box & Muller, Ann. Math. Stat. 29,
 // 610, 1958): z = √(−2 ln u₁) cos(2π u₂), u₁ in (0, 1].
 double normal_from_bits(std::uint64_t bits1, std::uint64_t bits2) noexcept;
