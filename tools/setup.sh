@@ -13,7 +13,7 @@ firmware_packages=(
   nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libspdlog-dev doctest-dev
   libsystemd-dev libssl-dev
   gpsd gpsd-clients python3-gps
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
 )
 host_packages=(
   libraw-dev libopencv-dev libopencv-contrib-dev libceres-dev libembree-dev libopenexr-dev

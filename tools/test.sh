@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up, builds and runs every test:
-#   1. installs the Debian packages (tools/setup.sh)
+#   1. installs the Debian packages (tools/setup.sh), then checks that every C++ file is as
+#      clang-format writes it (tools/check_format.sh)
 #   2. release build with warnings as errors, all tests (CTest), then the main job
 #      (tools/demo.sh, skip with RV_SKIP_DEMO=1) and the check of its report
 #   3. firmware-only build (no OpenCV/Ceres/Embree/LibRaw/OpenEXR) and its tests
@@ -12,6 +13,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 tools/setup.sh
+echo "=== clang-format (tools/check_format.sh) ==="
+tools/check_format.sh
 jobs=$(nproc)
 
 run_preset() {

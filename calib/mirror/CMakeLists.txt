@@ -34,6 +34,7 @@ add_library(rv_calib_mirror STATIC
   src/sun_centroid.cpp
   src/sun_track_fit.cpp
   src/sun_track_json.cpp
+  src/sun_day.cpp
   )
 target_include_directories(rv_calib_mirror PUBLIC include PRIVATE src)
 target_link_libraries(rv_calib_mirror

@@ -29,22 +29,24 @@ namespace fw = rv::firmware;
 using nlohmann::json;
 
 std::string text(const json& value) {
-  if (value.is_null()) return "-";
-  if (value.is_string()) return value.get<std::string>();
+  if (value.is_null())
+    return "-";
+  if (value.is_string())
+    return value.get<std::string>();
   return value.dump();
 }
 
 void print_capture(const json& capture) {
   std::cout << "capture " << text(capture.value("capture", json())) << ": "
             << text(capture.value("state", json())) << ", skew "
-            << (capture.value("skew_ms", json()).is_null()
-                    ? std::string("not measured")
-                    : text(capture["skew_ms"]) + " ms")
+            << (capture.value("skew_ms", json()).is_null() ? std::string("not measured")
+                                                           : text(capture["skew_ms"]) + " ms")
             << " (" << text(capture.value("verdict", json())) << ")";
   const json flags = capture.value("flags", json::array());
   if (!flags.empty()) {
     std::cout << ", flags";
-    for (const auto& flag : flags) std::cout << " " << text(flag);
+    for (const auto& flag : flags)
+      std::cout << " " << text(flag);
   }
   std::cout << "\n";
 }
@@ -52,7 +54,8 @@ void print_capture(const json& capture) {
 void print_summary(fw::ControlCommand command, const json& reply) {
   switch (command) {
     case fw::ControlCommand::status:
-      std::cout << "rig '" << text(reply["rig"]) << "' " << (reply.value("ready", false) ? "ready" : "NOT READY")
+      std::cout << "rig '" << text(reply["rig"]) << "' "
+                << (reply.value("ready", false) ? "ready" : "NOT READY")
                 << (reply.value("simulated", false) ? " (simulated)" : "") << "\n";
       if (reply.contains("not_ready_reasons"))
         for (const auto& reason : reply["not_ready_reasons"])
@@ -75,16 +78,20 @@ void print_summary(fw::ControlCommand command, const json& reply) {
       if (!reply["last_refusal"].is_null())
         std::cout << "  refused  " << text(reply["last_refusal"]) << "\n";
       return;
-    case fw::ControlCommand::fire: print_capture(reply); return;
+    case fw::ControlCommand::fire:
+      print_capture(reply);
+      return;
     case fw::ControlCommand::captures:
-      for (const auto& capture : reply["captures"]) print_capture(capture);
-      if (reply["captures"].empty()) std::cout << "no captures in this session\n";
+      for (const auto& capture : reply["captures"])
+        print_capture(capture);
+      if (reply["captures"].empty())
+        std::cout << "no captures in this session\n";
       return;
     case fw::ControlCommand::cameras:
       for (const auto& camera : reply["cameras"])
-        std::cout << text(camera["id"]) << " (" << text(camera["role"]) << "): "
-                  << text(camera["model"]) << " serial " << text(camera["serial"]) << " via "
-                  << text(camera["driver"]) << " on " << text(camera["port"])
+        std::cout << text(camera["id"]) << " (" << text(camera["role"])
+                  << "): " << text(camera["model"]) << " serial " << text(camera["serial"])
+                  << " via " << text(camera["driver"]) << " on " << text(camera["port"])
                   << (camera.value("answered_last_capture", true)
                           ? std::string()
                           : "; NOT ANSWERING: " + text(camera["problem"]))
@@ -95,7 +102,9 @@ void print_summary(fw::ControlCommand command, const json& reply) {
                 << "\nmet  " << text(reply["met"]["source"]) << ": " << text(reply["met"]["state"])
                 << "\n";
       return;
-    case fw::ControlCommand::shutdown: std::cout << text(reply["message"]) << "\n"; return;
+    case fw::ControlCommand::shutdown:
+      std::cout << text(reply["message"]) << "\n";
+      return;
   }
 }
 
@@ -124,7 +133,8 @@ int run_export(int argc, char** argv) {
     const auto summary = fw::export_sensor_history(session_dir, out_dir);
     if (as_json) {
       json files = json::array();
-      for (const auto& file : summary.files) files.push_back(file.string());
+      for (const auto& file : summary.files)
+        files.push_back(file.string());
       std::cout << json{{"ok", true},
                         {"session", summary.session},
                         {"gnss_rows", summary.gnss_rows},
@@ -150,7 +160,8 @@ int run_export(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 2 && std::string(argv[1]) == "export") return run_export(argc - 1, argv + 1);
+  if (argc >= 2 && std::string(argv[1]) == "export")
+    return run_export(argc - 1, argv + 1);
   for (int i = 2; i < argc; ++i)
     if (std::string(argv[i]) == "export") {
       // `export` reads a session directory and talks to no daemon: --socket/--config mean
@@ -167,12 +178,15 @@ int main(int argc, char** argv) {
   std::optional<std::size_t> limit;
 
   CLI::App app{"rigctl: ask rigd (status, fire, captures, cameras, sensors, shutdown)"};
-  app.footer("Offline, without rigd: rigctl export SESSION_DIR --out DIR [--json] writes a session's GNSS and\n"
-             "weather history (see 'rigctl export --help'); 'export' must be the first word.");
+  app.footer(
+      "Offline, without rigd: rigctl export SESSION_DIR --out DIR [--json] writes a session's GNSS "
+      "and\n"
+      "weather history (see 'rigctl export --help'); 'export' must be the first word.");
   app.set_version_flag("--version", std::string("rigctl ") + rv::build_info::version);
-  auto* socket_option =
-      app.add_option("--socket", socket_path, "rigd's control socket (default: "
-                                              "/run/renderview/rigd.sock)")->type_name("PATH");
+  auto* socket_option = app.add_option("--socket", socket_path,
+                                       "rigd's control socket (default: "
+                                       "/run/renderview/rigd.sock)")
+                            ->type_name("PATH");
   app.add_option("--config", config_path, "Take the socket from this rig file's [control]")
       ->type_name("FILE")
       ->excludes(socket_option);
@@ -211,8 +225,10 @@ int main(int argc, char** argv) {
 
   try {
     std::filesystem::path path = "/run/renderview/rigd.sock";
-    if (!socket_path.empty()) path = socket_path;
-    if (!config_path.empty()) path = fw::load_rig_config(config_path).control.socket;
+    if (!socket_path.empty())
+      path = socket_path;
+    if (!config_path.empty())
+      path = fw::load_rig_config(config_path).control.socket;
     json request{{"id", 1}, {"cmd", command_name}};
     if (limit)
       request["limit"] = *limit;

@@ -5,8 +5,8 @@
 
 #include <exception>
 #include <filesystem>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,8 +86,10 @@ std::pair<std::string, fw::SimCameraFault> parse_sim_fault(const std::string& te
   const std::string kind = equals == std::string::npos ? "" : text.substr(equals + 1);
   if (camera.empty() || kind.empty())
     throw rv::Error("--sim-fault '" + text + "': expected CAMERA=never-fires or CAMERA=vanishes");
-  if (kind == "never-fires") return {camera, fw::SimCameraFault::never_fires};
-  if (kind == "vanishes") return {camera, fw::SimCameraFault::vanishes_mid_capture};
+  if (kind == "never-fires")
+    return {camera, fw::SimCameraFault::never_fires};
+  if (kind == "vanishes")
+    return {camera, fw::SimCameraFault::vanishes_mid_capture};
   throw rv::Error("--sim-fault '" + text + "': unknown fault '" + kind +
                   "' (expected never-fires or vanishes)");
 }
@@ -119,15 +121,18 @@ int main(int argc, char** argv) {
                "Load and validate the rig file, print a summary, exit");
   app.add_flag("--json", json, "With --check-config: print the configuration as JSON")
       ->needs("--check-config");
-  app.add_flag("--sim", simulate, "Simulate every driver (GPIO and cameras), whatever the rig file says");
-  app.add_option("--sim-raws", sim_raws,
-                 "With --sim: take the cameras' raw files from this virtual-rig run (manifest.json)")
+  app.add_flag("--sim", simulate,
+               "Simulate every driver (GPIO and cameras), whatever the rig file says");
+  app.add_option(
+         "--sim-raws", sim_raws,
+         "With --sim: take the cameras' raw files from this virtual-rig run (manifest.json)")
       ->type_name("DIR")
       ->needs("--sim");
   app.add_option("--session-root", session_root,
                  "Create the session under DIR instead of the rig file's session store")
       ->type_name("DIR");
-  app.add_option("--socket", socket_path, "Listen on this control socket instead of [control] socket")
+  app.add_option("--socket", socket_path,
+                 "Listen on this control socket instead of [control] socket")
       ->type_name("PATH");
   app.add_option("--session-name", session_name,
                  "Write into this session (resumed if it exists) instead of a new dated one")
@@ -216,9 +221,12 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(dev_dir);
       rv::firmware::sensor_sim::SimulatedSensorsOptions sim_options;
       sim_options.simulate_all = has_position;
-      if (!sim_gnss_log.empty()) sim_options.gnss_replay_log = sim_gnss_log;
-      if (!sim_met_log.empty()) sim_options.met_replay_log = sim_met_log;
-      sim_sensors = rv::firmware::sensor_sim::start_simulated_sensors(sim_io, run_config, dev_dir, sim_options);
+      if (!sim_gnss_log.empty())
+        sim_options.gnss_replay_log = sim_gnss_log;
+      if (!sim_met_log.empty())
+        sim_options.met_replay_log = sim_met_log;
+      sim_sensors = rv::firmware::sensor_sim::start_simulated_sensors(sim_io, run_config, dev_dir,
+                                                                      sim_options);
       options.sim_gnss_device = sim_sensors->paths().gnss;
       options.sim_met_device = sim_sensors->paths().met;
       if (!sim_met_log.empty() && sim_sensors->paths().met) {
@@ -239,15 +247,20 @@ int main(int argc, char** argv) {
       std::thread& thread;
       ~SimStop() {
         io.stop();
-        if (thread.joinable()) thread.join();
+        if (thread.joinable())
+          thread.join();
       }
     } sim_stop{sim_io, sim_thread};
-    if (!sim_raws.empty()) options.sim_raws = sim_raws;
-    if (!session_root.empty()) options.session_root = session_root;
+    if (!sim_raws.empty())
+      options.sim_raws = sim_raws;
+    if (!session_root.empty())
+      options.session_root = session_root;
     options.session_name = session_name;
-    if (!socket_path.empty()) options.socket = socket_path;
+    if (!socket_path.empty())
+      options.socket = socket_path;
     options.new_session = new_session;
-    for (const auto& fault : sim_faults) options.sim_faults.push_back(parse_sim_fault(fault));
+    for (const auto& fault : sim_faults)
+      options.sim_faults.push_back(parse_sim_fault(fault));
     fw::RigDaemon daemon(run_config, options);
     daemon.run();
     return 0;

@@ -18,10 +18,10 @@
 // writes DIR/trigger_latency.json and DIR/trigger_latency.csv (one row per press).
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -108,7 +108,8 @@ double percentile(std::vector<double> values, double p) {
 
 nlohmann::json summary(const std::vector<double>& values_us) {
   double sum = 0.0;
-  for (const double v : values_us) sum += v;
+  for (const double v : values_us)
+    sum += v;
   return {{"count", values_us.size()},
           {"mean_us", sum / static_cast<double>(values_us.size())},
           {"p50_us", percentile(values_us, 50)},
@@ -137,17 +138,21 @@ int main(int argc, char** argv) {
                  "Where the presses' session goes (tmpfs keeps 10,000 captures quick)")
       ->required();
   app.add_option("--journal-root", journal_root,
-                 "Where the journal commits are timed (a real disk)")->required();
+                 "Where the journal commits are timed (a real disk)")
+      ->required();
   app.add_option("--wake-lead-ms", wake_lead_ms, "Override [timing] wake_lead_ms (0: no overlap)");
-  app.add_option("--presses", presses, "Number of trigger presses")->capture_default_str()
+  app.add_option("--presses", presses, "Number of trigger presses")
+      ->capture_default_str()
       ->check(CLI::Range(10, 1000000));
-  app.add_option("--out", out_dir, "Directory for trigger_latency.json and .csv")->capture_default_str();
+  app.add_option("--out", out_dir, "Directory for trigger_latency.json and .csv")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
     rv::init_logging("error");
     fw::RigConfig config = fw::load_rig_config(rig_path);
-    if (wake_lead_ms >= 0.0) config.timing.wake_lead_ms = wake_lead_ms;
+    if (wake_lead_ms >= 0.0)
+      config.timing.wake_lead_ms = wake_lead_ms;
     const double lead_us = config.timing.wake_lead_ms * 1000.0;
     fw::SimulatedGpioOptions sim;
     fw::SimulatedRigGpio simulated(config, sim);
@@ -219,24 +224,25 @@ int main(int argc, char** argv) {
       finish_commit_us.push_back(microseconds(t3 - t2));
     }
 
-    nlohmann::json report{
-        {"benchmark", "rigd_trigger_latency"},
-        {"software", std::string("rigd ") + rv::build_info::version + " (" + rv::build_info::git_describe + ")"},
-        {"rig", config.id},
-        {"session_root", session_root},
-        {"journal_root", journal_root},
-        {"presses", presses},
-        {"wake_lead_ms", config.timing.wake_lead_ms},
-        {"edge_to_release_critical", summary(critical_us)},
-        {"edge_to_release_raw", summary(edge_to_release_us)},
-        {"overlapped_with_wake_lead", summary(overlapped_us)},
-        {"capture_total", summary(capture_us)},
-        {"journal_pending_row_commit", summary(begin_commit_us)},
-        {"journal_finish_commit", summary(finish_commit_us)},
-        {"target_p99_us", 1000.0},
-        {"meets_target", percentile(critical_us, 99) < 1000.0}};
+    nlohmann::json report{{"benchmark", "rigd_trigger_latency"},
+                          {"software", std::string("rigd ") + rv::build_info::version + " (" +
+                                           rv::build_info::git_describe + ")"},
+                          {"rig", config.id},
+                          {"session_root", session_root},
+                          {"journal_root", journal_root},
+                          {"presses", presses},
+                          {"wake_lead_ms", config.timing.wake_lead_ms},
+                          {"edge_to_release_critical", summary(critical_us)},
+                          {"edge_to_release_raw", summary(edge_to_release_us)},
+                          {"overlapped_with_wake_lead", summary(overlapped_us)},
+                          {"capture_total", summary(capture_us)},
+                          {"journal_pending_row_commit", summary(begin_commit_us)},
+                          {"journal_finish_commit", summary(finish_commit_us)},
+                          {"target_p99_us", 1000.0},
+                          {"meets_target", percentile(critical_us, 99) < 1000.0}};
     std::filesystem::create_directories(out_dir);
-    rv::write_file_atomically(std::filesystem::path(out_dir) / "trigger_latency.json", report.dump(2) + "\n");
+    rv::write_file_atomically(std::filesystem::path(out_dir) / "trigger_latency.json",
+                              report.dump(2) + "\n");
     std::ostringstream csv;
     csv << "press,critical_us,edge_to_release_raw_us,overlapped_us,capture_total_us\n";
     for (std::size_t i = 0; i < edge_to_release_us.size(); ++i)

@@ -30,25 +30,33 @@ struct ApplyArgs {
 
 nlohmann::json read_json_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw Error({.file = path, .field = "--calib", .expected = "a readable calibration JSON"}, "cannot open file");
+  if (!in)
+    throw Error({.file = path, .field = "--calib", .expected = "a readable calibration JSON"},
+                "cannot open file");
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
-    throw Error({.file = path, .field = "--calib", .expected = "JSON", .got = e.what()}, "malformed calibration file");
+    throw Error({.file = path, .field = "--calib", .expected = "JSON", .got = e.what()},
+                "malformed calibration file");
   }
 }
 
 void run_apply(const GlobalOptions& options, const ApplyArgs& args) {
-  const calib::SphereFitResult calibration = calib::sphere_fit_from_json(read_json_file(args.calib), args.calib);
+  const calib::SphereFitResult calibration =
+      calib::sphere_fit_from_json(read_json_file(args.calib), args.calib);
   std::optional<calib::FlatField> flat;
-  if (!args.flat_field.empty()) flat = calib::flat_field_from_image(image::read_exr(args.flat_field), args.flat_field);
+  if (!args.flat_field.empty())
+    flat = calib::flat_field_from_image(image::read_exr(args.flat_field), args.flat_field);
   const raw::DecodedRaw decoded = raw::decode_raw_file_isolated(args.raw);
   calib::ApplySummary summary;
-  image::RadianceImage img = calib::apply_radiometric_calibration(
-      calibration,
-      {.mosaic = &decoded.mosaic, .saturated = nullptr, .nominal_exposure_s = decoded.metadata.exposure_s,
-       .flat_field = flat ? &*flat : nullptr, .name = args.raw},
-      &summary);
+  image::RadianceImage img =
+      calib::apply_radiometric_calibration(calibration,
+                                           {.mosaic = &decoded.mosaic,
+                                            .saturated = nullptr,
+                                            .nominal_exposure_s = decoded.metadata.exposure_s,
+                                            .flat_field = flat ? &*flat : nullptr,
+                                            .name = args.raw},
+                                           &summary);
   img.metadata()["calibration"] = args.calib;
   img.metadata()["flat_field"] = args.flat_field;
   img.metadata()["raw"] = raw::raw_metadata_to_json(decoded.metadata);
@@ -78,25 +86,29 @@ void run_apply(const GlobalOptions& options, const ApplyArgs& args) {
         sum_u += static_cast<double>(u[i]);
         ++n;
       }
-    result["bands"].push_back({{"name", b.name},
-                               {"photosites", n},
-                               {"mean", n ? nlohmann::json(sum_l / static_cast<double>(n)) : nlohmann::json(nullptr)},
-                               {"mean_uncertainty", n ? nlohmann::json(sum_u / static_cast<double>(n)) : nlohmann::json(nullptr)},
-                               {"valid_pixels", s.valid_pixels}});
+    result["bands"].push_back(
+        {{"name", b.name},
+         {"photosites", n},
+         {"mean", n ? nlohmann::json(sum_l / static_cast<double>(n)) : nlohmann::json(nullptr)},
+         {"mean_uncertainty",
+          n ? nlohmann::json(sum_u / static_cast<double>(n)) : nlohmann::json(nullptr)},
+         {"valid_pixels", s.valid_pixels}});
   }
   print_result(options, result, [&] {
-    fmt::print("{}: {} × {} per CFA channel, exposure {:.6g} s (actual {:.6g} s, ratio {:.5f})\n", args.output,
-               img.width(), img.height(), decoded.metadata.exposure_s, summary.actual_exposure_s, summary.shutter_ratio);
+    fmt::print("{}: {} × {} per CFA channel, exposure {:.6g} s (actual {:.6g} s, ratio {:.5f})\n",
+               args.output, img.width(), img.height(), decoded.metadata.exposure_s,
+               summary.actual_exposure_s, summary.shutter_ratio);
     for (const auto& b : result["bands"]) {
       if (b["mean"].is_null()) {
         fmt::print("band {}: no unmasked photosite\n", b["name"].get<std::string>());
         continue;
       }
-      fmt::print("band {}: mean {:.6g} ± {:.3g} {} (mean per-photosite u)\n", b["name"].get<std::string>(),
-                 b["mean"].get<double>(), b["mean_uncertainty"].get<double>(), calib::kBandRadianceUnit);
+      fmt::print("band {}: mean {:.6g} ± {:.3g} {} (mean per-photosite u)\n",
+                 b["name"].get<std::string>(), b["mean"].get<double>(),
+                 b["mean_uncertainty"].get<double>(), calib::kBandRadianceUnit);
     }
-    fmt::print("saturated photosites {}, invalid {} (masked, stored as 0)\n", summary.saturated_photosites,
-               summary.invalid_photosites);
+    fmt::print("saturated photosites {}, invalid {} (masked, stored as 0)\n",
+               summary.saturated_photosites, summary.invalid_photosites);
   });
 }
 
@@ -105,14 +117,18 @@ void run_apply(const GlobalOptions& options, const ApplyArgs& args) {
 void add_apply_calib_commands(CLI::App& app, const GlobalOptions& options) {
   auto args = std::make_shared<ApplyArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "apply-calib", "Band radiance with per-photosite uncertainty from a raw file and a sphere calibration");
+      "apply-calib",
+      "Band radiance with per-photosite uncertainty from a raw file and a sphere calibration");
   cmd->add_option("raw", args->raw, "Raw file (anything rview decode reads)")->required();
-  cmd->add_option("--calib", args->calib, "Calibration JSON from rview calib sphere (rv.calib.radiometric/1)")
+  cmd->add_option("--calib", args->calib,
+                  "Calibration JSON from rview calib sphere (rv.calib.radiometric/1)")
       ->required();
-  cmd->add_option("-o,--output", args->output, "Radiance EXR (R, G1, G2, B planes + uncertainty and masks)")
+  cmd->add_option("-o,--output", args->output,
+                  "Radiance EXR (R, G1, G2, B planes + uncertainty and masks)")
       ->required();
-  cmd->add_option("--flat-field", args->flat_field, "Flat-field EXR (rview calib sphere --flat-field) instead of "
-                                                      "the calibration's vignetting model");
+  cmd->add_option("--flat-field", args->flat_field,
+                  "Flat-field EXR (rview calib sphere --flat-field) instead of "
+                  "the calibration's vignetting model");
   cmd->callback([&options, args] { run_apply(options, *args); });
 }
 

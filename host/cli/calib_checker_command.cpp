@@ -102,7 +102,8 @@ void run_checker(const GlobalOptions& options, const CheckerArgs& args) {
     result["sensitivity_refinement"] = refinement_json(*refinement);
   } catch (const Error& e) {
     // Asked for the refined responses, the user gets an error rather than a missing file.
-    if (!args.refined_responses.empty()) throw;
+    if (!args.refined_responses.empty())
+      throw;
     result["sensitivity_refinement"] = nullptr;
     result["warnings"].push_back(std::string("no sensitivity refinement: ") + e.description());
   }
@@ -201,4 +202,6 @@ void add_calib_checker_command(CLI::App& calib, const GlobalOptions& options) {
 // OpenCV 4.6's mcc detector leaves a few cv::fastMalloc blocks allocated at exit (seen with
 // LeakSanitizer; the stacks end inside libopencv_core without frame pointers). LeakSanitizer
 // reads this hook in ASan builds only; elsewhere it is never called.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libopencv_core.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libopencv_core.so\n";
+}

@@ -51,7 +51,10 @@ struct SeriesInput {
 
 SeriesInput read_series(const fs::path& dir) {
   if (!fs::is_directory(dir))
-    throw Error({.file = dir.string(), .field = "--series", .expected = "a directory of raw files", .got = "none"},
+    throw Error({.file = dir.string(),
+                 .field = "--series",
+                 .expected = "a directory of raw files",
+                 .got = "none"},
                 "series directory does not exist");
   const fs::path raw_dir = raw::raw_series_folder(dir);
   std::vector<std::string> names;
@@ -60,8 +63,9 @@ SeriesInput read_series(const fs::path& dir) {
   SeriesInput in;
   in.inputs = {{"series", dir.string()}, {"raw_dir", raw_dir.string()}, {"files", names.size()}};
   if (names.empty())
-    throw Error({.file = raw_dir.string(), .field = "--series", .expected = "raw files", .got = "none"},
-                "empty series directory");
+    throw Error(
+        {.file = raw_dir.string(), .field = "--series", .expected = "raw files", .got = "none"},
+        "empty series directory");
   // Pending first frame of a pair, per kind (bright, dark).
   std::array<std::optional<raw::DecodedRaw>, 2> pending;
   std::size_t unpaired = 0;
@@ -71,21 +75,27 @@ SeriesInput read_series(const fs::path& dir) {
     raw::DecodedRaw decoded = raw::decode_raw_file_isolated(raw_dir / name);
     const double t = decoded.metadata.exposure_s;
     if (!std::isfinite(t) || t <= 0.0)
-      throw Error({.file = (raw_dir / name).string(), .field = "exposure time", .expected = "recorded, > 0 s",
-                   .got = std::to_string(t)}, "raw file without an exposure time");
+      throw Error({.file = (raw_dir / name).string(),
+                   .field = "exposure time",
+                   .expected = "recorded, > 0 s",
+                   .got = std::to_string(t)},
+                  "raw file without an exposure time");
     auto& first = pending[kind];
     if (first && std::abs(first->metadata.exposure_s - t) <= 1e-9 * t) {
-      calib::PairRecord record{.exposure_s = t, .photons_per_pixel = std::nullopt,
+      calib::PairRecord record{.exposure_s = t,
+                               .photons_per_pixel = std::nullopt,
                                .stats = calib::pair_statistics(first->mosaic, decoded.mosaic)};
       (is_dark ? in.dark : in.bright).push_back(record);
       first.reset();
     } else {
-      if (first) ++unpaired;
+      if (first)
+        ++unpaired;
       first = std::move(decoded);
     }
   }
   for (const auto& frame : pending)
-    if (frame) ++unpaired;
+    if (frame)
+      ++unpaired;
   in.inputs["bright_pairs"] = in.bright.size();
   in.inputs["dark_pairs"] = in.dark.size();
   in.inputs["unpaired_frames"] = unpaired;
@@ -93,7 +103,8 @@ SeriesInput read_series(const fs::path& dir) {
 }
 
 std::string estimate_text(const calib::PtcEstimate& e, const char* unit, double scale = 1.0) {
-  if (!e.value) return "unidentifiable (" + e.note + ")";
+  if (!e.value)
+    return "unidentifiable (" + e.note + ")";
   // No ± when the value has no uncertainty estimate (it is read off the data).
   if (!e.sigma)
     return fmt::format("{:.6g} {} (no uncertainty estimate)", *e.value * scale, unit);
@@ -116,18 +127,21 @@ void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
     ptc_options.exposure_time_is_irradiation = args.constant_irradiance;
   }
   report.inputs["exposure_time_is_irradiation"] = ptc_options.exposure_time_is_irradiation;
-  for (const calib::PtcChannelSeries& s : series) report.channels.push_back(calib::analyse_ptc_channel(s, ptc_options));
+  for (const calib::PtcChannelSeries& s : series)
+    report.channels.push_back(calib::analyse_ptc_channel(s, ptc_options));
   report.run_time_s = watch.elapsed_s();
   const nlohmann::json result = calib::to_json(report);
   // Everything is computed before the first file is written; each file is atomic.
   std::vector<fs::path> written;
-  if (!args.report_dir.empty()) written = calib::write_ptc_report(report, args.report_dir);
+  if (!args.report_dir.empty())
+    written = calib::write_ptc_report(report, args.report_dir);
   write_file_atomically(args.output, result.dump(2) + "\n");
   written.insert(written.begin(), args.output);
 
   nlohmann::json printed = result;
   printed["files"] = nlohmann::json::array();
-  for (const fs::path& p : written) printed["files"].push_back(p.string());
+  for (const fs::path& p : written)
+    printed["files"].push_back(p.string());
   print_result(options, printed, [&] {
     for (const calib::ChannelPtcResult& c : report.channels) {
       fmt::print("channel {}: {} steps\n", c.channel, c.points.size());
@@ -137,7 +151,8 @@ void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
       fmt::print("  QE           {}\n", estimate_text(c.quantum_efficiency, "%", 100.0));
       fmt::print("  LE           {} … {}\n", estimate_text(c.linearity_error_min_pct, "%"),
                  estimate_text(c.linearity_error_max_pct, "%"));
-      for (const std::string& w : c.warnings) fmt::print("  warning: {}\n", w);
+      for (const std::string& w : c.warnings)
+        fmt::print("  warning: {}\n", w);
     }
     fmt::print("wrote {}\n", args.output);
   });
@@ -156,7 +171,8 @@ void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
 }  // namespace
 
 void add_calib_commands(CLI::App& app, const GlobalOptions& options) {
-  CLI::App* calib = app.add_subcommand("calib", "Calibration fits: photon transfer (ptc), sphere, checker, mirror, orient");
+  CLI::App* calib = app.add_subcommand(
+      "calib", "Calibration fits: photon transfer (ptc), sphere, checker, mirror, orient");
   calib->require_subcommand(1);
   add_calib_sphere_command(*calib, options);
   add_calib_mirror_command(*calib, options);
@@ -170,7 +186,8 @@ void add_calib_commands(CLI::App& app, const GlobalOptions& options) {
   CLI::Option* stats = ptc->add_option("--stats", args->stats, "Precomputed statistics CSV");
   series->excludes(stats);
   ptc->add_option("-o,--output", args->output, "Result JSON (rv.calib.ptc/1)")->required();
-  ptc->add_option("--report-dir", args->report_dir, "Existing directory for CSV and PNG report files");
+  ptc->add_option("--report-dir", args->report_dir,
+                  "Existing directory for CSV and PNG report files");
   ptc->add_flag("--constant-irradiance", args->constant_irradiance,
                 "--series holds one source level: exposure time measures the irradiation")
       ->needs(series);

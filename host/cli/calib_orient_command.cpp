@@ -25,13 +25,11 @@
 
 #include "cli_support.hpp"
 #include "rv/calib/mirror/mirror_calibration_json.hpp"
-#include "rv/calib/mirror/sun_centroid.hpp"
-#include "rv/calib/mirror/sun_track_fit.hpp"
+#include "rv/calib/mirror/sun_day.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
 #include "rv/core/parse.hpp"
 #include "rv/image/sidecar.hpp"
-#include "rv/raw/isolated_decode.hpp"
 #include "rv/raw/raw_series.hpp"
 #include "rv/report/stopwatch.hpp"
 
@@ -145,46 +143,10 @@ void run_orient(const GlobalOptions& options, const OrientArgs& args) {
   if (files.empty())
     throw Error({.file = raw_dir.string(), .expected = "raw frames", .got = "none"},
                 "empty day folder");
-  std::vector<SunObservation> observations;
-  std::vector<RejectedView> rejected;
-  nlohmann::json detections = nlohmann::json::array();
-  for (const fs::path& file : files) {
-    const raw::DecodedRaw decoded = raw::decode_raw_file_isolated(file);
-    const raw::RawMosaic& m = decoded.mosaic;
-    if (static_cast<int>(m.width) != mirror.width_px ||
-        static_cast<int>(m.height) != mirror.height_px)
-      throw Error({.file = file.string(),
-                   .field = "image size",
-                   .expected = fmt::format("{}x{} as in {}", mirror.width_px, mirror.height_px,
-                                           args.mirror),
-                   .got = fmt::format("{}x{}", m.width, m.height)},
-                  "frame and mirror calibration differ in size");
-    if (!decoded.metadata.timestamp_camera_clock)
-      throw Error({.file = file.string(),
-                   .field = "DateTimeOriginal",
-                   .expected = "the capture time",
-                   .got = "none"},
-                  "raw frame without a time");
-    const sun::CivilTime time =
-        sun::parse_iso8601(*decoded.metadata.timestamp_camera_clock + offset,
-                           {.file = file.string(), .field = "DateTimeOriginal"});
-    SunCentroid c = find_sun_centroid({m.width, m.height, m.dn, m.black_level_dn, m.white_level_dn},
-                                      centroid_options);
-    reject_oversized_sun(c, mirror.intrinsics);  // the aureole saturated too
-    nlohmann::json d{
-        {"file", file.string()}, {"saturated_regions", c.regions}, {"pixels", c.pixels}};
-    if (c.centroid) {
-      observations.push_back({file.filename().string(), *c.centroid, c.sigma_px, time});
-      d["centroid_px"] = {c.centroid->u_px, c.centroid->v_px};
-      d["sigma_px"] = c.sigma_px;
-    } else {
-      rejected.push_back({file.filename().string(), c.reason});
-      d["rejected"] = c.reason;
-    }
-    detections.push_back(d);
-  }
-  const SunTrackResult result =
-      fit_sun_track(observations, mirror.intrinsics, mirror.sigma, site, fit_options, rejected);
+  const SunDayObservations day =
+      observe_sun_day(files, mirror, args.mirror, offset, centroid_options);
+  const SunTrackResult result = fit_sun_track(day.observations, mirror.intrinsics, mirror.sigma,
+                                              site, fit_options, day.rejected);
   MirrorOrientation orientation = result.orientation;
   orientation.source =
       fmt::format("rview calib orient {} ({} frames)", dir.string(), result.used.size());
@@ -192,31 +154,15 @@ void run_orient(const GlobalOptions& options, const OrientArgs& args) {
   fit["inputs"] = {{"day_dir", dir.string()},
                    {"mirror", args.mirror},
                    {"utc_offset", offset},
-                   {"detections", detections},
+                   {"detections", day.detections},
                    {"run_time_s", watch.elapsed_s()}};
   const nlohmann::json file = to_json(orientation, fit);
   // The refined calibration: the input file with the five refined values and their σ.
-  nlohmann::json refined;
-  if (!args.refined_mirror.empty()) {
-    refined = image::read_json_file(args.mirror);
-    const UnifiedIntrinsics& in = result.intrinsics;
-    const UnifiedIntrinsics& s = result.sigma;
-    const std::pair<const char*, std::pair<double, double>> values[] = {
-        {"gamma1_px", {in.gamma1_px, s.gamma1_px}},
-        {"gamma2_px", {in.gamma2_px, s.gamma2_px}},
-        {"u0_px", {in.u0_px, s.u0_px}},
-        {"v0_px", {in.v0_px, s.v0_px}},
-        {"k1", {in.k1, s.k1}}};
-    for (const auto& [name, vs] : values) {
-      refined["intrinsics"][name]["value"] = vs.first;
-      refined["intrinsics"][name]["sigma"] = vs.second;
-    }
-    refined["refined_by"] = {{"tool", "rview calib orient"},
-                             {"orientation", args.output},
-                             {"frames", result.used.size()},
-                             {"rms_px", result.rms_px}};
-    mirror_calibration_from_json(refined, args.refined_mirror);  // must read back
-  }
+  const nlohmann::json refined =
+      args.refined_mirror.empty()
+          ? nlohmann::json()
+          : refined_mirror_calibration(image::read_json_file(args.mirror), result, args.output,
+                                       args.refined_mirror);
   std::vector<fs::path> written;
   if (!args.report_dir.empty())
     written = write_sun_track_report(result, args.report_dir);

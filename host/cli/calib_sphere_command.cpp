@@ -42,24 +42,31 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SphereArgs {
-  std::string series, source, response, settings, output = "calib.json", loss = "huber", flat_field, report_dir;
+  std::string series, source, response, settings, output = "calib.json", loss = "huber", flat_field,
+                                                  report_dir;
   std::size_t block_px = 0;
 };
 
 // "file,setting" rows ('#' comments, optional header "file,setting").
 std::map<std::string, std::string> read_settings_map(const fs::path& path) {
   std::ifstream in(path);
-  if (!in) throw Error({.file = path.string(), .field = "--settings", .expected = "a readable CSV"}, "cannot open");
+  if (!in)
+    throw Error({.file = path.string(), .field = "--settings", .expected = "a readable CSV"},
+                "cannot open");
   std::map<std::string, std::string> map;
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
     const std::string_view text = trim(line);
-    if (text.empty() || text.front() == '#' || text == "file,setting") continue;
+    if (text.empty() || text.front() == '#' || text == "file,setting")
+      continue;
     const auto comma = text.find(',');
     if (comma == std::string_view::npos)
-      throw Error({.file = path.string(), .line = number, .expected = "file,setting", .got = std::string(text)},
+      throw Error({.file = path.string(),
+                   .line = number,
+                   .expected = "file,setting",
+                   .got = std::string(text)},
                   "invalid settings row");
     map[std::string(trim(text.substr(0, comma)))] = std::string(trim(text.substr(comma + 1)));
   }
@@ -78,7 +85,8 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
     band.push_back(l);
   }
   std::map<std::string, std::string> map;
-  if (!args.settings.empty()) map = read_settings_map(args.settings);
+  if (!args.settings.empty())
+    map = read_settings_map(args.settings);
 
   const fs::path dir = args.series;
   if (!fs::is_directory(dir))
@@ -91,7 +99,8 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
   const unsigned processes = std::clamp(std::thread::hardware_concurrency(), 1U, 2U);
   report::Stopwatch decode_clock;
   std::vector<raw::DecodedRaw> decoded_files = raw::decode_raw_files_isolated(files, processes);
-  spdlog::info("decoded {} raw files in {:.2f} s ({} processes)", files.size(), decode_clock.elapsed_s(), processes);
+  spdlog::info("decoded {} raw files in {:.2f} s ({} processes)", files.size(),
+               decode_clock.elapsed_s(), processes);
   std::vector<calib::SphereFrame> frames;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const fs::path& file = files[i];
@@ -105,7 +114,8 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
       } else {
         const auto it = map.find(name);
         if (it == map.end())
-          throw Error({.file = args.settings.empty() ? args.source : args.settings, .field = name,
+          throw Error({.file = args.settings.empty() ? args.source : args.settings,
+                       .field = name,
                        .expected = "a source setting for every lit frame (--settings)"},
                       "lit frame without a source setting");
         frame.setting = static_cast<int>(calib::setting_index(certificate, it->second));
@@ -119,19 +129,25 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
   fit.block_px = args.block_px;
   fit.threads = static_cast<int>(processes);
   fit.loss = args.loss == "cauchy" ? calib::SphereFitOptions::Loss::cauchy
-           : args.loss == "none"   ? calib::SphereFitOptions::Loss::squared
+             : args.loss == "none" ? calib::SphereFitOptions::Loss::squared
                                    : calib::SphereFitOptions::Loss::huber;
   const calib::SphereFitResult result = calib::fit_sphere(frames, band, fit);
-  nlohmann::json inputs{{"series", dir.string()}, {"raw_dir", raw_dir.string()}, {"files", files.size()},
-                        {"source", certificate.file.string()}, {"camera_response", args.response},
-                        {"settings_map", args.settings}, {"loss", args.loss}};
+  nlohmann::json inputs{{"series", dir.string()},
+                        {"raw_dir", raw_dir.string()},
+                        {"files", files.size()},
+                        {"source", certificate.file.string()},
+                        {"camera_response", args.response},
+                        {"settings_map", args.settings},
+                        {"loss", args.loss}};
   nlohmann::json settings = nlohmann::json::array();
-  for (const auto& s : certificate.settings) settings.push_back(s.name());
+  for (const auto& s : certificate.settings)
+    settings.push_back(s.name());
   inputs["source_settings"] = settings;
   const nlohmann::json out = calib::to_json(result, inputs);
   // Everything is computed before the first file is written.
   std::optional<image::RadianceImage> flat;
-  if (!args.flat_field.empty()) flat = calib::flat_field_to_image(calib::flat_field_from_fit(result), args.output);
+  if (!args.flat_field.empty())
+    flat = calib::flat_field_to_image(calib::flat_field_from_fit(result), args.output);
   write_file_atomically(args.output, out.dump(2) + "\n");
   nlohmann::json printed = out;
   printed.erase("covariance");
@@ -141,7 +157,8 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
     printed["files"].push_back(args.flat_field);
   }
   if (!args.report_dir.empty())
-    for (const fs::path& p : calib::write_sphere_report(result, args.report_dir)) printed["files"].push_back(p.string());
+    for (const fs::path& p : calib::write_sphere_report(result, args.report_dir))
+      printed["files"].push_back(p.string());
   print_result(options, printed, [&] {
     for (const auto& c : result.channels) {
       const auto& r = c.responsivity;
@@ -155,14 +172,18 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
     }
     for (const auto& s : result.shutter)
       fmt::print("shutter {:.6g} s: {}\n", s.nominal_s,
-                 s.ratio.value ? fmt::format("{:.5f} ± {:.1g}", *s.ratio.value, s.ratio.sigma) : s.ratio.note);
-    for (const auto& u : result.unidentifiable) fmt::print("unidentifiable: {}\n", u);
+                 s.ratio.value ? fmt::format("{:.5f} ± {:.1g}", *s.ratio.value, s.ratio.sigma)
+                               : s.ratio.note);
+    for (const auto& u : result.unidentifiable)
+      fmt::print("unidentifiable: {}\n", u);
     for (const auto& w : result.warnings)
       fmt::print("warning: {}\n", w);
-    fmt::print("reduced chi-square {:.3f}, {} residuals, fit {:.2f} s; wrote {}\n", result.reduced_chi_square,
-               result.residuals, result.fit_time_s, args.output);
-    if (flat) fmt::print("wrote flat field {}\n", args.flat_field);
-    if (!args.report_dir.empty()) fmt::print("wrote report {}/index.html\n", args.report_dir);
+    fmt::print("reduced chi-square {:.3f}, {} residuals, fit {:.2f} s; wrote {}\n",
+               result.reduced_chi_square, result.residuals, result.fit_time_s, args.output);
+    if (flat)
+      fmt::print("wrote flat field {}\n", args.flat_field);
+    if (!args.report_dir.empty())
+      fmt::print("wrote report {}/index.html\n", args.report_dir);
   });
 }
 
@@ -170,22 +191,33 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
 
 void add_calib_sphere_command(CLI::App& calib, const GlobalOptions& options) {
   auto args = std::make_shared<SphereArgs>();
-  CLI::App* sphere = calib.add_subcommand(
-      "sphere", "Absolute radiometric calibration from a Hoffman-sphere series (responsivity, shutter, vignetting)");
-  sphere->add_option("--series", args->series, "Directory of raw frames (dark* = dark frames)")->required();
-  sphere->add_option("--source", args->source, "Source certificate CSV (spectral radiance per setting)")->required();
-  sphere->add_option("--camera-response", args->response, "Channel responses: catalogue name or CSV (r, g, b)")
+  CLI::App* sphere = calib.add_subcommand("sphere",
+                                          "Absolute radiometric calibration from a Hoffman-sphere "
+                                          "series (responsivity, shutter, vignetting)");
+  sphere->add_option("--series", args->series, "Directory of raw frames (dark* = dark frames)")
       ->required();
-  sphere->add_option("--settings", args->settings, "CSV mapping lit files to certificate settings (file,setting)");
-  sphere->add_option("-o,--output", args->output, "Calibration JSON (rv.calib.radiometric/1)")->capture_default_str();
+  sphere
+      ->add_option("--source", args->source,
+                   "Source certificate CSV (spectral radiance per setting)")
+      ->required();
+  sphere
+      ->add_option("--camera-response", args->response,
+                   "Channel responses: catalogue name or CSV (r, g, b)")
+      ->required();
+  sphere->add_option("--settings", args->settings,
+                     "CSV mapping lit files to certificate settings (file,setting)");
+  sphere->add_option("-o,--output", args->output, "Calibration JSON (rv.calib.radiometric/1)")
+      ->capture_default_str();
   sphere->add_option("--block-px", args->block_px, "Block side in photosites (even; 0: automatic)");
-  sphere->add_option("--flat-field", args->flat_field,
-                     "Write the fitted vignetting per photosite with its uncertainty (EXR, for apply-calib)");
+  sphere->add_option(
+      "--flat-field", args->flat_field,
+      "Write the fitted vignetting per photosite with its uncertainty (EXR, for apply-calib)");
   sphere->add_option("--report-dir", args->report_dir,
                      "Existing directory for the report (residual map, cost against iteration and "
                      "time, parameter table, index.html)");
   sphere->add_option("--loss", args->loss, "Robust loss: huber, cauchy or none")
-      ->check(CLI::IsMember({"huber", "cauchy", "none"}))->capture_default_str();
+      ->check(CLI::IsMember({"huber", "cauchy", "none"}))
+      ->capture_default_str();
   sphere->callback([&options, args] { run_sphere(options, *args); });
 }
 

@@ -95,8 +95,8 @@ void run_predict(const PredictArgs& args, const GlobalOptions& options) {
   std::vector<PatchPrediction> patches;
   const bool d65 = args.illuminant == "d65";
   for (const auto& reflectance : reflectances) {
-    PatchPrediction patch{.name = reflectance.name(), .camera = {}, .xyz = {}, .lab = {},
-                          .srgb = std::nullopt};
+    PatchPrediction patch{
+        .name = reflectance.name(), .camera = {}, .xyz = {}, .lab = {}, .srgb = std::nullopt};
     for (const auto& band : bands.bands) {
       patch.camera.push_back(spectral::band_average(reflectance, band, weighting).value);
     }
@@ -122,7 +122,8 @@ void run_predict(const PredictArgs& args, const GlobalOptions& options) {
   nlohmann::json patch_json = nlohmann::json::array();
   for (const auto& p : patches) {
     nlohmann::json bands_json = nlohmann::json::object();
-    for (std::size_t k = 0; k < bands.bands.size(); ++k) bands_json[bands.bands[k].name] = p.camera[k];
+    for (std::size_t k = 0; k < bands.bands.size(); ++k)
+      bands_json[bands.bands[k].name] = p.camera[k];
     nlohmann::json entry{{"name", p.name},
                          {"camera_band_reflectance", bands_json},
                          {"XYZ", {p.xyz.X, p.xyz.Y, p.xyz.Z}},
@@ -134,7 +135,8 @@ void run_predict(const PredictArgs& args, const GlobalOptions& options) {
     patch_json.push_back(std::move(entry));
   }
   nlohmann::json band_responses = nlohmann::json::object();
-  for (const auto& band : bands.bands) band_responses[band.name] = spectrum_json(band.response);
+  for (const auto& band : bands.bands)
+    band_responses[band.name] = spectrum_json(band.response);
   nlohmann::json result{{"reflectances", args.reflectances},
                         {"illuminant", args.illuminant},
                         {"camera", args.camera},
@@ -152,8 +154,11 @@ void run_predict(const PredictArgs& args, const GlobalOptions& options) {
                         {"illuminant", args.illuminant},
                         {"camera", args.camera},
                         {"band_responses", band_responses},
-                        {"layout", {{"columns", kChartColumns}, {"rows", kChartRows},
-                                    {"patch_px", args.patch_px}, {"gap_px", args.gap_px}}},
+                        {"layout",
+                         {{"columns", kChartColumns},
+                          {"rows", kChartRows},
+                          {"patch_px", args.patch_px},
+                          {"gap_px", args.gap_px}}},
                         {"patches", patch_json}};
     chart.validate();
     image::write_exr(args.output, chart);
@@ -171,24 +176,31 @@ void run_predict(const PredictArgs& args, const GlobalOptions& options) {
     std::cout << "ColorChecker " << args.reflectances << " under " << args.illuminant << ", "
               << args.camera << " bands, CIE 1931 2° observer\n";
     std::cout << std::left << std::setw(24) << "patch" << std::right;
-    for (const auto& band : bands.bands) std::cout << std::setw(9) << band.name;
+    for (const auto& band : bands.bands)
+      std::cout << std::setw(9) << band.name;
     std::cout << std::setw(9) << "L*" << std::setw(9) << "a*" << std::setw(9) << "b*";
-    if (d65) std::cout << "   sRGB8";
+    if (d65)
+      std::cout << "   sRGB8";
     std::cout << '\n' << std::fixed;
     for (const auto& p : patches) {
       std::cout << std::left << std::setw(24) << p.name << std::right << std::setprecision(4);
-      for (const double v : p.camera) std::cout << std::setw(9) << v;
+      for (const double v : p.camera)
+        std::cout << std::setw(9) << v;
       std::cout << std::setprecision(2) << std::setw(9) << p.lab.L << std::setw(9) << p.lab.a
                 << std::setw(9) << p.lab.b;
       if (p.srgb) {
         std::cout << "   ";
-        for (const double c : *p.srgb) std::cout << std::setw(4) << std::lround(255.0 * c);
-        if (!p.srgb_in_gamut) std::cout << " (clipped)";
+        for (const double c : *p.srgb)
+          std::cout << std::setw(4) << std::lround(255.0 * c);
+        if (!p.srgb_in_gamut)
+          std::cout << " (clipped)";
       }
       std::cout << '\n';
     }
-    if (!args.output.empty()) std::cout << "wrote " << args.output << '\n';
-    if (!args.preview.empty()) std::cout << "wrote " << args.preview << '\n';
+    if (!args.output.empty())
+      std::cout << "wrote " << args.output << '\n';
+    if (!args.preview.empty())
+      std::cout << "wrote " << args.preview << '\n';
   });
 }
 

@@ -7,11 +7,13 @@
 #include <functional>
 #include <string>
 
+#include "rv/core/error.hpp"
+
 namespace rv::cli {
 
 struct GlobalOptions {
-  bool json = false;              // print machine-readable JSON on stdout
-  std::string log_level = "warn"; // spdlog level for messages on stderr
+  bool json = false;               // print machine-readable JSON on stdout
+  std::string log_level = "warn";  // spdlog level for messages on stderr
 };
 
 // Prints `result` as one JSON document (with --json) or calls `human` to print a summary.
@@ -22,6 +24,14 @@ void print_result(const GlobalOptions& options, const nlohmann::json& result,
 // existing directory. Every command checks it before any work, so that a long fit does not
 // end in a refusal, and none creates the folder behind a misspelt path.
 void require_report_dir(const std::string& dir);
+
+// Library errors name the field of the options or file they check ("height",
+// "rim_zenith_deg", "series"), never a command-line flag (issue 23): the command line maps
+// them. The error's field becomes the flag of the command that ran when that command (or a
+// parent: the global options) has an option for it — "--" + the field with '_' as '-', or an
+// alias where the flag is spelt otherwise (rim_zenith_deg → --rim-deg). Anything else is
+// returned unchanged.
+Error with_flag_names(const CLI::App& app, const Error& error);
 
 // Each file of subcommands registers its commands on the top-level app.
 void add_color_commands(CLI::App& app, const GlobalOptions& options);

@@ -75,15 +75,18 @@ void run_decode(const GlobalOptions& options, const DecodeArguments& args) {
       {"saturated_photosites", saturated},
       {"image", {{"width", img.width()}, {"height", img.height()}, {"bands", img.band_names()}}},
       {"timing_s",
-       {{"decode", decode_s}, {"layout", layout_s}, {"write_exr", write_s},
+       {{"decode", decode_s},
+        {"layout", layout_s},
+        {"write_exr", write_s},
         {"total", seconds_since(start)}}}};
   print_result(options, report, [&] {
-    fmt::print("wrote {} ({}, {} x {}): {} {}, {} x {} {}, black {}/{}/{}/{}, white {}, "
-               "ISO {:g}, {:.6g} s, f/{:.2g}, {} saturated\n",
-               args.output, raw::decode_layout_name(layout), img.width(), img.height(), m.make,
-               m.model, m.width, m.height, raw::cfa_pattern_name(m.cfa), m.black_level_dn[0],
-               m.black_level_dn[1], m.black_level_dn[2], m.black_level_dn[3], m.white_level_dn,
-               m.iso, m.exposure_s, m.aperture_f, saturated);
+    fmt::print(
+        "wrote {} ({}, {} x {}): {} {}, {} x {} {}, black {}/{}/{}/{}, white {}, "
+        "ISO {:g}, {:.6g} s, f/{:.2g}, {} saturated\n",
+        args.output, raw::decode_layout_name(layout), img.width(), img.height(), m.make, m.model,
+        m.width, m.height, raw::cfa_pattern_name(m.cfa), m.black_level_dn[0], m.black_level_dn[1],
+        m.black_level_dn[2], m.black_level_dn[3], m.white_level_dn, m.iso, m.exposure_s,
+        m.aperture_f, saturated);
   });
 }
 
@@ -91,14 +94,16 @@ void run_decode(const GlobalOptions& options, const DecodeArguments& args) {
 
 void add_decode_commands(CLI::App& app, const GlobalOptions& options) {
   auto* decode = app.add_subcommand(
-      "decode", "Decode a raw file (NEF, CRW, DNG, ...) to black-subtracted DN per CFA channel "
-                "(EXR), refusing damaged files");
+      "decode",
+      "Decode a raw file (NEF, CRW, DNG, ...) to black-subtracted DN per CFA channel "
+      "(EXR), refusing damaged files");
   auto args = std::make_shared<DecodeArguments>();
   decode->add_option("FILE", args->input, "Raw file")->required();
   decode->add_option("-o,--output", args->output, "Output image (.exr)")->required();
-  decode->add_option("--layout", args->layout,
-                     "planes (R, G1, G2, B at half resolution), superpixel (R, G, B 2x2 "
-                     "binned) or demosaic (bilinear R, G, B at full resolution)")
+  decode
+      ->add_option("--layout", args->layout,
+                   "planes (R, G1, G2, B at half resolution), superpixel (R, G, B 2x2 "
+                   "binned) or demosaic (bilinear R, G, B at full resolution)")
       ->capture_default_str();
   decode->add_flag("--isolated", args->isolated,
                    "Decode in a child process (a crash or hang is reported, not inherited)");

@@ -6,8 +6,8 @@
 // so the two never drift apart.
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/fmt/fmt.h>
+#include <CLI/CLI.hpp>
 
 #include <cerrno>
 #include <cstring>
@@ -35,8 +35,10 @@ void run_demo(const GlobalOptions& options, const DemoArgs& args) {
                 "the main job is the source tree's tools/demo.sh, which is not there");
   }
   if (args.dry_run) {
-    print_result(options, {{"script", script.string()}, {"working_directory", source.string()},
-                           {"report", (source / "out/demo/report.html").string()}},
+    print_result(options,
+                 {{"script", script.string()},
+                  {"working_directory", source.string()},
+                  {"report", (source / "out/demo/report.html").string()}},
                  [&] { fmt::print("would run {} in {}\n", script.string(), source.string()); });
     return;
   }
@@ -54,7 +56,8 @@ void add_demo_commands(CLI::App& app, const GlobalOptions& options) {
       "demo",
       "The main job on the built-in simulated rig (tools/demo.sh): calibrations, the daemon's "
       "capture, the bundle, the tank rendered and inserted, a batch, out/demo/report.html");
-  demo->add_flag("--dry-run", args->dry_run, "Print the script and where the report goes; run nothing");
+  demo->add_flag("--dry-run", args->dry_run,
+                 "Print the script and where the report goes; run nothing");
   demo->callback([&options, args] { run_demo(options, *args); });
 }
 

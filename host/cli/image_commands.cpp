@@ -43,7 +43,8 @@ nlohmann::json image_info(const std::string& path, const image::RadianceImage& i
                      {"max", optional_number(stats.max)}});
   }
   nlohmann::json extra = nlohmann::json::array();
-  for (const auto& entry : img.extra_planes()) extra.push_back(entry.first);
+  for (const auto& entry : img.extra_planes())
+    extra.push_back(entry.first);
   return {{"file", path},
           {"width", img.width()},
           {"height", img.height()},
@@ -69,9 +70,8 @@ void print_info(const nlohmann::json& info) {
       return band[key].is_null() ? std::string("-") : optional_text(band[key].get<double>());
     };
     fmt::print("  {:<12} {:<18} {:>9} {:>12} {:>12} {:>12} {:>10}\n",
-               band["name"].get<std::string>(), band["unit"].get<std::string>(),
-               text("centre_nm"), text("min"), text("mean"), text("max"),
-               band["valid_pixels"].get<std::size_t>());
+               band["name"].get<std::string>(), band["unit"].get<std::string>(), text("centre_nm"),
+               text("min"), text("mean"), text("max"), band["valid_pixels"].get<std::size_t>());
   }
   if (!info["extra_planes"].empty()) {
     std::string names;
@@ -93,12 +93,14 @@ std::vector<std::string> parse_band_list(const std::string& text) {
     const auto name = trim(std::string_view(text).substr(
         start, comma == std::string::npos ? std::string::npos : comma - start));
     if (name.empty()) {
-      throw Error({.field = "--bands", .expected = "band names separated by commas, e.g. R,G,B",
+      throw Error({.field = "--bands",
+                   .expected = "band names separated by commas, e.g. R,G,B",
                    .got = "'" + text + "'"},
                   "empty band name");
     }
     bands.emplace_back(name);
-    if (comma == std::string::npos) return bands;
+    if (comma == std::string::npos)
+      return bands;
     start = comma + 1;
   }
 }
@@ -113,7 +115,8 @@ struct PreviewArguments {
 
 void run_preview(const GlobalOptions& options, const PreviewArguments& args) {
   image::PreviewOptions preview;
-  if (!args.bands.empty()) preview.bands = parse_band_list(args.bands);
+  if (!args.bands.empty())
+    preview.bands = parse_band_list(args.bands);
   if (!args.exposure.empty()) {
     preview.exposure = parse_finite_double(args.exposure, {.field = "--exposure"});
     if (*preview.exposure <= 0.0) {
@@ -135,7 +138,8 @@ void run_preview(const GlobalOptions& options, const PreviewArguments& args) {
                                  {"height", img.height()}};
   print_result(options, report, [&] {
     std::string bands;
-    for (const auto& name : result.bands) bands += (bands.empty() ? "" : ", ") + name;
+    for (const auto& name : result.bands)
+      bands += (bands.empty() ? "" : ", ") + name;
     fmt::print("wrote {} ({}; exposure {:.6g}{}; {})\n", args.output, bands, result.exposure,
                result.automatic_exposure ? " automatic" : "", args.linear ? "linear" : "sRGB");
   });
@@ -174,31 +178,40 @@ void add_image_commands(CLI::App& app, const GlobalOptions& options) {
   preview->callback([&options, args] { run_preview(options, *args); });
 
   auto* compare = image_cmd->add_subcommand(
-      "compare", "Relative RMS error of an image against a reference, per band, over the reference's mask");
+      "compare",
+      "Relative RMS error of an image against a reference, per band, over the reference's mask");
   auto c = std::make_shared<CompareArguments>();
   compare->add_option("TEST", c->test, "Radiance image (.exr) to judge")->required();
   compare->add_option("REFERENCE", c->reference, "Reference image (.exr), same size")->required();
-  compare->add_option("--bands", c->bands, "Bands to compare (default: the reference's bands)")->delimiter(',');
+  compare->add_option("--bands", c->bands, "Bands to compare (default: the reference's bands)")
+      ->delimiter(',');
   compare->add_option("--mask", c->mask,
-                      "Compare only where this plane of the reference is > 0 (e.g. coverage, or A of a Cycles EXR)");
+                      "Compare only where this plane of the reference is > 0 (e.g. coverage, or A "
+                      "of a Cycles EXR)");
   compare->callback([&options, c] {
     const auto test = image::read_exr(c->test);
     const auto reference = image::read_exr(c->reference);
     std::vector<std::string> bands = c->bands;
     if (bands.empty())
       for (const auto& b : reference.band_names())
-        if (b != c->mask) bands.push_back(b);
+        if (b != c->mask)
+          bands.push_back(b);
     const auto r = image::compare_images(test, reference, bands, c->mask, c->test, c->reference);
-    nlohmann::json j{{"test", c->test}, {"reference", c->reference}, {"pixels", r.pixels},
-                     {"worst_relative_rms_error", r.worst_relative_rms_error}, {"bands", nlohmann::json::array()}};
+    nlohmann::json j{{"test", c->test},
+                     {"reference", c->reference},
+                     {"pixels", r.pixels},
+                     {"worst_relative_rms_error", r.worst_relative_rms_error},
+                     {"bands", nlohmann::json::array()}};
     for (const auto& b : r.bands)
-      j["bands"].push_back({{"band", b.band}, {"relative_rms_error", b.relative_rms_error}, {"test_mean", b.test_mean},
+      j["bands"].push_back({{"band", b.band},
+                            {"relative_rms_error", b.relative_rms_error},
+                            {"test_mean", b.test_mean},
                             {"reference_mean", b.reference_mean}});
     print_result(options, j, [&] {
       fmt::print("{} against {} over {} pixels:\n", c->test, c->reference, r.pixels);
       for (const auto& b : r.bands)
-        fmt::print("  {:<6} relative RMS error {:.4g} (means {:.6g} vs {:.6g})\n", b.band, b.relative_rms_error,
-                   b.test_mean, b.reference_mean);
+        fmt::print("  {:<6} relative RMS error {:.4g} (means {:.6g} vs {:.6g})\n", b.band,
+                   b.relative_rms_error, b.test_mean, b.reference_mean);
     });
   });
 }

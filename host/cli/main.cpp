@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     }
     return kExitUsage;
   } catch (const rv::Error& error) {
-    std::cerr << "rview: " << error.what() << '\n';
+    std::cerr << "rview: " << rv::cli::with_flag_names(app, error).what() << '\n';
     return kExitFailure;
   } catch (const std::exception& error) {
     std::cerr << "rview: unexpected error: " << error.what() << '\n';

@@ -42,27 +42,38 @@ struct RenderArgs {
 
 // Command-line settings override the scene file's [render] table.
 void apply_overrides(render::SceneDescription& d, const RenderArgs& a) {
-  if (a.spp > 0) d.settings.max_spp = a.spp;
-  if (a.time_s > 0) d.settings.time_limit_s = a.time_s;
-  if (a.target_error > 0) d.settings.target_error = a.target_error;
+  if (a.spp > 0)
+    d.settings.max_spp = a.spp;
+  if (a.time_s > 0)
+    d.settings.time_limit_s = a.time_s;
+  if (a.target_error > 0)
+    d.settings.target_error = a.target_error;
   // Asked for a time or an error, the user wants that to decide, not the scene's (or the
   // default 64) samples per pixel: the cap is lifted unless --spp is given too.
   if ((a.time_s > 0 || a.target_error > 0) && a.spp == 0)
     d.settings.max_spp = render::kLiftedSampleCap;
-  if (!a.mode.empty()) d.settings.mode = a.mode == "reference" ? render::RenderMode::reference : render::RenderMode::sampled;
-  if (a.threads_given) d.settings.threads = a.threads;
-  if (a.seed >= 0) d.settings.seed = static_cast<std::uint64_t>(a.seed);
+  if (!a.mode.empty())
+    d.settings.mode =
+        a.mode == "reference" ? render::RenderMode::reference : render::RenderMode::sampled;
+  if (a.threads_given)
+    d.settings.threads = a.threads;
+  if (a.seed >= 0)
+    d.settings.seed = static_cast<std::uint64_t>(a.seed);
   if (d.interreflection && d.settings.mode == render::RenderMode::reference)
-    throw Error({.field = "--mode", .expected = "sampled when the scene turns interreflection on", .got = "reference"},
+    throw Error({.field = "--mode",
+                 .expected = "sampled when the scene turns interreflection on",
+                 .got = "reference"},
                 "the reference quadrature computes direct light only");
 }
 
 void print_render_summary(const nlohmann::json& out, const std::string& output) {
   fmt::print("{}", out["plan_text"].get<std::string>());
   const nlohmann::json& r = out["run"];
-  fmt::print("rendered {}×{} at {} spp in {:.1f} s ({}), {:.2f} Mrays/s\n", out["camera"]["width_px"].get<std::size_t>(),
-             out["camera"]["height_px"].get<std::size_t>(), r["spp"].get<std::size_t>(), r["elapsed_s"].get<double>(),
-             r["stop_reason"].get<std::string>(), r["rays_per_s"].get<double>() / 1e6);
+  fmt::print("rendered {}×{} at {} spp in {:.1f} s ({}), {:.2f} Mrays/s\n",
+             out["camera"]["width_px"].get<std::size_t>(),
+             out["camera"]["height_px"].get<std::size_t>(), r["spp"].get<std::size_t>(),
+             r["elapsed_s"].get<double>(), r["stop_reason"].get<std::string>(),
+             r["rays_per_s"].get<double>() / 1e6);
   for (const auto& [band, stats] : out["image"]["bands"].items())
     fmt::print("  {:<5} mean on vehicle {:.6g} {}, relative RMS error {:.3g}\n", band,
                stats["mean_radiance_on_vehicle"].get<double>(), stats["unit"].get<std::string>(),
@@ -70,15 +81,18 @@ void print_render_summary(const nlohmann::json& out, const std::string& output) 
   if (out.contains("composite")) {
     const nlohmann::json& c = out["composite"];
     const nlohmann::json& m = c["metrics"];
-    fmt::print("composite: vehicle at {:.1f} m, azimuth {:.2f}°", c["placement"]["slant_range_m"].get<double>(),
+    fmt::print("composite: vehicle at {:.1f} m, azimuth {:.2f}°",
+               c["placement"]["slant_range_m"].get<double>(),
                c["placement"]["azimuth_deg"].get<double>());
     if (m.contains("angular_size_deg"))
-      fmt::print(", {:.3f}° × {:.3f}°", m["angular_size_deg"]["width"].get<double>(), m["angular_size_deg"]["height"].get<double>());
+      fmt::print(", {:.3f}° × {:.3f}°", m["angular_size_deg"]["width"].get<double>(),
+                 m["angular_size_deg"]["height"].get<double>());
     fmt::print("\n");
     if (m.contains("contrast"))
       for (const auto& [band, v] : m["contrast"].items())
         if (v["weber_contrast"].is_number())
-          fmt::print("  {:<5} contrast with the background {:+.3f}\n", band, v["weber_contrast"].get<double>());
+          fmt::print("  {:<5} contrast with the background {:+.3f}\n", band,
+                     v["weber_contrast"].get<double>());
     fmt::print("wrote {}/composite/composite.png\n", output);
   }
   fmt::print("wrote {}\n", output);
@@ -94,7 +108,8 @@ void run_render(const GlobalOptions& options, const RenderArgs& a) {
       d = job->render_description();
     }
     const auto planned = render::LoadedScene::load(d, true, /*check_inputs=*/true);
-    nlohmann::json out{{"scene", a.scene}, {"plan", planned->plan().to_json()}, {"facts", planned->facts()}};
+    nlohmann::json out{
+        {"scene", a.scene}, {"plan", planned->plan().to_json()}, {"facts", planned->facts()}};
     render::ScenePlan composite_plan;
     if (job) {
       composite_plan.entries = job->plan();
@@ -103,19 +118,25 @@ void run_render(const GlobalOptions& options, const RenderArgs& a) {
     }
     print_result(options, out, [&] {
       fmt::print("{}", planned->plan().to_text());
-      if (job) fmt::print("compositing:\n{}", composite_plan.to_text());
+      if (job)
+        fmt::print("compositing:\n{}", composite_plan.to_text());
     });
     return;
   }
-  if (a.output.empty()) throw Error({.field = "-o", .expected = "an output directory"}, "no output directory given");
+  if (a.output.empty())
+    throw Error({.field = "-o", .expected = "an output directory"}, "no output directory given");
   if (!a.save_field.empty() && d.composite)
-    throw Error({.field = "--save-field", .expected = "a scene without [composite]"}, "--save-field is for plain renders");
+    throw Error({.field = "--save-field", .expected = "a scene without [composite]"},
+                "--save-field is for plain renders");
   if (!a.save_field.empty()) {
     const auto loaded = render::LoadedScene::load(d, false);
     const render::EnvironmentLight* field = loaded->visible_field();
-    if (field == nullptr) throw Error({.field = "--save-field", .expected = "visible bands in the scene"}, "no visible field");
+    if (field == nullptr)
+      throw Error({.field = "--save-field", .expected = "visible bands in the scene"},
+                  "no visible field");
     std::vector<image::BandInfo> bands;
-    for (std::size_t i = 0; i < field->band_count(); ++i) bands.push_back({.name = loaded->plan().bands[i]});
+    for (std::size_t i = 0; i < field->band_count(); ++i)
+      bands.push_back({.name = loaded->plan().bands[i]});
     image::write_exr(a.save_field, field->to_image(bands), image::ExrLayout::plain);
   }
   nlohmann::json out = render_scene(d, a.output, !options.json && isatty(fileno(stderr)) != 0);
@@ -141,11 +162,14 @@ void run_model(const GlobalOptions& options, const ModelArgs& a) {
   if (!a.camouflage.empty()) {
     const geometry::CoatingMap map = geometry::make_camouflage_map(a.size, a.seed);
     map.write_png(a.camouflage);
-    out["camouflage"] = {{"file", a.camouflage}, {"size_px", a.size}, {"index_fractions", map.index_fractions()}};
+    out["camouflage"] = {
+        {"file", a.camouflage}, {"size_px", a.size}, {"index_fractions", map.index_fractions()}};
   }
   print_result(options, out, [&] {
-    fmt::print("wrote {}: {} triangles, materials {}\n", a.output, mesh.triangle_count(), fmt::join(mesh.materials, ", "));
-    if (!a.camouflage.empty()) fmt::print("wrote {}\n", a.camouflage);
+    fmt::print("wrote {}: {} triangles, materials {}\n", a.output, mesh.triangle_count(),
+               fmt::join(mesh.materials, ", "));
+    if (!a.camouflage.empty())
+      fmt::print("wrote {}\n", a.camouflage);
   });
 }
 }  // namespace
@@ -207,30 +231,41 @@ nlohmann::json render_scene(render::SceneDescription d, const fs::path& output, 
 
 void add_render_commands(CLI::App& app, const GlobalOptions& options) {
   auto a = std::make_shared<RenderArgs>();
-  CLI::App* r = app.add_subcommand("render", "Render a vehicle lit by a bundle, optionally inserted into its at-range photograph (scene file: docs/formats/scene-file.md)");
+  CLI::App* r = app.add_subcommand("render",
+                                   "Render a vehicle lit by a bundle, optionally inserted into its "
+                                   "at-range photograph (scene file: docs/formats/scene-file.md)");
   r->add_option("scene", a->scene, "Scene file (TOML)")->required();
   r->add_option("-o,--output", a->output, "Output directory to create (not needed with --plan)");
   r->add_flag("--plan", a->plan, "Print what will be computed and what is left out, and stop");
   r->add_option("--spp", a->spp, "Samples per pixel at most")->check(CLI::Range(1, 1 << 20));
-  r->add_option("--time", a->time_s, "Stop after the pass that crosses this many seconds (lifts the spp cap unless --spp)")->check(CLI::PositiveNumber);
-  r->add_option("--target-error", a->target_error, "Stop when every band's relative RMS error is below this")
+  r->add_option(
+       "--time", a->time_s,
+       "Stop after the pass that crosses this many seconds (lifts the spp cap unless --spp)")
+      ->check(CLI::PositiveNumber);
+  r->add_option("--target-error", a->target_error,
+                "Stop when every band's relative RMS error is below this")
       ->check(CLI::Range(1e-9, 1.0));
   r->add_option("--mode", a->mode, "sampled (Monte Carlo) or reference (deterministic quadrature)")
       ->check(CLI::IsMember({"sampled", "reference"}));
   r->add_option("--seed", a->seed, "Random seed: different seeds give independent images")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1'000'000'000}));
   r->add_option("--save-field", a->save_field,
-                 "Also write the visible field as used (sun disk taken out) to this EXR (for other renderers)");
-  r->add_option("--threads", a->threads, "Worker threads (0: all cores)")->each([a](const std::string&) { a->threads_given = true; });
+                "Also write the visible field as used (sun disk taken out) to this EXR (for other "
+                "renderers)");
+  r->add_option("--threads", a->threads, "Worker threads (0: all cores)")
+      ->each([a](const std::string&) { a->threads_given = true; });
   r->callback([&options, a] { run_render(options, *a); });
 
   auto m = std::make_shared<ModelArgs>();
   CLI::App* model = app.add_subcommand("model", "Write a built-in vehicle model");
-  CLI::App* tank = model->add_subcommand("tank", "The built-in main-battle-tank-like mesh (binary PLY)");
+  CLI::App* tank =
+      model->add_subcommand("tank", "The built-in main-battle-tank-like mesh (binary PLY)");
   model->require_subcommand(1);
   tank->add_option("-o,--output", m->output, "PLY file to write")->required();
-  tank->add_option("--triangles", m->triangles, "At least this many triangles")->check(CLI::Range(100, 100'000'000));
-  tank->add_option("--camouflage", m->camouflage, "Also write the camouflage coating map (PNG of indices 0, 1, 2)");
+  tank->add_option("--triangles", m->triangles, "At least this many triangles")
+      ->check(CLI::Range(100, 100'000'000));
+  tank->add_option("--camouflage", m->camouflage,
+                   "Also write the camouflage coating map (PNG of indices 0, 1, 2)");
   tank->add_option("--size", m->size, "Camouflage map size in pixels")->check(CLI::Range(16, 8192));
   tank->add_option("--seed", m->seed, "Camouflage pattern seed");
   tank->callback([&options, m] { run_model(options, *m); });

@@ -11,6 +11,7 @@
 
 namespace rv::cli {
 
-nlohmann::json render_scene(render::SceneDescription scene, const std::filesystem::path& output, bool progress);
+nlohmann::json render_scene(render::SceneDescription scene, const std::filesystem::path& output,
+                            bool progress);
 
 }  // namespace rv::cli

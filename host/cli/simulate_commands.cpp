@@ -37,7 +37,7 @@ struct SimulateArgs {
   // day
   double interval_min = 30.0;
   sim::RigAttitude rig_attitude{};  // --heading-deg, --pitch-deg, --roll-deg (rig_attitude.hpp)
-  double day_exposure_s = 0.0;       // --exposure-s: 0 = metered
+  double day_exposure_s = 0.0;      // --exposure-s: 0 = metered
   // convergence
   std::vector<std::size_t> samples{1, 2, 3, 4, 6};
   std::size_t reference_samples = 12;
@@ -58,14 +58,14 @@ sim::SimulationSettings settings_from(const SimulateArgs& args) {
   return settings;
 }
 
-void report(const GlobalOptions& options, const nlohmann::json& manifest,
-            const std::string& out) {
+void report(const GlobalOptions& options, const nlohmann::json& manifest, const std::string& out) {
   print_result(options, manifest, [&] {
     std::cout << "wrote " << manifest["frames"].size() << " frame(s) to " << out
               << " (manifest.json lists them)\n";
     for (const auto& frame : manifest["frames"]) {
-      std::cout << "  " << frame["kind"].get<std::string>() << "  " << frame["raw"].get<std::string>()
-                << "  exposure " << frame["nominal_exposure_s"].get<double>() << " s, "
+      std::cout << "  " << frame["kind"].get<std::string>() << "  "
+                << frame["raw"].get<std::string>() << "  exposure "
+                << frame["nominal_exposure_s"].get<double>() << " s, "
                 << frame["saturated_pixels"].get<long long>() << " saturated pixels\n";
     }
     if (manifest["timing_s"].contains("total")) {
@@ -104,7 +104,8 @@ void add_kind(CLI::App& simulate, const char* name, const char* help,
               const std::function<void(CLI::App&)>& extra = {}) {
   auto* command = simulate.add_subcommand(name, help);
   add_common(*command, *args);
-  if (extra) extra(*command);
+  if (extra)
+    extra(*command);
   command->callback([args, &options, run] {
     const auto config = firmware::load_rig_config(args->rig);
     const auto rig = sim::make_virtual_rig(config);
@@ -120,14 +121,14 @@ void add_simulate_commands(CLI::App& app, const GlobalOptions& options) {
   simulate->require_subcommand(1);
   auto args = std::make_shared<SimulateArgs>();
 
-  add_kind(*simulate, "capture", "Sky mirror, ground mirror and at-range view of one instant",
-           args, options,
+  add_kind(*simulate, "capture", "Sky mirror, ground mirror and at-range view of one instant", args,
+           options,
            [](const sim::VirtualRig& rig, const sim::SimulationSettings& s, const SimulateArgs& a) {
              return sim::simulate_capture(rig, s, a.out);
            });
   add_kind(
-      *simulate, "sphere", "Integrating-sphere series (levels × exposures) and dark frames",
-      args, options,
+      *simulate, "sphere", "Integrating-sphere series (levels × exposures) and dark frames", args,
+      options,
       [](const sim::VirtualRig& rig, const sim::SimulationSettings& s, const SimulateArgs& a) {
         return sim::simulate_sphere(rig, s,
                                     {.levels_w_m2_sr_nm = a.levels,
@@ -146,7 +147,9 @@ void add_simulate_commands(CLI::App& app, const GlobalOptions& options) {
         command.add_option("--frames-per-step", args->frames_per_step, "Frames per step")
             ->check(CLI::Range(1, 100))
             ->capture_default_str();
-        command.add_option("--camera", args->camera, "Camera looking into the sphere: up, down or range")
+        command
+            .add_option("--camera", args->camera,
+                        "Camera looking into the sphere: up, down or range")
             ->check(CLI::IsMember({"up", "down", "range"}))
             ->capture_default_str();
       });
@@ -174,17 +177,21 @@ void add_simulate_commands(CLI::App& app, const GlobalOptions& options) {
         command.add_option("--interval-min", args->interval_min, "Minutes between captures")
             ->check(CLI::Range(1.0, 720.0))
             ->capture_default_str();
-        command.add_option("--heading-deg", args->rig_attitude.heading_deg,
-                           "Rig heading error, clockwise from true north (truth for calib orient)")
+        command
+            .add_option("--heading-deg", args->rig_attitude.heading_deg,
+                        "Rig heading error, clockwise from true north (truth for calib orient)")
             ->check(CLI::Range(-180.0, 180.0));
-        command.add_option("--pitch-deg", args->rig_attitude.pitch_deg,
-                           "Rig pitch error: north axis raised, degrees")
+        command
+            .add_option("--pitch-deg", args->rig_attitude.pitch_deg,
+                        "Rig pitch error: north axis raised, degrees")
             ->check(CLI::Range(-180.0, 180.0));
-        command.add_option("--roll-deg", args->rig_attitude.roll_deg,
-                           "Rig roll error: east side lowered, degrees")
+        command
+            .add_option("--roll-deg", args->rig_attitude.roll_deg,
+                        "Rig roll error: east side lowered, degrees")
             ->check(CLI::Range(-180.0, 180.0));
-        command.add_option("--exposure-s", args->day_exposure_s,
-                           "Fixed shutter time for every frame, s (0: metered; sun track: 1/8000)")
+        command
+            .add_option("--exposure-s", args->day_exposure_s,
+                        "Fixed shutter time for every frame, s (0: metered; sun track: 1/8000)")
             ->check(CLI::Range(0.0, 30.0));
       });
 
@@ -193,8 +200,9 @@ void add_simulate_commands(CLI::App& app, const GlobalOptions& options) {
   add_common(*convergence, *args);
   convergence->add_option("--samples", args->samples, "Rays per pixel axis to measure")
       ->check(CLI::Range(std::size_t{1}, std::size_t{64}));
-  convergence->add_option("--reference-samples", args->reference_samples,
-                          "Rays per pixel axis of the reference")
+  convergence
+      ->add_option("--reference-samples", args->reference_samples,
+                   "Rays per pixel axis of the reference")
       ->check(CLI::Range(std::size_t{2}, std::size_t{64}))
       ->capture_default_str();
   convergence->callback([args, &options] {

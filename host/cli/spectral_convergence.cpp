@@ -74,20 +74,20 @@ void run(const ConvergenceArgs& args, const GlobalOptions& options) {
     label << step << " nm";
     convergence.points.push_back({label.str(), step, worst, time_s});
   }
-  const auto files = report::write_convergence_report(
-      convergence, std::filesystem::path(args.output_stem));
+  const auto files =
+      report::write_convergence_report(convergence, std::filesystem::path(args.output_stem));
 
   nlohmann::json result = report::to_json(convergence);
-  result["files"] = {{"json", files.json.string()}, {"csv", files.csv.string()},
-                     {"png", files.png.string()}};
+  result["files"] = {
+      {"json", files.json.string()}, {"csv", files.csv.string()}, {"png", files.png.string()}};
   print_result(options, result, [&] {
     std::cout << "exact piecewise-linear integral: " << exact.size() << " band averages in "
               << std::setprecision(3) << exact_time_s * 1e3 << " ms\n";
     std::cout << std::setw(10) << "step nm" << std::setw(16) << "max rel error" << std::setw(14)
               << "time ms" << '\n';
     for (const auto& p : convergence.points) {
-      std::cout << std::setw(10) << p.parameter << std::setw(16) << std::setprecision(3)
-                << p.error << std::setw(14) << p.run_time_s * 1e3 << '\n';
+      std::cout << std::setw(10) << p.parameter << std::setw(16) << std::setprecision(3) << p.error
+                << std::setw(14) << p.run_time_s * 1e3 << '\n';
     }
     std::cout << "wrote " << files.json.string() << ", " << files.csv.string() << ", "
               << files.png.string() << '\n';
@@ -102,12 +102,12 @@ void add_spectral_convergence_command(CLI::App& spectrum, const GlobalOptions& o
       "convergence", "Error of fixed-step sampled band averaging against run time");
   command->add_option("--spectrum", args->spectrum, "Spectra to average")->capture_default_str();
   command->add_option("--bands", args->bands, "Band set")->capture_default_str();
-  command->add_option("--illuminant", args->illuminant, "Illuminant weight")
-      ->capture_default_str();
+  command->add_option("--illuminant", args->illuminant, "Illuminant weight")->capture_default_str();
   command->add_option("--steps-nm", args->steps_nm, "Sampling steps to measure")
       ->check(CLI::PositiveNumber);
-  command->add_option("-o,--output", args->output_stem,
-                      "Output stem: writes STEM.json, STEM.csv, STEM.png")
+  command
+      ->add_option("-o,--output", args->output_stem,
+                   "Output stem: writes STEM.json, STEM.csv, STEM.png")
       ->capture_default_str();
   command->add_option("--repeats", args->repeats, "Timing repeats (best of)")
       ->check(CLI::Range(1, 1000))

@@ -39,7 +39,8 @@ void run_band_average(const BandAverageArgs& args, const GlobalOptions& options)
   const auto spectra = spectral::load_spectra(args.spectrum);
   const auto band_set = spectral::load_band_set(args.bands);
   std::optional<spectral::Spectrum> illuminant;
-  if (!args.illuminant.empty()) illuminant = spectral::load_spectrum(args.illuminant);
+  if (!args.illuminant.empty())
+    illuminant = spectral::load_spectrum(args.illuminant);
   const spectral::BandAverageOptions average_options{
       .illuminant = illuminant ? &*illuminant : nullptr,
       .max_uncovered_fraction = args.max_uncovered_percent / 100.0};
@@ -53,19 +54,20 @@ void run_band_average(const BandAverageArgs& args, const GlobalOptions& options)
                              {"uncovered_weight_fraction", average.uncovered_weight_fraction},
                              {"range_nm", {average.range.lo_nm, average.range.hi_nm}}};
     }
-    results.push_back({{"spectrum", spectrum.name()}, {"unit", spectrum.unit()},
-                       {"band_averages", per_band}});
+    results.push_back(
+        {{"spectrum", spectrum.name()}, {"unit", spectrum.unit()}, {"band_averages", per_band}});
   }
   const nlohmann::json result{
       {"spectrum_reference", args.spectrum},
-      {"illuminant", args.illuminant.empty() ? nlohmann::json(nullptr)
-                                             : nlohmann::json(args.illuminant)},
+      {"illuminant",
+       args.illuminant.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.illuminant)},
       {"formula", std::string(illuminant ? "∫ S E r_k dλ / ∫ E r_k dλ" : "∫ S r_k dλ / ∫ r_k dλ")},
       {"band_set", band_set_json(band_set)},
       {"spectra", results}};
   print_result(options, result, [&] {
     std::cout << std::left << std::setw(28) << "spectrum";
-    for (const auto& band : band_set.bands) std::cout << std::right << std::setw(12) << band.name;
+    for (const auto& band : band_set.bands)
+      std::cout << std::right << std::setw(12) << band.name;
     std::cout << '\n';
     for (const auto& entry : results) {
       std::cout << std::left << std::setw(28) << entry["spectrum"].get<std::string>();
@@ -81,19 +83,22 @@ void run_band_average(const BandAverageArgs& args, const GlobalOptions& options)
 void run_list(const GlobalOptions& options) {
   nlohmann::json entries = nlohmann::json::array();
   for (const auto& entry : spectral::catalogue()) {
-    entries.push_back({{"name", entry.name}, {"kind", spectral::to_string(entry.kind)},
-                       {"file", entry.file}, {"unit", entry.unit},
+    entries.push_back({{"name", entry.name},
+                       {"kind", spectral::to_string(entry.kind)},
+                       {"file", entry.file},
+                       {"unit", entry.unit},
                        {"description", entry.description}});
   }
-  print_result(options, {{"spectra", entries},
-                         {"generated_band_sets", {"hyperspectral:FIRST:LAST:STEP", "lwir"}}},
-               [&] {
-                 for (const auto& entry : spectral::catalogue()) {
-                   std::cout << std::left << std::setw(26) << entry.name << std::setw(20)
-                             << spectral::to_string(entry.kind) << entry.description << '\n';
-                 }
-                 std::cout << "band sets are also generated: hyperspectral:FIRST:LAST:STEP, lwir\n";
-               });
+  print_result(
+      options,
+      {{"spectra", entries}, {"generated_band_sets", {"hyperspectral:FIRST:LAST:STEP", "lwir"}}},
+      [&] {
+        for (const auto& entry : spectral::catalogue()) {
+          std::cout << std::left << std::setw(26) << entry.name << std::setw(20)
+                    << spectral::to_string(entry.kind) << entry.description << '\n';
+        }
+        std::cout << "band sets are also generated: hyperspectral:FIRST:LAST:STEP, lwir\n";
+      });
 }
 
 }  // namespace
@@ -108,16 +113,19 @@ void add_spectrum_commands(CLI::App& app, const GlobalOptions& options) {
   auto args = std::make_shared<BandAverageArgs>();
   auto* average = spectrum->add_subcommand(
       "band-average", "Band-average a spectrum (or each column of a table) over a band set");
-  average->add_option("--spectrum", args->spectrum, "NAME, NAME/COLUMN, FILE.csv or FILE.csv:COLUMN")
+  average
+      ->add_option("--spectrum", args->spectrum, "NAME, NAME/COLUMN, FILE.csv or FILE.csv:COLUMN")
       ->required();
-  average->add_option("--bands", args->bands,
-                      "nikon-d70 | nikon-d200 | nikon-d700 | cie1931-xyz | "
-                      "hyperspectral:FIRST:LAST:STEP | lwir | FILE.csv")
+  average
+      ->add_option("--bands", args->bands,
+                   "nikon-d70 | nikon-d200 | nikon-d700 | cie1931-xyz | "
+                   "hyperspectral:FIRST:LAST:STEP | lwir | FILE.csv")
       ->required();
   average->add_option("--illuminant", args->illuminant,
                       "Weight by an illuminant E(λ): rho_k = ∫rho E r_k / ∫E r_k");
-  average->add_option("--max-uncovered-percent", args->max_uncovered_percent,
-                      "Refuse when more of a band's response lies outside the data")
+  average
+      ->add_option("--max-uncovered-percent", args->max_uncovered_percent,
+                   "Refuse when more of a band's response lies outside the data")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   average->callback([args, &options] { run_band_average(*args, options); });

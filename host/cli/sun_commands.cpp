@@ -36,14 +36,22 @@ double number(const std::string& text, const char* option) {
 
 // Solar-position fields name the library's input; on the command line name the option.
 const char* option_for_field(const std::string& field) {
-  if (field == "latitude_deg") return "--lat";
-  if (field == "longitude_deg") return "--lon";
-  if (field == "elevation_m") return "--elevation";
-  if (field == "pressure_hpa") return "--pressure";
-  if (field == "temperature_c") return "--temperature";
-  if (field == "delta_t_s") return "--delta-t";
-  if (field == "surface_slope_deg") return "--slope";
-  if (field == "surface_azimuth_rotation_deg") return "--surface-azimuth";
+  if (field == "latitude_deg")
+    return "--lat";
+  if (field == "longitude_deg")
+    return "--lon";
+  if (field == "elevation_m")
+    return "--elevation";
+  if (field == "pressure_hpa")
+    return "--pressure";
+  if (field == "temperature_c")
+    return "--temperature";
+  if (field == "delta_t_s")
+    return "--delta-t";
+  if (field == "surface_slope_deg")
+    return "--slope";
+  if (field == "surface_azimuth_rotation_deg")
+    return "--surface-azimuth";
   return "--time";  // year, month, day, hour, minute, second, timezone_h
 }
 
@@ -69,9 +77,11 @@ LocalDayEvents local_day_events(const sun::CivilTime& time, const sun::SolarPosi
   const std::string local_date = sun::format_iso8601_local(time, 12.0).substr(0, 10);
   const auto take = [&](std::optional<std::string>& slot, const sun::CivilTime& date,
                         const std::optional<double>& hours) {
-    if (slot || !hours) return;
+    if (slot || !hours)
+      return;
     const std::string text = event_time(date, *hours);
-    if (text.substr(0, 10) == local_date) slot = text;
+    if (text.substr(0, 10) == local_date)
+      slot = text;
   };
   for (const int offset : {0, -1, 1}) {
     const sun::CivilTime date = sun::add_days(time, offset);
@@ -83,7 +93,8 @@ LocalDayEvents local_day_events(const sun::CivilTime& time, const sun::SolarPosi
     try {
       p = sun::solar_position(input);
     } catch (const Error&) {
-      if (offset == 0) throw;
+      if (offset == 0)
+        throw;
       continue;  // a neighbouring day outside the algorithm's years (−2000 … 6000)
     }
     take(events.sunrise, date, p.sunrise_h);
@@ -99,10 +110,9 @@ nlohmann::json or_null(const std::optional<std::string>& text) {
 
 void run_sun(const GlobalOptions& options, const SunArgs& args, bool has_slope) {
   const sun::CivilTime time = sun::parse_iso8601(args.time, ErrorContext{.field = "--time"});
-  sun::SolarPositionInput input =
-      sun::solar_position_input(time, number(args.latitude, "--lat"),
-                                number(args.longitude, "--lon"),
-                                number(args.elevation, "--elevation"));
+  sun::SolarPositionInput input = sun::solar_position_input(time, number(args.latitude, "--lat"),
+                                                            number(args.longitude, "--lon"),
+                                                            number(args.elevation, "--elevation"));
   input.pressure_hpa = number(args.pressure, "--pressure");
   input.temperature_c = number(args.temperature, "--temperature");
   input.delta_t_s = number(args.delta_t, "--delta-t");
@@ -119,7 +129,8 @@ void run_sun(const GlobalOptions& options, const SunArgs& args, bool has_slope) 
     ErrorContext context = error.context();
     const std::string field = context.field;
     context.field = option_for_field(field);
-    if (context.field == std::string("--time")) context.got = "'" + args.time + "' (" + field + ")";
+    if (context.field == std::string("--time"))
+      context.got = "'" + args.time + "' (" + field + ")";
     throw Error(std::move(context), error.description());
   }
   const Vec3 direction = sun::sun_direction_enu(position);
@@ -143,17 +154,20 @@ void run_sun(const GlobalOptions& options, const SunArgs& args, bool has_slope) 
       {"direction_enu", {direction.x, direction.y, direction.z}},
       {"delta_t_s", input.delta_t_s},
   };
-  if (has_slope) result["incidence_deg"] = position.incidence_deg;
+  if (has_slope)
+    result["incidence_deg"] = position.incidence_deg;
 
   print_result(options, result, [&] {
     const auto clock = [](const std::optional<std::string>& text) -> std::string {
       return text ? text->substr(11, 8) : std::string("none");
     };
-    fmt::print("sun at {} ({:.6f}, {:.6f}, {} m): zenith {:.5f} deg, azimuth {:.5f} deg, "
-               "elevation {:.5f} deg\n",
-               args.time, input.latitude_deg, input.longitude_deg, input.elevation_m,
-               position.zenith_deg, position.azimuth_deg, position.elevation_deg);
-    if (has_slope) fmt::print("incidence on the surface {:.5f} deg\n", position.incidence_deg);
+    fmt::print(
+        "sun at {} ({:.6f}, {:.6f}, {} m): zenith {:.5f} deg, azimuth {:.5f} deg, "
+        "elevation {:.5f} deg\n",
+        args.time, input.latitude_deg, input.longitude_deg, input.elevation_m, position.zenith_deg,
+        position.azimuth_deg, position.elevation_deg);
+    if (has_slope)
+      fmt::print("incidence on the surface {:.5f} deg\n", position.incidence_deg);
     const long offset_min = std::lround(std::abs(time.timezone_h) * 60.0);
     fmt::print("sunrise {}, transit {}, sunset {} (local time, UTC{}{:02d}:{:02d}, on {})\n",
                clock(day.sunrise), clock(day.transit), clock(day.sunset),
@@ -181,8 +195,7 @@ void add_sun_commands(CLI::App& app, const GlobalOptions& options) {
   sun->add_option("--temperature", args->temperature,
                   "Annual mean local temperature, deg C (refraction)")
       ->capture_default_str();
-  sun->add_option("--delta-t", args->delta_t, "Delta T = TT - UT1, seconds")
-      ->capture_default_str();
+  sun->add_option("--delta-t", args->delta_t, "Delta T = TT - UT1, seconds")->capture_default_str();
   CLI::Option* slope =
       sun->add_option("--slope", args->slope, "Surface tilt from horizontal, degrees");
   sun->add_option("--surface-azimuth", args->surface_azimuth,

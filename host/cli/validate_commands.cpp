@@ -219,7 +219,9 @@ void run_colorchecker(const GlobalOptions& options, const ValidateArgs& args) {
   });
   // The files are written either way (they say why it failed); the exit status says it.
   if (!(v_refined.summary.max < 2.0))
-    throw Error({.field = "largest ΔE*ab", .expected = "below 2", .got = std::to_string(v_refined.summary.max)},
+    throw Error({.field = "largest ΔE*ab",
+                 .expected = "below 2",
+                 .got = std::to_string(v_refined.summary.max)},
                 "validate colorchecker: failed (see the table above)");
 }
 

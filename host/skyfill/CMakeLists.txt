@@ -11,7 +11,8 @@ add_library(rv_skyfill
   src/sun_region.cpp
   src/sun_render.cpp
   src/closure.cpp
-  src/fill_sky.cpp)
+  src/fill_sky.cpp
+  src/fill_sky_beam.cpp)
 target_include_directories(rv_skyfill PUBLIC include PRIVATE src)
 target_link_libraries(rv_skyfill PUBLIC rv_core rv_spectral rv_image rv_sphere rv_sun rv_atmosphere
                       PRIVATE Eigen3::Eigen)

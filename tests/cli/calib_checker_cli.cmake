@@ -84,7 +84,7 @@ rv_cli_test(calib_checker_calib_response 0 "\"camera_response\": \"nikon-d200\""
   COMMAND ${RVIEW} --json calib checker ${RV_CC_OUT}/pred.exr --corners ${RV_CC_OUT}/pred-corners.json
           --calib ${RV_CC_OUT}/radiometric.json --no-peer -o ${RV_CC_OUT}/pred-d200.json)
 # No chart: a clear message asking for corners, and no output.
-rv_cli_test(calib_checker_no_chart 1 "no (usable )?ColorChecker found.*--corners"
+rv_cli_test(calib_checker_no_chart 1 "no (usable )?ColorChecker found.*the corners option"
   NO_FILE ${RV_CC_OUT}/tiny.json
   COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/tiny.exr -o ${RV_CC_OUT}/tiny.json)
 # A bow-tie corner file: the file is named.
@@ -117,7 +117,7 @@ rv_cli_test(calib_checker_corners_no_chart 1 "do not look like a ColorChecker: c
   COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/sim/chart.exr --corners ${RV_CC_OUT}/background.json
           --illuminant ${RV_CC_OUT}/sim/irradiance.csv -o ${RV_CC_OUT}/no-chart.json)
 set_tests_properties(cli.calib_checker_corners_no_chart PROPERTIES FIXTURES_REQUIRED "rv_checker_sim;rv_checker_bad_corners")
-rv_cli_test(calib_checker_mirrored_corners 1 "field 'corners': .*got r = -"
+rv_cli_test(calib_checker_mirrored_corners 1 "field '--corners': .*got r = -"
   NO_FILE ${RV_CC_OUT}/mirrored-out.json
   COMMAND ${RVIEW} calib checker ${RV_CC_OUT}/pred.exr --corners ${RV_CC_OUT}/mirrored.json
           -o ${RV_CC_OUT}/mirrored-out.json)

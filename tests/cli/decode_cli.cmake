@@ -8,7 +8,7 @@ file(MAKE_DIRECTORY ${RV_DECODE_OUT})
 
 rv_cli_test(decode_missing 1 "missing\\.nef: cannot open raw file" NO_FILE ${RV_DECODE_OUT}/missing.exr
   COMMAND ${RVIEW} decode ${RV_DECODE_OUT}/missing.nef -o ${RV_DECODE_OUT}/missing.exr)
-rv_cli_test(decode_bad_layout 1 "field 'layout': unknown layout: expected one of planes, superpixel, demosaic, got 'bayer'"
+rv_cli_test(decode_bad_layout 1 "field '--layout': unknown layout: expected one of planes, superpixel, demosaic, got 'bayer'"
   COMMAND ${RVIEW} decode ${RV_DECODE_OUT}/missing.nef -o ${RV_DECODE_OUT}/x.exr --layout bayer)
 rv_cli_test(decode_bad_timeout 1 "field '--timeout'"
   COMMAND ${RVIEW} decode ${RV_DECODE_OUT}/missing.nef -o ${RV_DECODE_OUT}/x.exr --timeout -1)

@@ -9,7 +9,7 @@ set(RV_UNWARP_MIRROR ${PROJECT_SOURCE_DIR}/tests/data/mirror-calibration-sim-hal
 file(WRITE ${RV_UNWARP_OUT}/not-json.json "{ \"schema\": ")
 file(WRITE ${RV_UNWARP_OUT}/frame.dng "not a raw file")
 
-rv_cli_test(unwarp_no_orientation 1 "field '--orient'.*or --role up\\|down"
+rv_cli_test(unwarp_no_orientation 1 "field '--orient'.*the mirror's role \\(up or down\\)"
   NO_FILE ${RV_UNWARP_OUT}/a.exr
   COMMAND ${RVIEW} unwarp ${RV_UNWARP_OUT}/none.exr --mirror ${RV_UNWARP_MIRROR} -o ${RV_UNWARP_OUT}/a.exr)
 rv_cli_test(unwarp_bad_role 1 "field '--role': unknown mirror role: expected up \\(sky\\) or down \\(ground\\), got 'sideways'"
@@ -39,6 +39,16 @@ rv_cli_test(unwarp_blind_spot_past_rim 1 "field '--blind-spot-deg'"
   NO_FILE ${RV_UNWARP_OUT}/h.exr
   COMMAND ${RVIEW} unwarp ${RV_UNWARP_OUT}/none.exr --mirror ${RV_UNWARP_MIRROR} --role up --blind-spot-deg 120
           -o ${RV_UNWARP_OUT}/h.exr)
+# The library names the option's field (height, rim_zenith_deg); the command line names its
+# flag (issue 23: cli_support's with_flag_names), by the field's name or by an alias.
+rv_cli_test(unwarp_bad_margin_names_the_flag 1 "field '--rim-margin-deg': invalid unwarp option: expected 0 <= margin < rim angle"
+  NO_FILE ${RV_UNWARP_OUT}/h2.exr
+  COMMAND ${RVIEW} unwarp ${RV_UNWARP_OUT}/none.exr --mirror ${RV_UNWARP_MIRROR} --role up --rim-margin-deg 150
+          -o ${RV_UNWARP_OUT}/h2.exr)
+rv_cli_test(unwarp_bad_rim_names_the_flag 1 "field '--rim-deg': invalid unwarp option"
+  NO_FILE ${RV_UNWARP_OUT}/h3.exr
+  COMMAND ${RVIEW} unwarp ${RV_UNWARP_OUT}/none.exr --mirror ${RV_UNWARP_MIRROR} --role up --rim-deg 200
+          -o ${RV_UNWARP_OUT}/h3.exr)
 rv_cli_test(unwarp_missing_input 1 "none\\.exr"
   NO_FILE ${RV_UNWARP_OUT}/i.exr
   COMMAND ${RVIEW} unwarp ${RV_UNWARP_OUT}/none.exr --mirror ${RV_UNWARP_MIRROR} --role up --no-map-cache

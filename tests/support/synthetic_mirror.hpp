@@ -46,8 +46,8 @@ inline rv::sim::MirrorView rig_view(bool facing_up = true,
 // point X: Gauss–Newton on the offset of X across the ray, started from the position that sees
 // X's direction from the apex (an independent solve with the simulator's tracer only).
 inline std::optional<rv::sim::Pixel> image_of_point(const rv::sim::MirrorView& view,
-                                             const rv::sim::MirrorTracer& tracer,
-                                             const rv::Vec3& x) {
+                                                    const rv::sim::MirrorTracer& tracer,
+                                                    const rv::Vec3& x) {
   auto start = rv::sim::find_pixel_for_direction(view, x - view.mirror.apex_position_m);
   if (!start)
     return std::nullopt;
@@ -86,15 +86,16 @@ struct Synthetic {
   std::size_t poses = 0;
 };
 
-inline Synthetic synthetic_views(const rv::sim::MirrorView& view, std::size_t count, std::uint64_t seed,
-                          double noise_px = kNoisePx, bool facing_up = true) {
+inline Synthetic synthetic_views(const rv::sim::MirrorView& view, std::size_t count,
+                                 std::uint64_t seed, double noise_px = kNoisePx,
+                                 bool facing_up = true) {
   const rv::sim::MirrorTracer tracer(view);
   const rv::spectral::Spectrum flat("flat", {380.0, 780.0}, {1.0, 1.0});
   std::mt19937 random(static_cast<unsigned>(seed));
   std::normal_distribution<double> noise(0.0, 1.0);
   Synthetic out;
-  for (const rv::sim::ChessboardPose& pose :
-       rv::sim::chessboard_poses_around_mirror(view.mirror.apex_position_m, facing_up, count, seed)) {
+  for (const rv::sim::ChessboardPose& pose : rv::sim::chessboard_poses_around_mirror(
+           view.mirror.apex_position_m, facing_up, count, seed)) {
     ++out.poses;
     const rv::sim::ChessboardScene scene({}, pose, flat);
     CalibrationView v;

@@ -43,15 +43,18 @@ struct Sample {
 
 double gauge_exposure(const SphereFitResult& r) {
   for (const auto& s : r.shutter)
-    if (s.ratio.note.rfind("gauge", 0) == 0) return s.nominal_s;
-  throw rv::Error({.field = "shutter_table", .expected = "a gauge speed"}, "fit result without a gauge");
+    if (s.ratio.note.rfind("gauge", 0) == 0)
+      return s.nominal_s;
+  throw rv::Error({.field = "shutter_table", .expected = "a gauge speed"},
+                  "fit result without a gauge");
 }
 
 // One trial: its estimates against the truth in the fit's gauge.
 std::vector<Sample> run_trial(int trial, const rv::test::SphereSimSetup& base, double& fit_time_s) {
   rv::test::SphereSimSetup setup = base;
   setup.seed = static_cast<std::uint64_t>(trial) * 7919U + 3U;
-  const auto sim = rv::test::simulate_sphere_series(setup, rv::test::test_sensor(static_cast<std::uint64_t>(trial) + 500U));
+  const auto sim = rv::test::simulate_sphere_series(
+      setup, rv::test::test_sensor(static_cast<std::uint64_t>(trial) + 500U));
   const rv::report::Stopwatch clock;
   const SphereFitResult r = rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
   fit_time_s = clock.elapsed_s();
@@ -59,14 +62,16 @@ std::vector<Sample> run_trial(int trial, const rv::test::SphereSimSetup& base, d
   std::vector<Sample> out;
   for (std::size_t c = 0; c < 3; ++c) {
     const auto& ch = r.channels[c];
-    out.push_back({trial, "responsivity." + ch.channel, "responsivity", sim.responsivity_true[c] * g,
-                   ch.responsivity.value.value(), ch.responsivity.sigma});
+    out.push_back({trial, "responsivity." + ch.channel, "responsivity",
+                   sim.responsivity_true[c] * g, ch.responsivity.value.value(),
+                   ch.responsivity.sigma});
     out.push_back({trial, "black." + ch.channel, "black level", sim.params.black_level_dn,
                    ch.black_level_dn.value.value(), ch.black_level_dn.sigma});
   }
   for (std::size_t k = 0; k < r.shutter.size(); ++k) {
     const auto& s = r.shutter[k];
-    if (s.ratio.note.rfind("gauge", 0) == 0 || !s.ratio.value) continue;
+    if (s.ratio.note.rfind("gauge", 0) == 0 || !s.ratio.value)
+      continue;
     out.push_back({trial, "shutter[" + std::to_string(s.nominal_s) + "]", "shutter",
                    sim.actual_over_nominal[k] / g, *s.ratio.value, s.ratio.sigma});
   }
@@ -81,7 +86,8 @@ nlohmann::json family_summary(const std::vector<Sample>& samples, const std::str
   std::size_t n = 0, in1 = 0, in2 = 0;
   double z2 = 0, rel2 = 0, rel_max = 0;
   for (const Sample& s : samples) {
-    if (s.family != family) continue;
+    if (s.family != family)
+      continue;
     ++n;
     const double z = std::abs(s.z());
     in1 += z <= 1.0 ? 1U : 0U;
@@ -121,21 +127,25 @@ void write_coverage_plot(const fs::path& path, const std::vector<Sample>& sample
   for (const std::string family : {"responsivity", "shutter", "black level"}) {
     std::vector<double> z;
     for (const Sample& e : samples)
-      if (e.family == family) z.push_back(std::abs(e.z()));
+      if (e.family == family)
+        z.push_back(std::abs(e.z()));
     std::sort(z.begin(), z.end());
     rv::report::Series s{.name = family};
     for (std::size_t i = 0; i < z.size(); ++i) {
-      s.x.push_back(half_normal_quantile((static_cast<double>(i) + 0.5) / static_cast<double>(z.size())));
+      s.x.push_back(
+          half_normal_quantile((static_cast<double>(i) + 0.5) / static_cast<double>(z.size())));
       s.y.push_back(z[i]);
       largest = std::max({largest, s.x.back(), z[i]});
     }
     series.push_back(std::move(s));
   }
   series.push_back({.name = "calibrated sigma", .x = {0.0, largest}, .y = {0.0, largest}});
-  rv::report::write_line_plot_png(path,
-                                  {.title = "Sphere fit uncertainty calibration (virtual rig), Q-Q of |z|",
-                                   .x_label = "half-normal quantile", .y_label = "sorted |estimate - truth| / sigma"},
-                                  series);
+  rv::report::write_line_plot_png(
+      path,
+      {.title = "Sphere fit uncertainty calibration (virtual rig), Q-Q of |z|",
+       .x_label = "half-normal quantile",
+       .y_label = "sorted |estimate - truth| / sigma"},
+      series);
 }
 
 // Error against run time: the rms relative responsivity error over `trials` trials as the
@@ -177,9 +187,11 @@ int main(int argc, char** argv) {
     }
     const fs::path out = argv[1];
     const int trials = argc == 3 ? std::stoi(argv[2]) : 40;
-    if (trials < 5) throw rv::Error({.field = "TRIALS", .expected = ">= 5"}, "too few trials for a coverage");
+    if (trials < 5)
+      throw rv::Error({.field = "TRIALS", .expected = ">= 5"}, "too few trials for a coverage");
     fs::create_directories(out);
-    const rv::test::SphereSimSetup setup;  // the defaults: 96 x 64, 3 settings x 5 speeds x 2 frames
+    const rv::test::SphereSimSetup
+        setup;  // the defaults: 96 x 64, 3 settings x 5 speeds x 2 frames
     std::vector<Sample> samples;
     nlohmann::json per_trial = nlohmann::json::array();
     double total_fit_s = 0;
@@ -191,25 +203,36 @@ int main(int argc, char** argv) {
       per_trial.push_back({{"trial", t}, {"fit_time_s", fit_s}});
     }
     nlohmann::json families = nlohmann::json::object();
-    for (const std::string f : {"responsivity", "shutter", "black level"}) families[f] = family_summary(samples, f);
+    for (const std::string f : {"responsivity", "shutter", "black level"})
+      families[f] = family_summary(samples, f);
     const double coverage = families["responsivity"]["coverage_1sigma"].get<double>();
     const bool pass = coverage >= 0.60 && coverage <= 0.75;
     nlohmann::json estimates = nlohmann::json::array();
     std::string csv = "trial,parameter,family,truth,value,sigma,z,relative_error\n";
     for (const Sample& s : samples) {
-      estimates.push_back({{"trial", s.trial}, {"parameter", s.parameter}, {"truth", s.truth},
-                           {"value", s.value}, {"sigma", s.sigma}, {"z", s.z()}});
+      estimates.push_back({{"trial", s.trial},
+                           {"parameter", s.parameter},
+                           {"truth", s.truth},
+                           {"value", s.value},
+                           {"sigma", s.sigma},
+                           {"z", s.z()}});
       char line[256];
-      std::snprintf(line, sizeof line, "%d,%s,%s,%.17g,%.17g,%.17g,%.6f,%.6g\n", s.trial, s.parameter.c_str(),
-                    s.family.c_str(), s.truth, s.value, s.sigma, s.z(), s.value / s.truth - 1.0);
+      std::snprintf(line, sizeof line, "%d,%s,%s,%.17g,%.17g,%.17g,%.6f,%.6g\n", s.trial,
+                    s.parameter.c_str(), s.family.c_str(), s.truth, s.value, s.sigma, s.z(),
+                    s.value / s.truth - 1.0);
       csv += line;
     }
     const nlohmann::json result = {
         {"schema", "rv.validation.radiometric-coverage/1"},
         {"trials", trials},
-        {"setup", {{"width", setup.width}, {"height", setup.height}, {"settings", setup.settings},
-                   {"exposures_s", setup.exposures_s}, {"frames_per_step", setup.frames_per_step},
-                   {"noise", "virtual-rig default: shot, read, PRNU 0.8 %, 0.5 % shutter errors, dark current"}}},
+        {"setup",
+         {{"width", setup.width},
+          {"height", setup.height},
+          {"settings", setup.settings},
+          {"exposures_s", setup.exposures_s},
+          {"frames_per_step", setup.frames_per_step},
+          {"noise",
+           "virtual-rig default: shot, read, PRNU 0.8 %, 0.5 % shutter errors, dark current"}}},
         {"target_coverage_1sigma", {0.60, 0.75}},
         {"families", families},
         {"mean_fit_time_s", total_fit_s / trials},
@@ -221,12 +244,16 @@ int main(int argc, char** argv) {
     rv::write_file_atomically(out / "radiometric-coverage.json", result.dump(2) + "\n");
     write_convergence(out / "radiometric-convergence", setup, std::min(trials, 10));
     for (const auto& [name, f] : families.items())
-      std::printf("%-13s 1σ coverage %5.1f %% (±%.1f %%), 2σ %5.1f %%, rms z %.2f, rms error %.3g %% over %d estimates\n",
-                  name.c_str(), 100 * f["coverage_1sigma"].get<double>(),
-                  100 * f["coverage_1sigma_standard_error"].get<double>(), 100 * f["coverage_2sigma"].get<double>(),
-                  f["rms_z"].get<double>(), 100 * f["rms_relative_error"].get<double>(), f["estimates"].get<int>());
-    std::printf("responsivity 1σ coverage %.1f %% (target 60–75 %%): %s; wrote %s\n", 100 * coverage,
-                pass ? "PASS" : "FAIL", (out / "radiometric-coverage.json").c_str());
+      std::printf(
+          "%-13s 1σ coverage %5.1f %% (±%.1f %%), 2σ %5.1f %%, rms z %.2f, rms error %.3g %% over "
+          "%d estimates\n",
+          name.c_str(), 100 * f["coverage_1sigma"].get<double>(),
+          100 * f["coverage_1sigma_standard_error"].get<double>(),
+          100 * f["coverage_2sigma"].get<double>(), f["rms_z"].get<double>(),
+          100 * f["rms_relative_error"].get<double>(), f["estimates"].get<int>());
+    std::printf("responsivity 1σ coverage %.1f %% (target 60–75 %%): %s; wrote %s\n",
+                100 * coverage, pass ? "PASS" : "FAIL",
+                (out / "radiometric-coverage.json").c_str());
     return pass ? 0 : 1;
   } catch (const std::exception& error) {
     std::cerr << "rv_validate_radiometric: " << error.what() << '\n';

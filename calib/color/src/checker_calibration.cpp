@@ -74,9 +74,9 @@ CheckerCalibration calibrate_checker(const image::RadianceImage& image,
     out.detection = detect_checker(image, planes, luminance);
     if (!out.detection) {
       throw Error({.field = "chart", .expected = "a ColorChecker the mcc detector can find"},
-                  "no ColorChecker found in the image: give its four corners with --corners "
-                  "FILE (JSON {\"corners_px\": [[x,y] top-left, top-right, bottom-right, "
-                  "bottom-left]}, docs/formats/colour-calibration.md)");
+                  "no ColorChecker found in the image: give its four corners (the corners "
+                  "option, a file of JSON {\"corners_px\": [[x,y] top-left, top-right, "
+                  "bottom-right, bottom-left]}, docs/formats/colour-calibration.md)");
     }
     out.corners = out.detection->corners;
     if (out.detection->orientation_correlation < 0.9) {
@@ -97,8 +97,8 @@ CheckerCalibration calibrate_checker(const image::RadianceImage& image,
                    .expected = "a ColorChecker the mcc detector can find",
                    .got = fmt::format("a detection with {} usable patches, r = {:.2f}", good,
                                       out.detection->orientation_correlation)},
-                  "no usable ColorChecker found in the image: give its four corners with "
-                  "--corners FILE (JSON {\"corners_px\": [[x,y] top-left, top-right, "
+                  "no usable ColorChecker found in the image: give its four corners (the corners "
+                  "option, a file of JSON {\"corners_px\": [[x,y] top-left, top-right, "
                   "bottom-right, bottom-left]}, docs/formats/colour-calibration.md)");
     }
   }

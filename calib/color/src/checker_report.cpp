@@ -54,9 +54,8 @@ std::vector<std::filesystem::path> write_checker_report(const CheckerCalibration
                                                         const image::RadianceImage& image,
                                                         const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) {
-    throw Error(
-        {.file = dir.string(), .field = "--report-dir", .expected = "an existing directory"},
-        "no report directory");
+    throw Error({.file = dir.string(), .field = "report_dir", .expected = "an existing directory"},
+                "no report directory");
   }
   std::vector<std::filesystem::path> written;
   // Overlay.
@@ -130,8 +129,9 @@ std::vector<std::filesystem::path> write_checker_report(const CheckerCalibration
     report::Series series{.name = std::move(name)};
     for (std::size_t i = 0; i < patches.size(); ++i) {
       const auto& p = patches[i];
-      const double value = loo ? p.loo_de_00.value_or(std::numeric_limits<double>::quiet_NaN())
-                               : (c.used.at(i) ? p.de_00 : std::numeric_limits<double>::quiet_NaN());
+      const double value =
+          loo ? p.loo_de_00.value_or(std::numeric_limits<double>::quiet_NaN())
+              : (c.used.at(i) ? p.de_00 : std::numeric_limits<double>::quiet_NaN());
       series.x.push_back(static_cast<double>(i + 1));
       series.y.push_back(value);
     }
@@ -140,12 +140,14 @@ std::vector<std::filesystem::path> write_checker_report(const CheckerCalibration
   const std::string model = to_string(fit.options.kind) + "/" + to_string(fit.options.objective);
   std::vector<report::Series> series{series_of(model + " training", fit.patches, false),
                                      series_of(model + " leave-one-out", fit.patches, true)};
-  if (c.peer) series.push_back(series_of(c.peer->name + " training", c.peer->patches, false));
+  if (c.peer)
+    series.push_back(series_of(c.peer->name + " training", c.peer->patches, false));
   written.push_back(dir / "checker-delta-e.png");
   report::write_line_plot_png(
       written.back(),
       {.title = "ColorChecker: CIEDE2000 per patch (1 dark skin ... 24 black)",
-       .x_label = "patch", .y_label = "delta E00"},
+       .x_label = "patch",
+       .y_label = "delta E00"},
       series);
   return written;
 }

@@ -7,8 +7,8 @@
 #include <cctype>
 #include <cmath>
 
-#include "rv/core/error.hpp"
 #include "grey_image.hpp"
+#include "rv/core/error.hpp"
 
 namespace rv::calib::mirror {
 

@@ -22,7 +22,8 @@ namespace {
 
 bool is_raw_file(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".dng" || ext == ".crw" || ext == ".nef" || ext == ".cr2" || ext == ".arw" ||
          ext == ".raf" || ext == ".orf";
 }
@@ -49,8 +50,8 @@ cv::Mat grey_from_raw(const std::filesystem::path& file) {
   cv::Mat grey(static_cast<int>(m.height), static_cast<int>(m.width), CV_8UC1);
   for (std::size_t y = 0; y < m.height; ++y)
     for (std::size_t x = 0; x < m.width; ++x) {
-      const float v = (static_cast<float>(m.at(x, y)) - static_cast<float>(m.black_level_dn)) * 230.0F /
-                      white[(y % 2) * 2 + x % 2];
+      const float v = (static_cast<float>(m.at(x, y)) - static_cast<float>(m.black_level_dn)) *
+                      230.0F / white[(y % 2) * 2 + x % 2];
       grey.at<std::uint8_t>(static_cast<int>(y), static_cast<int>(x)) =
           static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
     }

@@ -8,11 +8,15 @@ namespace rv::calib::mirror {
 
 void require_report_dir(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir))
-    throw Error({.file = dir.string(), .field = "--report-dir", .expected = "an existing directory", .got = "none"},
+    throw Error({.file = dir.string(),
+                 .field = "report_dir",
+                 .expected = "an existing directory",
+                 .got = "none"},
                 "report directory does not exist");
 }
 
-report::ConvergenceReport iteration_convergence(std::string tool, const std::vector<IterationRecord>& iterations,
+report::ConvergenceReport iteration_convergence(std::string tool,
+                                                const std::vector<IterationRecord>& iterations,
                                                 const std::string& cost_key) {
   report::ConvergenceReport convergence;
   convergence.tool = std::move(tool);
@@ -20,8 +24,8 @@ report::ConvergenceReport iteration_convergence(std::string tool, const std::vec
   convergence.parameter_name = "iteration";
   convergence.extra = {{cost_key, nlohmann::json::array()}};
   for (const IterationRecord& it : iterations) {
-    convergence.points.push_back(
-        {fmt::format("iteration {}", it.iteration), static_cast<double>(it.iteration), it.rms_px, it.time_s});
+    convergence.points.push_back({fmt::format("iteration {}", it.iteration),
+                                  static_cast<double>(it.iteration), it.rms_px, it.time_s});
     convergence.extra[cost_key].push_back(it.cost);
   }
   return convergence;

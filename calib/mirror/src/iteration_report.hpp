@@ -14,7 +14,8 @@ namespace rv::calib::mirror {
 // rv::Error naming the folder and --report-dir when it is not an existing directory.
 void require_report_dir(const std::filesystem::path& dir);
 
-report::ConvergenceReport iteration_convergence(std::string tool, const std::vector<IterationRecord>& iterations,
+report::ConvergenceReport iteration_convergence(std::string tool,
+                                                const std::vector<IterationRecord>& iterations,
                                                 const std::string& cost_key);
 
 // The text as a CSV field: quoted (with "" for ") when it holds a comma, quote or line break.

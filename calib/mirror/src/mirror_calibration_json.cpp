@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "iteration_report.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/build_info.hpp"
 #include "rv/core/error.hpp"
 #include "rv/report/convergence_report.hpp"
-#include "iteration_report.hpp"
 
 namespace rv::calib::mirror {
 
@@ -75,7 +75,8 @@ nlohmann::json to_json(const MirrorCalibration& c, const nlohmann::json& inputs)
 std::vector<std::filesystem::path> write_mirror_report(const MirrorCalibration& c,
                                                        const std::filesystem::path& dir) {
   require_report_dir(dir);
-  report::ConvergenceReport convergence = iteration_convergence("rview calib mirror", c.iterations, "cost_px2");
+  report::ConvergenceReport convergence =
+      iteration_convergence("rview calib mirror", c.iterations, "cost_px2");
   convergence.extra["corners"] = c.corners;
   convergence.extra["final_rms_px"] = c.rms_px;
   std::ostringstream views;

@@ -3,11 +3,11 @@
 
 #include <sstream>
 
+#include "iteration_report.hpp"
 #include "rv/calib/mirror/sun_track_fit.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
 #include "rv/report/convergence_report.hpp"
-#include "iteration_report.hpp"
 
 namespace rv::calib::mirror {
 namespace {
@@ -24,7 +24,6 @@ nlohmann::json intrinsics_json(const UnifiedIntrinsics& in) {
           {"p1", in.p1},
           {"p2", in.p2}};
 }
-
 
 }  // namespace
 
@@ -89,7 +88,8 @@ nlohmann::json sun_track_json(const SunTrackResult& r, const Site& site,
 std::vector<std::filesystem::path> write_sun_track_report(const SunTrackResult& r,
                                                           const std::filesystem::path& dir) {
   require_report_dir(dir);
-  report::ConvergenceReport convergence = iteration_convergence("rview calib orient", r.iterations, "cost");
+  report::ConvergenceReport convergence =
+      iteration_convergence("rview calib orient", r.iterations, "cost");
   convergence.extra["frames"] = r.used.size();
   convergence.extra["final_rms_px"] = r.rms_px;
   convergence.extra["heading_deg"] = r.heading_deg;

@@ -65,8 +65,10 @@ LinearFitResult fit_line(const std::vector<double>& x, const std::vector<double>
                          const std::string& what) {
   const std::size_t n = x.size();
   if (y.size() != n || (!w.empty() && w.size() != n))
-    fail(what, "x, y and weights of equal length", std::to_string(x.size()) + ", " +
-         std::to_string(y.size()) + ", " + std::to_string(w.size()), "inconsistent fit data");
+    fail(what, "x, y and weights of equal length",
+         std::to_string(x.size()) + ", " + std::to_string(y.size()) + ", " +
+             std::to_string(w.size()),
+         "inconsistent fit data");
   const std::size_t parameters = through_origin ? 1 : 2;
   if (n <= parameters)
     fail(what, "more than " + std::to_string(parameters) + " points", std::to_string(n),

@@ -111,11 +111,13 @@ std::string range_text(const std::vector<double>& v) {
 
 void sort_points(ChannelPtcResult& r, const PtcOptions& o) {
   auto& p = r.points;
-  const bool all_photons =
-      !p.empty() && std::all_of(p.begin(), p.end(), [](const PtcPoint& q) { return q.photons_per_pixel.has_value(); });
+  const bool all_photons = !p.empty() && std::all_of(p.begin(), p.end(), [](const PtcPoint& q) {
+    return q.photons_per_pixel.has_value();
+  });
   bool several_times = false;
   for (const PtcPoint& q : p)
-    several_times = several_times || std::abs(q.exposure_s - p.front().exposure_s) > 1e-9 * q.exposure_s;
+    several_times =
+        several_times || std::abs(q.exposure_s - p.front().exposure_s) > 1e-9 * q.exposure_s;
   several_times = several_times && o.exposure_time_is_irradiation;
   r.irradiation_measure = all_photons ? "photons_per_pixel" : several_times ? "exposure_s" : "";
   const auto key = [&](const PtcPoint& q) {
@@ -124,8 +126,10 @@ void sort_points(ChannelPtcResult& r, const PtcOptions& o) {
   std::stable_sort(p.begin(), p.end(), [&](const PtcPoint& a, const PtcPoint& b) {
     // Equal keys: by mean; equal means (the clip plateau): the larger variance first, since
     // past saturation the variance only falls.
-    if (key(a) != key(b)) return key(a) < key(b);
-    if (a.mean_dn != b.mean_dn) return a.mean_dn < b.mean_dn;
+    if (key(a) != key(b))
+      return key(a) < key(b);
+    if (a.mean_dn != b.mean_dn)
+      return a.mean_dn < b.mean_dn;
     return a.variance_dn2 > b.variance_dn2;
   });
 }
@@ -139,7 +143,8 @@ void find_saturation(ChannelPtcResult& r) {
   }
   std::size_t best = 0;
   for (std::size_t i = 1; i < r.points.size(); ++i)
-    if (r.points[i].variance_dn2 > r.points[best].variance_dn2) best = i;
+    if (r.points[i].variance_dn2 > r.points[best].variance_dn2)
+      best = i;
   if (best + 1 == r.points.size()) {
     r.saturation_note = "the variance still rises at the brightest step: saturation not reached";
     return;
@@ -148,7 +153,9 @@ void find_saturation(ChannelPtcResult& r) {
   r.saturation_note = "variance maximum (EMVA 1288 §6.6)";
 }
 
-double signal(const PtcPoint& p) { return p.mean_dn - p.dark_mean_dn; }
+double signal(const PtcPoint& p) {
+  return p.mean_dn - p.dark_mean_dn;
+}
 
 void fit_gain(ChannelPtcResult& r, const PtcOptions& o) {
   const std::size_t last = r.saturation_index.value_or(r.points.empty() ? 0 : r.points.size() - 1);
@@ -156,8 +163,9 @@ void fit_gain(ChannelPtcResult& r, const PtcOptions& o) {
                            ? o.gain_fit_max_fraction * signal(r.points[*r.saturation_index])
                            : std::numeric_limits<double>::infinity();
   if (!r.saturation_index && !r.points.empty())
-    r.warnings.push_back("saturation not reached: K is fitted over every step (EMVA 1288 §6.6 "
-                         "fits up to 70 % of saturation)");
+    r.warnings.push_back(
+        "saturation not reached: K is fitted over every step (EMVA 1288 §6.6 "
+        "fits up to 70 % of saturation)");
   const std::size_t saturated_steps = static_cast<std::size_t>(std::count_if(
       r.points.begin(), r.points.end(),
       [](const PtcPoint& p) { return p.saturated_fraction > kSaturatedStepFraction; }));
@@ -173,17 +181,19 @@ void fit_gain(ChannelPtcResult& r, const PtcOptions& o) {
   }
   std::vector<double> x, y;
   for (std::size_t i = 0; i < r.points.size() && i <= last; ++i) {
-    if (signal(r.points[i]) > limit) continue;
+    if (signal(r.points[i]) > limit)
+      continue;
     r.gain_fit_points.push_back(i);
     x.push_back(signal(r.points[i]));
     y.push_back(r.points[i].variance_dn2 - r.points[i].dark_variance_dn2);
   }
   const bool spread = std::any_of(x.begin(), x.end(), [](double v) { return v != 0.0; });
   if (x.size() < o.min_fit_points || !spread) {
-    r.system_gain_dn_per_e = absent(
-        std::to_string(x.size()) + " step(s) in the fit range (first step to 70 % of saturation); "
-        "the slope of variance against mean needs at least " + std::to_string(o.min_fit_points) +
-        " with a signal above the dark level");
+    r.system_gain_dn_per_e =
+        absent(std::to_string(x.size()) +
+               " step(s) in the fit range (first step to 70 % of saturation); "
+               "the slope of variance against mean needs at least " +
+               std::to_string(o.min_fit_points) + " with a signal above the dark level");
     return;
   }
   // Photon transfer makes the variance grow with the signal; steps at one signal (a constant
@@ -209,40 +219,51 @@ void fit_gain(ChannelPtcResult& r, const PtcOptions& o) {
   // signal. With pixel counts known, that sampling error propagated through the slope,
   // Σ x_i² Var(y_i) / (Σ x_i²)², is computed too and the larger of the two is reported.
   double sigma = r.gain_fit->slope_sigma;  // the larger of the two below
-  std::string how = std::to_string(x.size()) + " steps, through the origin; σ from the χ²-scaled covariance";
+  std::string how =
+      std::to_string(x.size()) + " steps, through the origin; σ from the χ²-scaled covariance";
   double sxx = 0.0, propagated = 0.0;
   bool counts = true;
   for (std::size_t k = 0; k < x.size(); ++k) {
     const PtcPoint& p = r.points[r.gain_fit_points[k]];
     counts = counts && p.pixel_count > 1;
-    if (!counts) break;
+    if (!counts)
+      break;
     const double se = p.variance_dn2 * std::sqrt(2.0 / static_cast<double>(p.pixel_count - 1));
     sxx += x[k] * x[k];
     propagated += x[k] * x[k] * se * se;
   }
   if (counts && sxx > 0.0 && std::sqrt(propagated) / sxx > sigma) {
     sigma = std::sqrt(propagated) / sxx;
-    how = std::to_string(x.size()) + " steps, through the origin; σ from the pair variances' sampling error";
+    how = std::to_string(x.size()) +
+          " steps, through the origin; σ from the pair variances' sampling error";
   }
   r.system_gain_dn_per_e = present(r.gain_fit->slope, sigma, how);
 }
 
 void dark_noise(ChannelPtcResult& r, const PtcOptions& o) {
   // One dark sample per exposure time (the series repeats it for every bright step).
-  struct Dark { double t, variance; std::size_t pixels; int count; };
+  struct Dark {
+    double t, variance;
+    std::size_t pixels;
+    int count;
+  };
   std::vector<Dark> darks;
   for (const PtcPoint& p : r.points) {
-    if (p.dark_interpolated) continue;
-    auto it = std::find_if(darks.begin(), darks.end(),
-                           [&](const Dark& d) { return std::abs(d.t - p.exposure_s) <= 1e-9 * p.exposure_s; });
-    if (it == darks.end()) darks.push_back({p.exposure_s, p.dark_variance_dn2, p.pixel_count, 1});
+    if (p.dark_interpolated)
+      continue;
+    auto it = std::find_if(darks.begin(), darks.end(), [&](const Dark& d) {
+      return std::abs(d.t - p.exposure_s) <= 1e-9 * p.exposure_s;
+    });
+    if (it == darks.end())
+      darks.push_back({p.exposure_s, p.dark_variance_dn2, p.pixel_count, 1});
     else if (it->variance != p.dark_variance_dn2) {
       it->variance = (it->variance * it->count + p.dark_variance_dn2) / (it->count + 1);
       ++it->count;
     }
   }
   if (darks.empty() && !r.points.empty())  // every dark was interpolated: use them all
-    for (const PtcPoint& p : r.points) darks.push_back({p.exposure_s, p.dark_variance_dn2, p.pixel_count, 1});
+    for (const PtcPoint& p : r.points)
+      darks.push_back({p.exposure_s, p.dark_variance_dn2, p.pixel_count, 1});
   if (darks.empty()) {
     r.temporal_dark_noise_dn = absent("no dark statistics");
     r.temporal_dark_noise_e = absent("no dark statistics");
@@ -254,11 +275,15 @@ void dark_noise(ChannelPtcResult& r, const PtcOptions& o) {
   std::string how;
   if (darks.size() >= 3) {
     std::vector<double> t, v;
-    for (const Dark& d : darks) { t.push_back(d.t); v.push_back(d.variance); }
+    for (const Dark& d : darks) {
+      t.push_back(d.t);
+      v.push_back(d.variance);
+    }
     r.dark_fit = fit_line(t, v, {}, false, "channel " + r.channel + " dark variance fit");
     variance = r.dark_fit->intercept;
     variance_sigma = r.dark_fit->intercept_sigma;
-    how = "σ²_y.dark extrapolated to t = 0 from " + std::to_string(darks.size()) + " dark exposure times";
+    how = "σ²_y.dark extrapolated to t = 0 from " + std::to_string(darks.size()) +
+          " dark exposure times";
   } else {
     variance = darks.front().variance;
     // Sample variance of n Gaussian differences: relative standard error √(2/(n − 1)).
@@ -269,8 +294,9 @@ void dark_noise(ChannelPtcResult& r, const PtcOptions& o) {
           std::string(n > 1 ? "" : " (uncertainty not estimated: pixel count unknown)");
   }
   if (variance < o.quantisation_floor_dn2) {
-    r.warnings.push_back("σ²_y.dark = " + std::to_string(variance) +
-                         " DN² is below 0.24 DN²: quantisation-limited, replaced by 0.24 DN² (EMVA 1288 §6.6)");
+    r.warnings.push_back(
+        "σ²_y.dark = " + std::to_string(variance) +
+        " DN² is below 0.24 DN²: quantisation-limited, replaced by 0.24 DN² (EMVA 1288 §6.6)");
     variance = o.quantisation_floor_dn2;
     how += ", floored at 0.24 DN²";
   }
@@ -307,7 +333,8 @@ void saturation_and_responsivity(ChannelPtcResult& r) {
       y.push_back(signal(r.points[i]));
     }
     if (x.size() < 3) {
-      r.responsivity_dn_per_photon = absent(std::to_string(x.size()) + " step(s) in the fit range: R needs at least 3");
+      r.responsivity_dn_per_photon =
+          absent(std::to_string(x.size()) + " step(s) in the fit range: R needs at least 3");
     } else if (!spans(x) || !spans(y)) {
       r.responsivity_dn_per_photon =
           absent("the " +
@@ -318,10 +345,12 @@ void saturation_and_responsivity(ChannelPtcResult& r) {
     } else {
       r.responsivity_fit = fit_line(x, y, {}, true, "channel " + r.channel + " responsivity fit");
       r.responsivity_dn_per_photon =
-          present(r.responsivity_fit->slope, r.responsivity_fit->slope_sigma, "through the origin, K fit range");
+          present(r.responsivity_fit->slope, r.responsivity_fit->slope_sigma,
+                  "through the origin, K fit range");
     }
     if (!r.responsivity_dn_per_photon.value || !have_k) {
-      r.quantum_efficiency = absent(have_k ? "needs R, which is unidentifiable" : "needs K, which is unidentifiable");
+      r.quantum_efficiency =
+          absent(have_k ? "needs R, which is unidentifiable" : "needs K, which is unidentifiable");
     } else {
       const double eta = *r.responsivity_dn_per_photon.value / *r.system_gain_dn_per_e.value;
       const std::optional<double> sigma = scaled_hypot(
@@ -354,7 +383,8 @@ void saturation_and_responsivity(ChannelPtcResult& r) {
   if (photons)
     r.saturation_capacity_photons =
         present(*sat.photons_per_pixel, std::nullopt, "μ_p at the variance maximum");
-  else r.saturation_capacity_photons = absent("no photon counts given");
+  else
+    r.saturation_capacity_photons = absent("no photon counts given");
   if (!have_k) {
     r.saturation_capacity_e = absent("needs K, which is unidentifiable");
   } else if (photons && r.quantum_efficiency.value) {
@@ -370,7 +400,8 @@ void saturation_and_responsivity(ChannelPtcResult& r) {
 
 std::string options_note(const PtcOptions& o) {
   return o.exposure_time_is_irradiation
-             ? "all steps share one exposure time and no photon counts are given: no irradiation to fit against"
+             ? "all steps share one exposure time and no photon counts are given: no irradiation "
+               "to fit against"
              : "no photon counts and the source level varies: no irradiation to fit against";
 }
 
@@ -380,21 +411,26 @@ void linearity(ChannelPtcResult& r, const PtcOptions& o) {
   std::string why;
   if (r.irradiation_measure.empty())
     why = options_note(o);
-  else if (!r.saturation_index) why = "the range 5 %–95 % of saturation needs the saturation point: " + r.saturation_note;
+  else if (!r.saturation_index)
+    why = "the range 5 %–95 % of saturation needs the saturation point: " + r.saturation_note;
   if (why.empty()) {
     const double sat = signal(r.points[*r.saturation_index]);
     std::vector<double> x, y, w;
     for (std::size_t i = 0; i <= *r.saturation_index; ++i) {
       const double s = signal(r.points[i]);
-      if (s < o.linearity_min_fraction * sat || s > o.linearity_max_fraction * sat || s <= 0.0) continue;
+      if (s < o.linearity_min_fraction * sat || s > o.linearity_max_fraction * sat || s <= 0.0)
+        continue;
       r.linearity_fit_points.push_back(i);
-      x.push_back(r.irradiation_measure == "photons_per_pixel" ? *r.points[i].photons_per_pixel : r.points[i].exposure_s);
+      x.push_back(r.irradiation_measure == "photons_per_pixel" ? *r.points[i].photons_per_pixel
+                                                               : r.points[i].exposure_s);
       y.push_back(s);
       w.push_back(1.0 / s);  // residual (y − fit) / y: the relative deviation
     }
-    const bool spread = !x.empty() && *std::max_element(x.begin(), x.end()) > *std::min_element(x.begin(), x.end());
+    const bool spread =
+        !x.empty() && *std::max_element(x.begin(), x.end()) > *std::min_element(x.begin(), x.end());
     if (x.size() < o.min_fit_points || !spread) {
-      why = std::to_string(x.size()) + " step(s) between 5 % and 95 % of saturation: the linearity fit needs at least " +
+      why = std::to_string(x.size()) +
+            " step(s) between 5 % and 95 % of saturation: the linearity fit needs at least " +
             std::to_string(o.min_fit_points);
     } else {
       r.linearity_fit = fit_line(x, y, w, false, "channel " + r.channel + " linearity fit");
@@ -402,7 +438,8 @@ void linearity(ChannelPtcResult& r, const PtcOptions& o) {
       double hi = -lo;
       for (std::size_t k = 0; k < x.size(); ++k) {
         const double fit = r.linearity_fit->slope * x[k] + r.linearity_fit->intercept;
-        if (fit <= 0.0) continue;
+        if (fit <= 0.0)
+          continue;
         const double dev = 100.0 * (y[k] - fit) / fit;
         r.linearity_deviation_pct[r.linearity_fit_points[k]] = dev;
         lo = std::min(lo, dev);
@@ -411,7 +448,8 @@ void linearity(ChannelPtcResult& r, const PtcOptions& o) {
       if (!std::isfinite(lo)) {
         why = "the linearity fit is not positive in its range";
       } else {
-        const std::string note = std::to_string(x.size()) + " steps against " + r.irradiation_measure;
+        const std::string note =
+            std::to_string(x.size()) + " steps against " + r.irradiation_measure;
         // The extremes of the deviations (§6.8): statistics of the data, not estimates.
         r.linearity_error_min_pct = present(lo, std::nullopt, note);
         r.linearity_error_max_pct = present(hi, std::nullopt, note);
@@ -430,14 +468,19 @@ void PtcOptions::validate() const {
   check_fraction(linearity_min_fraction, "linearity_min_fraction");
   check_fraction(linearity_max_fraction, "linearity_max_fraction");
   if (linearity_min_fraction >= linearity_max_fraction)
-    throw Error({.field = "linearity_min_fraction", .expected = "below linearity_max_fraction",
-                 .got = std::to_string(linearity_min_fraction)}, "invalid photon-transfer option");
-  if (!std::isfinite(quantisation_floor_dn2) || quantisation_floor_dn2 <= kQuantisationVarianceDn2)
-    throw Error({.field = "quantisation_floor_dn2", .expected = "> 1/12 DN²",
-                 .got = std::to_string(quantisation_floor_dn2)}, "invalid photon-transfer option");
-  if (min_fit_points < 3)
-    throw Error({.field = "min_fit_points", .expected = "≥ 3", .got = std::to_string(min_fit_points)},
+    throw Error({.field = "linearity_min_fraction",
+                 .expected = "below linearity_max_fraction",
+                 .got = std::to_string(linearity_min_fraction)},
                 "invalid photon-transfer option");
+  if (!std::isfinite(quantisation_floor_dn2) || quantisation_floor_dn2 <= kQuantisationVarianceDn2)
+    throw Error({.field = "quantisation_floor_dn2",
+                 .expected = "> 1/12 DN²",
+                 .got = std::to_string(quantisation_floor_dn2)},
+                "invalid photon-transfer option");
+  if (min_fit_points < 3)
+    throw Error(
+        {.field = "min_fit_points", .expected = "≥ 3", .got = std::to_string(min_fit_points)},
+        "invalid photon-transfer option");
 }
 
 ChannelPtcResult analyse_ptc_channel(const PtcChannelSeries& series, const PtcOptions& options) {
@@ -445,10 +488,12 @@ ChannelPtcResult analyse_ptc_channel(const PtcChannelSeries& series, const PtcOp
   ChannelPtcResult r;
   r.channel = series.channel;
   r.points = series.points;
-  for (std::size_t i = 0; i < r.points.size(); ++i) check_point(r.points[i], i, r.channel);
+  for (std::size_t i = 0; i < r.points.size(); ++i)
+    check_point(r.points[i], i, r.channel);
   if (series.floor_pixels > 0)
     r.warnings.push_back(std::to_string(series.floor_pixels) +
-                         " photosite readings at DN 0: the offset clips the dark signal, which biases the dark statistics");
+                         " photosite readings at DN 0: the offset clips the dark signal, which "
+                         "biases the dark statistics");
   sort_points(r, options);
   find_saturation(r);
   fit_gain(r, options);
@@ -460,20 +505,27 @@ ChannelPtcResult analyse_ptc_channel(const PtcChannelSeries& series, const PtcOp
   return r;
 }
 
-void add_nonuniformity(ChannelPtcResult& r, const SpatialChannelStats& bright, const SpatialChannelStats& dark) {
+void add_nonuniformity(ChannelPtcResult& r, const SpatialChannelStats& bright,
+                       const SpatialChannelStats& dark) {
   if (bright.frame_count < 2 || dark.frame_count < 2)
-    throw Error({.field = "frame_count", .expected = "≥ 2 frames in each stack",
-                 .got = std::to_string(bright.frame_count) + ", " + std::to_string(dark.frame_count)},
-                "spatial statistics need stacks");
+    throw Error(
+        {.field = "frame_count",
+         .expected = "≥ 2 frames in each stack",
+         .got = std::to_string(bright.frame_count) + ", " + std::to_string(dark.frame_count)},
+        "spatial statistics need stacks");
   // §8.2: the spatial variance of the average of L frames still holds σ²_y.stack / L.
-  const double s2_dark = dark.spatial_variance_dn2 - dark.stack_temporal_variance_dn2 / dark.frame_count;
-  const double s2_bright = bright.spatial_variance_dn2 - bright.stack_temporal_variance_dn2 / bright.frame_count;
+  const double s2_dark =
+      dark.spatial_variance_dn2 - dark.stack_temporal_variance_dn2 / dark.frame_count;
+  const double s2_bright =
+      bright.spatial_variance_dn2 - bright.stack_temporal_variance_dn2 / bright.frame_count;
   // Relative SE of a sample variance over n photosites, √(2/(n − 1)) (Gaussian approximation).
   const auto se = [](const SpatialChannelStats& s) {
-    return s.spatial_variance_dn2 * std::sqrt(2.0 / static_cast<double>(std::max<std::size_t>(s.used_pixels, 2) - 1));
+    return s.spatial_variance_dn2 *
+           std::sqrt(2.0 / static_cast<double>(std::max<std::size_t>(s.used_pixels, 2) - 1));
   };
   if (s2_dark <= 0.0) {
-    r.dsnu_e = absent("the dark spatial variance is not above its temporal part: DSNU not resolved");
+    r.dsnu_e =
+        absent("the dark spatial variance is not above its temporal part: DSNU not resolved");
   } else if (!r.system_gain_dn_per_e.value) {
     r.dsnu_e = absent("needs K, which is unidentifiable");
   } else {
@@ -486,8 +538,10 @@ void add_nonuniformity(ChannelPtcResult& r, const SpatialChannelStats& bright, c
   const double net = s2_bright - std::max(s2_dark, 0.0);
   const double signal_dn = bright.mean_dn - dark.mean_dn;
   if (net <= 0.0 || signal_dn <= 0.0) {
-    r.prnu_pct = absent(signal_dn <= 0.0 ? "the bright stack is not above the dark level"
-                                         : "the bright spatial variance is not above the dark one: PRNU not resolved");
+    r.prnu_pct =
+        absent(signal_dn <= 0.0
+                   ? "the bright stack is not above the dark level"
+                   : "the bright spatial variance is not above the dark one: PRNU not resolved");
   } else {
     const double prnu = 100.0 * std::sqrt(net) / signal_dn;
     r.prnu_pct = present(prnu, prnu * std::hypot(se(bright), se(dark)) / (2.0 * net),

@@ -11,19 +11,23 @@ namespace {
 
 void check_record(const PairRecord& record, const std::string& field) {
   if (!std::isfinite(record.exposure_s) || record.exposure_s <= 0.0) {
-    throw Error({.field = field + ".exposure_s", .expected = "a finite time > 0 s",
+    throw Error({.field = field + ".exposure_s",
+                 .expected = "a finite time > 0 s",
                  .got = std::to_string(record.exposure_s)},
                 "invalid exposure time");
   }
   if (record.photons_per_pixel &&
       (!std::isfinite(*record.photons_per_pixel) || *record.photons_per_pixel < 0.0)) {
-    throw Error({.field = field + ".photons_per_pixel", .expected = "a finite count ≥ 0",
+    throw Error({.field = field + ".photons_per_pixel",
+                 .expected = "a finite count ≥ 0",
                  .got = std::to_string(*record.photons_per_pixel)},
                 "invalid photon count");
   }
 }
 
-bool same_time(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(a, b); }
+bool same_time(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max(a, b);
+}
 
 struct DarkSample {
   double exposure_s;
@@ -35,7 +39,8 @@ struct DarkSample {
 std::vector<PtcChannelSeries> build_ptc_series(const std::vector<PairRecord>& bright,
                                                const std::vector<PairRecord>& dark) {
   if (bright.empty() || dark.empty()) {
-    throw Error({.field = bright.empty() ? "bright" : "dark", .expected = "at least one pair",
+    throw Error({.field = bright.empty() ? "bright" : "dark",
+                 .expected = "at least one pair",
                  .got = "none"},
                 "a photon-transfer series needs bright and dark pairs");
   }

@@ -18,12 +18,12 @@ void check_same_layout(const raw::RawMosaic& a, const raw::RawMosaic& b, std::si
   }
   if (a.cfa != b.cfa || a.black_level_dn != b.black_level_dn ||
       a.white_level_dn != b.white_level_dn) {
-    throw Error({.field = field,
-                 .expected = "the CFA pattern, black and white level of the first frame",
-                 .got = std::string(raw::cfa_pattern_name(b.cfa)) + ", black " +
-                        std::to_string(b.black_level_dn) + ", white " +
-                        std::to_string(b.white_level_dn)},
-                "frames of one exposure differ in layout");
+    throw Error(
+        {.field = field,
+         .expected = "the CFA pattern, black and white level of the first frame",
+         .got = std::string(raw::cfa_pattern_name(b.cfa)) + ", black " +
+                std::to_string(b.black_level_dn) + ", white " + std::to_string(b.white_level_dn)},
+        "frames of one exposure differ in layout");
   }
 }
 
@@ -45,19 +45,23 @@ bool masked(const std::vector<std::uint8_t>& mask, std::size_t i) {
 
 std::string_view ptc_channel_name(int channel) {
   switch (channel) {
-    case raw::kCfaRed: return "r";
-    case raw::kCfaGreen: return "g";
-    case raw::kCfaBlue: return "b";
-    default: break;
+    case raw::kCfaRed:
+      return "r";
+    case raw::kCfaGreen:
+      return "g";
+    case raw::kCfaBlue:
+      return "b";
+    default:
+      break;
   }
   throw Error({.field = "channel", .expected = "0, 1 or 2", .got = std::to_string(channel)},
               "no such CFA channel");
 }
 
 double PairChannelStats::saturated_fraction() const noexcept {
-  return total_pixels == 0 ? 0.0
-                           : static_cast<double>(saturated_pixels) /
-                                 static_cast<double>(total_pixels);
+  return total_pixels == 0
+             ? 0.0
+             : static_cast<double>(saturated_pixels) / static_cast<double>(total_pixels);
 }
 
 PairStats pair_statistics(const raw::RawMosaic& a, const raw::RawMosaic& b,
@@ -78,7 +82,8 @@ PairStats pair_statistics(const raw::RawMosaic& a, const raw::RawMosaic& b,
   const std::array<int, 4> block = raw::cfa_block_colors(a.cfa);
   const bool any_mask = !saturated_a.empty() || !saturated_b.empty();
   const auto excluded = [&](std::size_t i, std::uint16_t va, std::uint16_t vb) {
-    return va >= white || vb >= white || (any_mask && (masked(saturated_a, i) || masked(saturated_b, i)));
+    return va >= white || vb >= white ||
+           (any_mask && (masked(saturated_a, i) || masked(saturated_b, i)));
   };
   for (std::size_t y = 0; y < a.height; ++y) {
     for (std::size_t x = 0; x < a.width; ++x) {
@@ -124,14 +129,16 @@ PairStats pair_statistics(const raw::RawMosaic& a, const raw::RawMosaic& b,
   }
   for (std::size_t c = 0; c < stats.size(); ++c) {
     if (stats[c].used_pixels > 1)
-      stats[c].variance_dn2 = sum_squares[c] / (2.0 * static_cast<double>(stats[c].used_pixels - 1));
+      stats[c].variance_dn2 =
+          sum_squares[c] / (2.0 * static_cast<double>(stats[c].used_pixels - 1));
   }
   return stats;
 }
 
 SpatialStats spatial_statistics(const std::vector<raw::RawMosaic>& frames) {
   if (frames.size() < 2) {
-    throw Error({.field = "frames", .expected = "at least 2 frames of one exposure",
+    throw Error({.field = "frames",
+                 .expected = "at least 2 frames of one exposure",
                  .got = std::to_string(frames.size())},
                 "spatial non-uniformity needs a stack of frames");
   }

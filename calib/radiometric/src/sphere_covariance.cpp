@@ -101,7 +101,8 @@ CovarianceOutcome parameter_covariance(ceres::Problem& problem, const std::vecto
   ceres::CRSMatrix jacobian;
   double cost = 0.0;
   if (!problem.Evaluate(evaluate, &cost, &residuals, nullptr, &jacobian))
-    throw Error({.field = "covariance", .expected = "an evaluable problem"}, "residual evaluation failed");
+    throw Error({.field = "covariance", .expected = "an evaluable problem"},
+                "residual evaluation failed");
   if (static_cast<std::size_t>(jacobian.num_cols) != pt)
     throw Error({.field = "covariance",
                  .expected = std::to_string(pt) + " Jacobian columns (tangent space)",
@@ -123,13 +124,15 @@ CovarianceOutcome parameter_covariance(ceres::Problem& problem, const std::vecto
     bool any = false;
     for (std::size_t i = 0; i < pt; ++i)
       any = any || u[i] != 0.0;
-    if (!any) continue;
+    if (!any)
+      continue;
     ++used;
     for (std::size_t i = 0; i < pt; ++i)
       for (std::size_t j = 0; j < pt; ++j)
         meat[i * pt + j] += u[i] * u[j];
   }
-  const double correction = used > 1 ? static_cast<double>(used) / static_cast<double>(used - 1) : 1.0;
+  const double correction =
+      used > 1 ? static_cast<double>(used) / static_cast<double>(used - 1) : 1.0;
   std::vector<double> sandwich = multiply(multiply(bread, meat, pt, pt, pt), bread, pt, pt, pt);
   for (double& v : sandwich)
     v *= correction;
@@ -141,7 +144,8 @@ CovarianceOutcome parameter_covariance(ceres::Problem& problem, const std::vecto
   out.cluster = multiply(multiply(plus, sandwich, pa, pt, pt), plus_t, pa, pt, pa);
   for (std::size_t i = 0; i < pa * pa; ++i)
     if (!std::isfinite(out.model[i]) || !std::isfinite(out.cluster[i]))
-      throw Error({.field = "covariance", .expected = "finite values"}, "the parameter covariance is not finite");
+      throw Error({.field = "covariance", .expected = "finite values"},
+                  "the parameter covariance is not finite");
   return out;
 }
 

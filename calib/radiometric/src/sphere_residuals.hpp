@@ -12,14 +12,15 @@ namespace rv::calib::detail {
 // μ = B + D τ t + S (1 + β S / W),  S = R0 L t · r · τ · V(x, y)   (sphere_fit.hpp)
 struct LitResidual {
   double scale_dn;  // R0 L t: the signal for r = τ = V = 1, DN
-  double t_s, x_px, y_px, position_variance_px2, x_ref_px, y_ref_px, h_px, span_dn, mean_dn, inv_sigma;
+  double t_s, x_px, y_px, position_variance_px2, x_ref_px, y_ref_px, h_px, span_dn, mean_dn,
+      inv_sigma;
   template <typename T>
   bool operator()(const T* level, const T* gain, const T* nonlin, const T* vign, const T* tau,
                   T* residual) const {
     const T cx = T(x_ref_px) + T(h_px) * vign[0];
     const T cy = T(y_ref_px) + T(h_px) * vign[1];
-    const T v = VignettingModel::block_mean(T(x_px), T(y_px), cx, cy, vign[2], vign[3], vign[4], h_px,
-                                            position_variance_px2);
+    const T v = VignettingModel::block_mean(T(x_px), T(y_px), cx, cy, vign[2], vign[3], vign[4],
+                                            h_px, position_variance_px2);
     const T s = T(scale_dn) * gain[0] * tau[0] * v;
     const T mu = level[0] + level[1] * tau[0] * T(t_s) + s * (T(1.0) + nonlin[0] * s / T(span_dn));
     residual[0] = (T(mean_dn) - mu) * T(inv_sigma);
@@ -44,20 +45,25 @@ class LitCost : public ceres::SizedCostFunction<1, 2, 1, 1, 5, 1> {
     const double s = dx * dx + dy * dy;
     const double q = 2.0 * r_.position_variance_px2 / (r_.h_px * r_.h_px);
     const double k2 = vign[2], k4 = vign[3], k6 = vign[4];
-    const double v = 1.0 + s * (k2 + s * (k4 + s * k6)) + q * (k2 + 4.0 * k4 * s + 9.0 * k6 * s * s);
+    const double v =
+        1.0 + s * (k2 + s * (k4 + s * k6)) + q * (k2 + 4.0 * k4 * s + 9.0 * k6 * s * s);
     const double a = r_.scale_dn;
     const double signal = a * gain * tau * v;
-    const double mu = level[0] + level[1] * tau * r_.t_s + signal * (1.0 + beta * signal / r_.span_dn);
+    const double mu =
+        level[0] + level[1] * tau * r_.t_s + signal * (1.0 + beta * signal / r_.span_dn);
     residual[0] = (r_.mean_dn - mu) * r_.inv_sigma;
-    if (jacobians == nullptr) return true;
+    if (jacobians == nullptr)
+      return true;
     const double w = -r_.inv_sigma;
     const double dmu_ds = 1.0 + 2.0 * beta * signal / r_.span_dn;
     if (jacobians[0]) {
       jacobians[0][0] = w;
       jacobians[0][1] = w * tau * r_.t_s;
     }
-    if (jacobians[1]) jacobians[1][0] = w * dmu_ds * a * tau * v;
-    if (jacobians[2]) jacobians[2][0] = w * signal * signal / r_.span_dn;
+    if (jacobians[1])
+      jacobians[1][0] = w * dmu_ds * a * tau * v;
+    if (jacobians[2])
+      jacobians[2][0] = w * signal * signal / r_.span_dn;
     if (jacobians[3]) {
       const double f = w * dmu_ds * a * gain * tau;
       const double dv_ds = k2 + 2.0 * k4 * s + 3.0 * k6 * s * s + q * (4.0 * k4 + 18.0 * k6 * s);
@@ -67,7 +73,8 @@ class LitCost : public ceres::SizedCostFunction<1, 2, 1, 1, 5, 1> {
       jacobians[3][3] = f * (s * s + 4.0 * q * s);
       jacobians[3][4] = f * (s * s * s + 9.0 * q * s * s);
     }
-    if (jacobians[4]) jacobians[4][0] = w * (level[1] * r_.t_s + dmu_ds * a * gain * v);
+    if (jacobians[4])
+      jacobians[4][0] = w * (level[1] * r_.t_s + dmu_ds * a * gain * v);
     return true;
   }
 
@@ -77,17 +84,20 @@ class LitCost : public ceres::SizedCostFunction<1, 2, 1, 1, 5, 1> {
 
 class DarkCost : public ceres::SizedCostFunction<1, 2, 1> {
  public:
-  DarkCost(double t_s, double mean_dn, double inv_sigma) : t_s_(t_s), mean_dn_(mean_dn), inv_sigma_(inv_sigma) {}
+  DarkCost(double t_s, double mean_dn, double inv_sigma)
+      : t_s_(t_s), mean_dn_(mean_dn), inv_sigma_(inv_sigma) {}
   bool Evaluate(double const* const* p, double* residual, double** jacobians) const override {
     const double* level = p[0];
     const double tau = p[1][0];
     residual[0] = (mean_dn_ - (level[0] + level[1] * tau * t_s_)) * inv_sigma_;
-    if (jacobians == nullptr) return true;
+    if (jacobians == nullptr)
+      return true;
     if (jacobians[0]) {
       jacobians[0][0] = -inv_sigma_;
       jacobians[0][1] = -inv_sigma_ * tau * t_s_;
     }
-    if (jacobians[1]) jacobians[1][0] = -inv_sigma_ * level[1] * t_s_;
+    if (jacobians[1])
+      jacobians[1][0] = -inv_sigma_ * level[1] * t_s_;
     return true;
   }
 

@@ -17,14 +17,17 @@ std::array<double, 3> solve_quadratic(const std::vector<double>& s, const std::v
   std::array<std::array<double, 3>, 3> m{};
   std::array<double, 3> rhs{};
   double scale = 1.0;
-  for (std::size_t i = 0; i < s.size(); ++i) scale = std::max(scale, std::abs(s[i]));
+  for (std::size_t i = 0; i < s.size(); ++i)
+    scale = std::max(scale, std::abs(s[i]));
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!use[i]) continue;
+    if (!use[i])
+      continue;
     const double x = s[i] / scale;
     const std::array<double, 3> basis{1.0, x, x * x};
     for (std::size_t r = 0; r < 3; ++r) {
       rhs[r] += w[i] * basis[r] * v[i];
-      for (std::size_t c = 0; c < 3; ++c) m[r][c] += w[i] * basis[r] * basis[c];
+      for (std::size_t c = 0; c < 3; ++c)
+        m[r][c] += w[i] * basis[r] * basis[c];
     }
   }
   const auto det3 = [](const std::array<std::array<double, 3>, 3>& a) {
@@ -38,13 +41,17 @@ std::array<double, 3> solve_quadratic(const std::vector<double>& s, const std::v
     // Signals too alike for a slope: a constant variance.
     double sum = 0.0, n = 0.0;
     for (std::size_t i = 0; i < s.size(); ++i)
-      if (use[i]) { sum += v[i]; n += 1.0; }
+      if (use[i]) {
+        sum += v[i];
+        n += 1.0;
+      }
     x[0] = n > 0.0 ? sum / n : kQuantisationVariance_dn2;
     return x;
   }
   for (std::size_t k = 0; k < 3; ++k) {
     auto mk = m;
-    for (std::size_t r = 0; r < 3; ++r) mk[r][k] = rhs[r];
+    for (std::size_t r = 0; r < 3; ++r)
+      mk[r][k] = rhs[r];
     x[k] = det3(mk) / det;
   }
   return {x[0], x[1] / scale, x[2] / (scale * scale)};
@@ -61,7 +68,8 @@ double predicted_variance_dn2(const NoiseModel& model, double signal_dn) {
 NoiseModel fit_variance_model(const std::vector<double>& signal_dn,
                               const std::vector<double>& variance_dn2) {
   if (signal_dn.empty() || signal_dn.size() != variance_dn2.size())
-    throw Error({.field = "variance model", .expected = "block statistics"}, "no blocks for the noise model");
+    throw Error({.field = "variance model", .expected = "block statistics"},
+                "no blocks for the noise model");
   std::vector<bool> use(signal_dn.size(), true);
   std::vector<double> weight(signal_dn.size(), 1.0);
   NoiseModel model;
@@ -81,7 +89,8 @@ NoiseModel fit_variance_model(const std::vector<double>& signal_dn,
   }
   if (!std::isfinite(model.read_variance_dn2) || !std::isfinite(model.shot_dn_per_e) ||
       !std::isfinite(model.prnu_rel))
-    throw Error({.field = "variance model", .expected = "finite coefficients"}, "noise model fit failed");
+    throw Error({.field = "variance model", .expected = "finite coefficients"},
+                "noise model fit failed");
   return model;
 }
 

@@ -8,8 +8,8 @@
 #include <climits>
 #include <cstdlib>
 #include <ctime>
-#include <mutex>
 #include <filesystem>
+#include <mutex>
 #include <string_view>
 #include <thread>
 
@@ -22,7 +22,9 @@ namespace {
 
 using gphoto2::Context;
 
-std::int64_t ms_to_ns(double ms) { return static_cast<std::int64_t>(ms * 1e6); }
+std::int64_t ms_to_ns(double ms) {
+  return static_cast<std::int64_t>(ms * 1e6);
+}
 
 // The whole camera filesystem, folder by folder from "/", files in listing order. Resets
 // the filesystem cache first: camlibs (Directory Browse among them) cache folder listings.
@@ -35,18 +37,18 @@ std::vector<std::pair<std::string, std::string>> list_all_files(GphotoCamera::Im
     const std::string folder = std::move(folders.back());
     folders.pop_back();
     gphoto2::ListPtr names = gphoto2::new_list(context);
-    context.check(gp_camera_folder_list_files(impl.camera, folder.c_str(), names.get(),
-                                              context.get()),
-                  "list the files in folder '" + folder + "'");
+    context.check(
+        gp_camera_folder_list_files(impl.camera, folder.c_str(), names.get(), context.get()),
+        "list the files in folder '" + folder + "'");
     for (int i = 0, n = gp_list_count(names.get()); i < n; ++i) {
       const char* name = nullptr;
       context.check(gp_list_get_name(names.get(), i, &name), "read a file listing");
       files.emplace_back(folder, name);
     }
     gphoto2::ListPtr subfolders = gphoto2::new_list(context);
-    context.check(gp_camera_folder_list_folders(impl.camera, folder.c_str(), subfolders.get(),
-                                                context.get()),
-                  "list the folders in folder '" + folder + "'");
+    context.check(
+        gp_camera_folder_list_folders(impl.camera, folder.c_str(), subfolders.get(), context.get()),
+        "list the folders in folder '" + folder + "'");
     // Pushed in reverse so that folders are visited in listing order.
     for (int i = gp_list_count(subfolders.get()) - 1; i >= 0; --i) {
       const char* name = nullptr;
@@ -64,14 +66,15 @@ DownloadedFile download(GphotoCamera::Impl& impl, const std::string& folder,
   CameraFile* raw_file = nullptr;
   context.check(gp_file_new(&raw_file), what);
   gphoto2::FilePtr file(raw_file);
-  context.check(gp_camera_file_get(impl.camera, folder.c_str(), name.c_str(),
-                                   GP_FILE_TYPE_NORMAL, file.get(), context.get()),
+  context.check(gp_camera_file_get(impl.camera, folder.c_str(), name.c_str(), GP_FILE_TYPE_NORMAL,
+                                   file.get(), context.get()),
                 what);
   const char* data = nullptr;
   unsigned long size = 0;
   context.check(gp_file_get_data_and_size(file.get(), &data, &size), what);
   DownloadedFile result{.folder = folder, .name = name, .bytes = {}, .size_bytes = size};
-  if (size > 0) result.bytes.assign(data, data + size);
+  if (size > 0)
+    result.bytes.assign(data, data + size);
   spdlog::debug("{}: downloaded {}/{} ({} bytes)", context.label(), folder, name, size);
   return result;
 }
@@ -79,21 +82,25 @@ DownloadedFile download(GphotoCamera::Impl& impl, const std::string& folder,
 // Downloads the file unless it is known already.
 void take_if_new(GphotoCamera::Impl& impl, const std::string& folder, const std::string& name,
                  std::vector<DownloadedFile>& out) {
-  if (!impl.known_files.emplace(folder, name).second) return;
+  if (!impl.known_files.emplace(folder, name).second)
+    return;
   out.push_back(download(impl, folder, name));
 }
 
-std::vector<DownloadedFile> collect_by_listing(GphotoCamera::Impl& impl,
-                                               std::int64_t deadline_ns) {
+std::vector<DownloadedFile> collect_by_listing(GphotoCamera::Impl& impl, std::int64_t deadline_ns) {
   std::vector<DownloadedFile> found;
   std::int64_t stop_ns = deadline_ns;
   for (;;) {
     const std::size_t before = found.size();
-    for (const auto& [folder, name] : list_all_files(impl)) take_if_new(impl, folder, name, found);
+    for (const auto& [folder, name] : list_all_files(impl))
+      take_if_new(impl, folder, name, found);
     std::int64_t now_ns = monotonic_now_ns();
-    if (found.size() > before) stop_ns = std::min(deadline_ns, now_ns + ms_to_ns(impl.options.settle_ms));
-    if (now_ns >= stop_ns) return found;
-    const std::int64_t wait_ns = std::min(stop_ns - now_ns, ms_to_ns(impl.options.poll_interval_ms));
+    if (found.size() > before)
+      stop_ns = std::min(deadline_ns, now_ns + ms_to_ns(impl.options.settle_ms));
+    if (now_ns >= stop_ns)
+      return found;
+    const std::int64_t wait_ns =
+        std::min(stop_ns - now_ns, ms_to_ns(impl.options.poll_interval_ms));
     std::this_thread::sleep_for(std::chrono::nanoseconds(wait_ns));
   }
 }
@@ -108,10 +115,9 @@ bool collect_by_events(GphotoCamera::Impl& impl, std::int64_t deadline_ns,
         std::clamp<std::int64_t>((stop_ns - monotonic_now_ns()) / 1'000'000, 0, INT_MAX);
     CameraEventType type = GP_EVENT_UNKNOWN;
     void* data = nullptr;
-    const int result = gp_camera_wait_for_event(impl.camera, static_cast<int>(remaining_ms),
-                                                &type, &data, impl.context.get());
-    if (result == GP_ERROR_NOT_SUPPORTED &&
-        impl.options.detection == NewFileDetection::automatic) {
+    const int result = gp_camera_wait_for_event(impl.camera, static_cast<int>(remaining_ms), &type,
+                                                &data, impl.context.get());
+    if (result == GP_ERROR_NOT_SUPPORTED && impl.options.detection == NewFileDetection::automatic) {
       impl.context.take_last_error();
       spdlog::info("{}: reports no file events; finding new files by listing",
                    impl.context.label());
@@ -158,14 +164,19 @@ CameraAbilitiesList* camlib_list(Context& context) {
 // without libgphoto2's mode suffix, preferring PTP ("Nikon DSC D100 (PTP mode)").
 int find_model(CameraAbilitiesList* list, const std::string& model) {
   const int exact = gp_abilities_list_lookup_model(list, model.c_str());
-  if (exact >= GP_OK) return exact;
+  if (exact >= GP_OK)
+    return exact;
   int found = GP_ERROR_MODEL_NOT_FOUND;
   for (int i = 0, n = gp_abilities_list_count(list); i < n; ++i) {
     CameraAbilities abilities{};
-    if (gp_abilities_list_get_abilities(list, i, &abilities) < GP_OK) continue;
-    if (!gphoto2::model_matches(abilities.model, model)) continue;
-    if (std::string_view(abilities.model).find("(PTP") != std::string_view::npos) return i;
-    if (found < GP_OK) found = i;
+    if (gp_abilities_list_get_abilities(list, i, &abilities) < GP_OK)
+      continue;
+    if (!gphoto2::model_matches(abilities.model, model))
+      continue;
+    if (std::string_view(abilities.model).find("(PTP") != std::string_view::npos)
+      return i;
+    if (found < GP_OK)
+      found = i;
   }
   return found;
 }
@@ -179,7 +190,8 @@ std::int64_t monotonic_now_ns() noexcept {
 }
 
 GphotoCamera::Impl::~Impl() {
-  if (camera == nullptr) return;
+  if (camera == nullptr)
+    return;
   if (initialised) {
     gp_camera_exit(camera, context.get());
     gp_camera_unref(camera);
@@ -194,8 +206,7 @@ GphotoCamera::GphotoCamera(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) 
 GphotoCamera::~GphotoCamera() = default;
 
 std::unique_ptr<GphotoCamera> GphotoCamera::open(const std::string& id, const std::string& model,
-                                                 const std::string& port,
-                                                 GphotoOptions options) {
+                                                 const std::string& port, GphotoOptions options) {
   auto impl = std::make_unique<Impl>(gphoto2::camera_label(id, model, port));
   impl->id = id;
   impl->identity = {.model = model, .serial = "", .port = port};
@@ -205,8 +216,8 @@ std::unique_ptr<GphotoCamera> GphotoCamera::open(const std::string& id, const st
   CameraAbilitiesList* abilities_list = camlib_list(context);
   const int model_index = find_model(abilities_list, model);
   if (model_index < GP_OK) {
-    throw Error(context.label() + ": libgphoto2 has no camera driver (camlib) for model '" +
-                model + "' (" + std::to_string(gp_abilities_list_count(abilities_list)) +
+    throw Error(context.label() + ": libgphoto2 has no camera driver (camlib) for model '" + model +
+                "' (" + std::to_string(gp_abilities_list_count(abilities_list)) +
                 " models known; is the camlib package, libgphoto2-6, installed?)");
   }
   CameraAbilities abilities{};
@@ -220,9 +231,8 @@ std::unique_ptr<GphotoCamera> GphotoCamera::open(const std::string& id, const st
   const int port_index = gp_port_info_list_lookup_path(port_list, port.c_str());
   if (port_index < GP_OK) {
     throw Error(context.label() + ": no such port '" + port + "': " +
-                gp_result_as_string(port_index) + " (gphoto2 error " +
-                std::to_string(port_index) + "; " +
-                std::to_string(gp_port_info_list_count(port_list)) +
+                gp_result_as_string(port_index) + " (gphoto2 error " + std::to_string(port_index) +
+                "; " + std::to_string(gp_port_info_list_count(port_list)) +
                 " ports known; is the port driver, libgphoto2-port12, installed?)");
   }
   GPPortInfo port_info = nullptr;
@@ -241,7 +251,6 @@ std::unique_ptr<GphotoCamera> GphotoCamera::open(const std::string& id, const st
     }
   }
 
-
   context.check(gp_camera_new(&impl->camera), "allocate a camera");
   context.check(gp_camera_set_abilities(impl->camera, abilities), "select the camlib");
   context.check(gp_camera_set_port_info(impl->camera, port_info), "select the port");
@@ -254,14 +263,21 @@ std::unique_ptr<GphotoCamera> GphotoCamera::open(const std::string& id, const st
                       port + ")");
   }
   // The baseline: whatever is on the card now is not new.
-  for (auto& entry : list_all_files(*impl)) impl->known_files.insert(std::move(entry));
+  for (auto& entry : list_all_files(*impl))
+    impl->known_files.insert(std::move(entry));
   spdlog::info("{}: open, {} files on the camera", context.label(), impl->known_files.size());
   return std::unique_ptr<GphotoCamera>(new GphotoCamera(std::move(impl)));
 }
 
-const std::string& GphotoCamera::id() const noexcept { return impl_->id; }
-const CameraIdentity& GphotoCamera::identity() const noexcept { return impl_->identity; }
-NewFileDetection GphotoCamera::detection() const noexcept { return impl_->options.detection; }
+const std::string& GphotoCamera::id() const noexcept {
+  return impl_->id;
+}
+const CameraIdentity& GphotoCamera::identity() const noexcept {
+  return impl_->identity;
+}
+NewFileDetection GphotoCamera::detection() const noexcept {
+  return impl_->options.detection;
+}
 
 void GphotoCamera::configure(const CameraSettings& settings) {
   gphoto2::apply_settings(*impl_, settings);

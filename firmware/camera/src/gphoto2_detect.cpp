@@ -41,9 +41,11 @@ std::unique_ptr<GphotoCamera> GphotoCamera::open(const CameraConfig& config,
   }
   std::vector<std::string> seen;
   for (const DetectedCamera& detected : detect_gphoto2_cameras()) {
-    if (!gphoto2::model_matches(detected.model, config.model)) continue;
+    if (!gphoto2::model_matches(detected.model, config.model))
+      continue;
     auto camera = open(config.id, detected.model, detected.port, options);
-    if (serial_matches(*camera)) return camera;
+    if (serial_matches(*camera))
+      return camera;
     seen.push_back("'" + camera->identity().serial + "' on " + detected.port);
   }
   std::string message = label + ": not connected: ";
@@ -51,7 +53,8 @@ std::unique_ptr<GphotoCamera> GphotoCamera::open(const CameraConfig& config,
     message += "no body of that model was detected";
   } else {
     message += "no detected body has serial '" + config.serial.value_or("") + "' (found ";
-    for (std::size_t i = 0; i < seen.size(); ++i) message += (i ? ", " : "") + seen[i];
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      message += (i ? ", " : "") + seen[i];
     message += ")";
   }
   throw Error(message);

@@ -32,11 +32,16 @@ std::string lower(std::string_view text) {
 // Choice labels meaning each program ("M" on a Nikon, "Manual" on a Canon EOS).
 std::vector<std::string_view> exposure_labels(ExposureMode mode) {
   switch (mode) {
-    case ExposureMode::manual: return {"m", "manual"};
-    case ExposureMode::aperture_priority: return {"a", "av", "aperture priority"};
-    case ExposureMode::shutter_priority: return {"s", "tv", "shutter priority"};
-    case ExposureMode::program: return {"p", "program"};
-    case ExposureMode::unchanged: break;
+    case ExposureMode::manual:
+      return {"m", "manual"};
+    case ExposureMode::aperture_priority:
+      return {"a", "av", "aperture priority"};
+    case ExposureMode::shutter_priority:
+      return {"s", "tv", "shutter priority"};
+    case ExposureMode::program:
+      return {"p", "program"};
+    case ExposureMode::unchanged:
+      break;
   }
   return {};
 }
@@ -53,7 +58,8 @@ template <std::size_t N>
 CameraWidget* find_widget(CameraWidget* root, const std::array<const char*, N>& names) {
   for (const char* name : names) {
     CameraWidget* child = nullptr;
-    if (gp_widget_get_child_by_name(root, name, &child) >= GP_OK) return child;
+    if (gp_widget_get_child_by_name(root, name, &child) >= GP_OK)
+      return child;
   }
   return nullptr;
 }
@@ -61,7 +67,8 @@ CameraWidget* find_widget(CameraWidget* root, const std::array<const char*, N>& 
 template <std::size_t N>
 std::string joined(const std::array<const char*, N>& names) {
   std::string text;
-  for (const char* name : names) text += (text.empty() ? "" : ", ") + std::string(name);
+  for (const char* name : names)
+    text += (text.empty() ? "" : ", ") + std::string(name);
   return text;
 }
 
@@ -70,9 +77,11 @@ template <typename Accept>
 std::string set_choice(CameraWidget* widget, Accept accept) {
   for (int i = 0, n = gp_widget_count_choices(widget); i < n; ++i) {
     const char* choice = nullptr;
-    if (gp_widget_get_choice(widget, i, &choice) < GP_OK || choice == nullptr) continue;
+    if (gp_widget_get_choice(widget, i, &choice) < GP_OK || choice == nullptr)
+      continue;
     if (accept(std::string_view(choice))) {
-      if (gp_widget_set_value(widget, choice) < GP_OK) return "";
+      if (gp_widget_set_value(widget, choice) < GP_OK)
+        return "";
       return choice;
     }
   }
@@ -97,8 +106,7 @@ std::string read_serial_quietly(GphotoCamera::Impl& impl) {
     CameraWidget* widget = nullptr;
     const char* value = nullptr;
     if (gp_widget_get_child_by_name(root, "serialnumber", &widget) >= GP_OK &&
-        gp_widget_get_value(widget, &value) >= GP_OK && value != nullptr &&
-        !trim(value).empty()) {
+        gp_widget_get_value(widget, &value) >= GP_OK && value != nullptr && !trim(value).empty()) {
       return std::string(trim(value));
     }
   }
@@ -109,7 +117,8 @@ std::string read_serial_quietly(GphotoCamera::Impl& impl) {
     if (const std::size_t at = text.find(kKey); at != std::string_view::npos) {
       const std::string_view rest = text.substr(at + kKey.size());
       const std::string_view value = trim(rest.substr(0, rest.find('\n')));
-      if (!value.empty()) return std::string(value);
+      if (!value.empty())
+        return std::string(value);
     }
   }
   return "";
@@ -122,7 +131,8 @@ std::string read_serial(GphotoCamera::Impl& impl) {
   std::string serial = read_serial_quietly(impl);
   impl.context.set_quiet(false);
   impl.context.take_last_error();  // a camera without a serial is not an error
-  if (serial.empty()) spdlog::debug("{}: reports no serial number", impl.context.label());
+  if (serial.empty())
+    spdlog::debug("{}: reports no serial number", impl.context.label());
   return serial;
 }
 
@@ -173,9 +183,8 @@ void apply_settings(GphotoCamera::Impl& impl, const CameraSettings& settings) {
       return std::find(wanted.begin(), wanted.end(), lower(choice)) != wanted.end();
     });
     if (label.empty()) {
-      throw Error(context.label() + ": cannot select exposure mode '" + mode +
-                  "': not among " + choices_of(widget) +
-                  " (the mode dial may be mechanical: set it on the body)");
+      throw Error(context.label() + ": cannot select exposure mode '" + mode + "': not among " +
+                  choices_of(widget) + " (the mode dial may be mechanical: set it on the body)");
     }
     spdlog::info("{}: exposure program '{}'", context.label(), label);
   }

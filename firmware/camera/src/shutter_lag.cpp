@@ -11,7 +11,8 @@ namespace rv::firmware {
 ShutterLagModel::ShutterLagModel(double mean_ms, double jitter_ms, std::uint64_t seed)
     : mean_ms_(mean_ms), jitter_ms_(jitter_ms), engine_(seed) {
   if (!std::isfinite(mean_ms) || mean_ms < 0.0) {
-    throw Error(ErrorContext{.field = "shutter lag mean", .expected = "a finite lag >= 0 ms",
+    throw Error(ErrorContext{.field = "shutter lag mean",
+                             .expected = "a finite lag >= 0 ms",
                              .got = std::to_string(mean_ms)},
                 "invalid simulated shutter lag");
   }
@@ -43,13 +44,17 @@ double ShutterLagModel::standard_normal() {
 }
 
 double ShutterLagModel::draw_ms() {
-  if (jitter_ms_ == 0.0) return mean_ms_;
+  if (jitter_ms_ == 0.0)
+    return mean_ms_;
   for (;;) {
     const double lag_ms = mean_ms_ + jitter_ms_ * standard_normal();
-    if (lag_ms >= 0.0) return lag_ms;
+    if (lag_ms >= 0.0)
+      return lag_ms;
   }
 }
 
-std::int64_t ShutterLagModel::draw_ns() { return std::llround(draw_ms() * 1e6); }
+std::int64_t ShutterLagModel::draw_ns() {
+  return std::llround(draw_ms() * 1e6);
+}
 
 }  // namespace rv::firmware

@@ -19,14 +19,18 @@ namespace fs = std::filesystem;
 
 std::vector<std::uint8_t> read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw_system_error(errno, "cannot open '" + path.string() + "' for reading");
+  if (!in)
+    throw_system_error(errno, "cannot open '" + path.string() + "' for reading");
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                   std::istreambuf_iterator<char>());
-  if (in.bad()) throw_system_error(errno, "cannot read '" + path.string() + "'");
+  if (in.bad())
+    throw_system_error(errno, "cannot read '" + path.string() + "'");
   return bytes;
 }
 
-std::size_t role_index(CameraRole role) { return static_cast<std::size_t>(role); }
+std::size_t role_index(CameraRole role) {
+  return static_cast<std::size_t>(role);
+}
 
 // The role a manifest frame belongs to, or -1 for frames of no camera role.
 int frame_role(const nlohmann::json& frame) {
@@ -39,9 +43,11 @@ int frame_role(const nlohmann::json& frame) {
   const bool by_kind = frame.contains("kind");
   const auto& table = by_kind ? kByKind : kByCamera;
   const nlohmann::json& key = by_kind ? frame["kind"] : frame.value("camera", nlohmann::json());
-  if (!key.is_string()) return -1;
+  if (!key.is_string())
+    return -1;
   for (const auto& [name, role] : table) {
-    if (key.get<std::string>() == name) return static_cast<int>(role);
+    if (key.get<std::string>() == name)
+      return static_cast<int>(role);
   }
   return -1;
 }
@@ -53,9 +59,10 @@ VirtualRigRawSource::VirtualRigRawSource(const fs::path& run_dir) {
   const std::vector<std::uint8_t> bytes = read_bytes(manifest_path);
   const auto bad = [&](const std::string& field, const std::string& expected,
                        const std::string& got) {
-    return Error(ErrorContext{.file = manifest_path.string(), .field = field,
-                              .expected = expected, .got = got},
-                 "not a virtual-rig capture manifest");
+    return Error(
+        ErrorContext{
+            .file = manifest_path.string(), .field = field, .expected = expected, .got = got},
+        "not a virtual-rig capture manifest");
   };
   nlohmann::json manifest;
   try {
@@ -74,9 +81,11 @@ VirtualRigRawSource::VirtualRigRawSource(const fs::path& run_dir) {
   }
   for (std::size_t i = 0; i < manifest["frames"].size(); ++i) {
     const nlohmann::json& frame = manifest["frames"][i];
-    if (!frame.is_object()) continue;
+    if (!frame.is_object())
+      continue;
     const int role = frame_role(frame);
-    if (role < 0) continue;
+    if (role < 0)
+      continue;
     const std::string field = "frames[" + std::to_string(i) + "].raw";
     if (!frame.contains("raw") || !frame["raw"].is_string()) {
       throw bad(field, "the raw file's path relative to the run directory",
@@ -86,8 +95,9 @@ VirtualRigRawSource::VirtualRigRawSource(const fs::path& run_dir) {
   }
   for (CameraRole role : {CameraRole::up, CameraRole::down, CameraRole::range}) {
     if (paths_[role_index(role)].empty()) {
-      throw bad("frames", "a frame for role '" + std::string(to_string(role)) +
-                              "' (kind sky-mirror, ground-mirror or at-range)",
+      throw bad("frames",
+                "a frame for role '" + std::string(to_string(role)) +
+                    "' (kind sky-mirror, ground-mirror or at-range)",
                 "none");
     }
   }
@@ -109,7 +119,8 @@ RawFile SyntheticRawSource::raw_file(std::size_t capture_index, CameraRole role)
   RawFile file{.name = "synthetic-" + std::string(to_string(role)) + ".raw",
                .bytes = std::vector<std::uint8_t>(text.begin(), text.end())};
   // xorshift64 seeded by role and capture: the same bytes for the same capture.
-  std::uint64_t state = std::uint64_t{0x9E3779B97F4A7C15} ^ (capture_index * 3 + role_index(role) + 1);
+  std::uint64_t state =
+      std::uint64_t{0x9E3779B97F4A7C15} ^ (capture_index * 3 + role_index(role) + 1);
   while (file.bytes.size() < size_bytes_) {
     state ^= state << 13;
     state ^= state >> 7;

@@ -34,16 +34,16 @@ CameraSimulation read_camera_simulation(const TomlTable& table) {
       table.optional_double("full_well_e", sim.full_well_e, NumberRange::closed(100, 1e7, "e-"));
   sim.read_noise_e =
       table.optional_double("read_noise_e", sim.read_noise_e, NumberRange::closed(0, 1000, "e-"));
-  sim.dark_current_e_per_s = table.optional_double(
-      "dark_current_e_per_s", sim.dark_current_e_per_s, NumberRange::closed(0, 1e5, "e-/s"));
+  sim.dark_current_e_per_s = table.optional_double("dark_current_e_per_s", sim.dark_current_e_per_s,
+                                                   NumberRange::closed(0, 1e5, "e-/s"));
   sim.prnu_sigma =
       table.optional_double("prnu_sigma", sim.prnu_sigma, NumberRange::closed(0, 0.2, ""));
   sim.gain_e_per_dn = table.optional_double("gain_e_per_dn", sim.gain_e_per_dn,
                                             NumberRange::closed(0.01, 1000, "e-/DN"));
   sim.black_level_dn = table.optional_double("black_level_dn", sim.black_level_dn,
                                              NumberRange::closed(0, 60000, "DN"));
-  sim.exposure_error_sigma = table.optional_double(
-      "exposure_error_sigma", sim.exposure_error_sigma, NumberRange::closed(0, 0.3, ""));
+  sim.exposure_error_sigma = table.optional_double("exposure_error_sigma", sim.exposure_error_sigma,
+                                                   NumberRange::closed(0, 0.3, ""));
   sim.vignetting_falloff = table.optional_double("vignetting_falloff", sim.vignetting_falloff,
                                                  NumberRange::closed(0, 0.9, ""));
   sim.decentre_x_mm =
@@ -56,17 +56,20 @@ CameraSimulation read_camera_simulation(const TomlTable& table) {
   sim.k2 = table.optional_double("k2", 0.0, NumberRange::closed(-1, 1, ""));
   sim.occluder_radius_mm = table.optional_double("occluder_radius_mm", sim.occluder_radius_mm,
                                                  NumberRange::closed(0, 1000, "mm"));
-  sim.mount_arm_radius_mm = table.optional_double("mount_arm_radius_mm", 0.0,
-                                                  NumberRange::closed(0, 100, "mm"));
+  sim.mount_arm_radius_mm =
+      table.optional_double("mount_arm_radius_mm", 0.0, NumberRange::closed(0, 100, "mm"));
   sim.samples_per_pixel_axis =
       static_cast<int>(table.optional_int("samples_per_pixel_axis", 2, 1, 16));
   return sim;
 }
 
 nlohmann::json to_json(const CameraOptics& optics) {
-  return {{"focal_length_mm", optics.focal_length_mm}, {"f_number", optics.f_number},
-          {"width_px", optics.width_px},               {"height_px", optics.height_px},
-          {"pixel_pitch_um", optics.pixel_pitch_um},   {"cfa", optics.cfa},
+  return {{"focal_length_mm", optics.focal_length_mm},
+          {"f_number", optics.f_number},
+          {"width_px", optics.width_px},
+          {"height_px", optics.height_px},
+          {"pixel_pitch_um", optics.pixel_pitch_um},
+          {"cfa", optics.cfa},
           {"adc_bits", optics.adc_bits}};
 }
 

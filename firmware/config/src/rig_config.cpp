@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <map>
 
+#include "camera_model_config.hpp"
 #include "rv/core/error.hpp"
 #include "rv/core/toml_reader.hpp"
-#include "camera_model_config.hpp"
 
 namespace rv::firmware {
 namespace {
@@ -446,10 +446,12 @@ RigConfig read_rig(const TomlTable& root, const fs::path& file) {
       }
       TargetPoint target;
       target.name = name;
-      target.latitude_deg = table.required_double("latitude_deg", NumberRange::closed(-90, 90, "deg"));
+      target.latitude_deg =
+          table.required_double("latitude_deg", NumberRange::closed(-90, 90, "deg"));
       target.longitude_deg =
           table.required_double("longitude_deg", NumberRange::closed(-180, 180, "deg"));
-      target.height_m = table.optional_double("height_m", 0.0, NumberRange::closed(-500, 9000, "m"));
+      target.height_m =
+          table.optional_double("height_m", 0.0, NumberRange::closed(-500, 9000, "m"));
       config.targets.push_back(std::move(target));
     }
   }

@@ -14,9 +14,12 @@ namespace {
 
 StoredSkewVerdict store_verdict(FiringVerdict verdict) noexcept {
   switch (verdict) {
-    case FiringVerdict::in_window: return StoredSkewVerdict::in_window;
-    case FiringVerdict::out_of_window: return StoredSkewVerdict::out_of_window;
-    case FiringVerdict::not_measured: break;
+    case FiringVerdict::in_window:
+      return StoredSkewVerdict::in_window;
+    case FiringVerdict::out_of_window:
+      return StoredSkewVerdict::out_of_window;
+    case FiringVerdict::not_measured:
+      break;
   }
   return StoredSkewVerdict::not_measured;
 }
@@ -24,9 +27,12 @@ StoredSkewVerdict store_verdict(FiringVerdict verdict) noexcept {
 // The store's names for its verdicts, as the control protocol reports them.
 std::string verdict_name(StoredSkewVerdict verdict) {
   switch (verdict) {
-    case StoredSkewVerdict::in_window: return "in_window";
-    case StoredSkewVerdict::out_of_window: return "out_of_window";
-    case StoredSkewVerdict::not_measured: break;
+    case StoredSkewVerdict::in_window:
+      return "in_window";
+    case StoredSkewVerdict::out_of_window:
+      return "out_of_window";
+    case StoredSkewVerdict::not_measured:
+      break;
   }
   return "not_measured";
 }
@@ -40,7 +46,8 @@ std::string_view as_bytes(const std::vector<std::uint8_t>& bytes) noexcept {
 std::string safe_file_name(const std::string& name, std::size_t capture_index) {
   const auto slash = name.find_last_of('/');
   std::string base = slash == std::string::npos ? name : name.substr(slash + 1);
-  if (base.empty() || base == "." || base == "..") base = "image-" + std::to_string(capture_index);
+  if (base.empty() || base == "." || base == "..")
+    base = "image-" + std::to_string(capture_index);
   return base;
 }
 
@@ -59,18 +66,19 @@ nlohmann::json to_json(const CaptureSummary& summary) {
 nlohmann::json to_json(const CaptureRecord& record) {
   nlohmann::json cameras = nlohmann::json::array();
   for (const auto& camera : record.cameras) {
-    cameras.push_back({{"camera", camera.camera_id},
-                       {"download", std::string(to_string(camera.download_state))},
-                       {"file", camera.file_name ? nlohmann::json(*camera.file_name) : nlohmann::json()},
-                       {"sha256", camera.sha256 ? nlohmann::json(*camera.sha256) : nlohmann::json()}});
+    cameras.push_back(
+        {{"camera", camera.camera_id},
+         {"download", std::string(to_string(camera.download_state))},
+         {"file", camera.file_name ? nlohmann::json(*camera.file_name) : nlohmann::json()},
+         {"sha256", camera.sha256 ? nlohmann::json(*camera.sha256) : nlohmann::json()}});
   }
   nlohmann::json json{{"capture", record.id},
                       {"state", std::string(to_string(record.state))},
                       {"flags", record.flags},
                       {"cameras", std::move(cameras)}};
   json["skew_ms"] = record.skew_ms ? nlohmann::json(*record.skew_ms) : nlohmann::json();
-  json["verdict"] = record.verdict ? nlohmann::json(verdict_name(*record.verdict))
-                                   : nlohmann::json();
+  json["verdict"] =
+      record.verdict ? nlohmann::json(verdict_name(*record.verdict)) : nlohmann::json();
   json["requested_monotonic_ns"] = record.requested.monotonic_ns;
   json["incomplete_reason"] =
       record.incomplete_reason ? nlohmann::json(*record.incomplete_reason) : nlohmann::json();
@@ -190,23 +198,29 @@ CaptureSummary CaptureCoordinator::run_capture(CaptureId id, const FiringResult&
   summary.id = id;
   summary.skew_ms = firing.skew_ms;
   summary.verdict = store_verdict(firing.verdict);
-  if (firing.verdict == FiringVerdict::out_of_window) summary.flags.push_back("skew-exceeded");
+  if (firing.verdict == FiringVerdict::out_of_window)
+    summary.flags.push_back("skew-exceeded");
 
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     CameraFire fire;
     fire.camera_id = config_.cameras[i].id;
-    if (i < firing.release_ns.size()) fire.release_ns = firing.release_ns[i];
-    if (i < firing.sync_ns.size()) fire.sync_ns = firing.sync_ns[i];
+    if (i < firing.release_ns.size())
+      fire.release_ns = firing.release_ns[i];
+    if (i < firing.sync_ns.size())
+      fire.sync_ns = firing.sync_ns[i];
     session_.record_camera(id, fire);
-    if (options_.on_released && fire.release_ns) options_.on_released(i, *fire.release_ns);
+    if (options_.on_released && fire.release_ns)
+      options_.on_released(i, *fire.release_ns);
   }
   for (const std::size_t camera : firing.missing_sync)
     summary.flags.push_back("sync-missing:" + config_.cameras.at(camera).id);
   if (options_.after_firing)
-    for (auto& flag : options_.after_firing(id)) summary.flags.push_back(std::move(flag));
+    for (auto& flag : options_.after_firing(id))
+      summary.flags.push_back(std::move(flag));
 
   const std::int64_t deadline_ns = gpio_.now_ns() + options_.collect_timeout_ns;
-  if (options_.simulated_time) gpio_.sleep_until_ns(deadline_ns);
+  if (options_.simulated_time)
+    gpio_.sleep_until_ns(deadline_ns);
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
     CameraDevice& camera = *cameras_[i];
     const std::string& camera_id = config_.cameras[i].id;
@@ -217,8 +231,8 @@ CaptureSummary CaptureCoordinator::run_capture(CaptureId id, const FiringResult&
     try {
       std::vector<DownloadedFile> files = camera.collect_new_files(deadline_ns);
       if (files.empty()) {
-        health_[i] = {false, "camera '" + camera_id + "' delivered no file at capture " +
-                                 std::to_string(id)};
+        health_[i] = {
+            false, "camera '" + camera_id + "' delivered no file at capture " + std::to_string(id)};
         session_.set_download_state(id, camera_id, DownloadState::absent);
         summary.flags.push_back("camera-missing:" + camera_id);
         session_.log_event("camera_no_file", {{"camera", camera_id}}, id);
@@ -226,12 +240,13 @@ CaptureSummary CaptureCoordinator::run_capture(CaptureId id, const FiringResult&
       }
       // The store keeps one file per camera and capture: the first; extras are logged.
       const DownloadedFile& file = files.front();
-      const StoredFile stored = session_.add_file(id, camera_id, safe_file_name(file.name, fired_),
-                                                  as_bytes(file.bytes));
+      const StoredFile stored =
+          session_.add_file(id, camera_id, safe_file_name(file.name, fired_), as_bytes(file.bytes));
       summary.stored_files.push_back(stored.file_name);
       health_[i] = {};
       for (std::size_t extra = 1; extra < files.size(); ++extra)
-        session_.log_event("camera_extra_file", {{"camera", camera_id}, {"name", files[extra].name}}, id);
+        session_.log_event("camera_extra_file",
+                           {{"camera", camera_id}, {"name", files[extra].name}}, id);
     } catch (const Error& error) {
       // add_file marks its row failed itself; a camera that vanished before any file was
       // written leaves its row pending, so it is marked failed here (the capture becomes

@@ -85,11 +85,13 @@ nlohmann::json send_control_request(const std::filesystem::path& socket_path,
                 permission_hint(socket_path));
   if (error)
     throw Error("cannot connect to " + where + ": " + error.message() + " (is rigd running?)");
-  const std::string line = request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  const std::string line =
+      request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   if (!finish_within(io, socket, timeout, error,
                      [&](auto handler) { asio::async_write(socket, asio::buffer(line), handler); }))
     throw Error(where + " took no request within " + seconds(timeout));
-  if (error) throw Error("cannot send the request to " + where + ": " + error.message());
+  if (error)
+    throw Error("cannot send the request to " + where + ": " + error.message());
   std::string reply_text;
   // Replies (a capture list) may be longer than requests; allow 64 MiB.
   std::size_t bytes = 0;
@@ -103,7 +105,8 @@ nlohmann::json send_control_request(const std::filesystem::path& socket_path,
       }))
     throw Error("no reply from " + where + " within " + seconds(timeout) +
                 " (a slow capture: give rigctl a longer --timeout)");
-  if (error) throw Error("no reply from " + where + ": " + error.message());
+  if (error)
+    throw Error("no reply from " + where + ": " + error.message());
   reply_text.resize(bytes - 1);
   nlohmann::json reply = nlohmann::json::parse(reply_text, nullptr, false);
   if (reply.is_discarded() || !reply.is_object())

@@ -23,7 +23,8 @@ constexpr std::array<std::pair<ControlCommand, std::string_view>, 6> kCommands{{
 std::string command_list() {
   std::string list;
   for (const auto& [command, name] : kCommands) {
-    if (!list.empty()) list += ", ";
+    if (!list.empty())
+      list += ", ";
     list += name;
   }
   return list;
@@ -37,19 +38,23 @@ ControlParseError fail(const nlohmann::json& id, const std::string& message) {
 
 std::string_view to_string(ControlCommand command) noexcept {
   for (const auto& [value, name] : kCommands)
-    if (value == command) return name;
+    if (value == command)
+      return name;
   return "?";
 }
 
 std::optional<ControlCommand> parse_control_command(std::string_view name) noexcept {
   for (const auto& [value, text] : kCommands)
-    if (text == name) return value;
+    if (text == name)
+      return value;
   return std::nullopt;
 }
 
 std::variant<ControlRequest, ControlParseError> parse_control_request(std::string_view line) {
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  if (line.size() > kMaxControlLineBytes) return ControlParseError{make_oversize_reply()};
+  if (!line.empty() && line.back() == '\r')
+    line.remove_suffix(1);
+  if (line.size() > kMaxControlLineBytes)
+    return ControlParseError{make_oversize_reply()};
   // A key given twice is refused (issue 22: {"cmd":"status","cmd":"fire"} fired, JSON parsers
   // keeping the last): the parser's callback sees every key of every object (RFC 8259 §4
   // leaves duplicates' meaning open, so a command must not depend on it).
@@ -75,7 +80,8 @@ std::variant<ControlRequest, ControlParseError> parse_control_request(std::strin
     return fail(request.is_object() && request.contains("id") ? request.at("id") : nlohmann::json(),
                 "field '" + *duplicate + "' is given twice in the request");
   if (!request.is_object())
-    return fail(nullptr, "the request must be a JSON object such as {\"id\": 1, \"cmd\": \"status\"}");
+    return fail(nullptr,
+                "the request must be a JSON object such as {\"id\": 1, \"cmd\": \"status\"}");
   const nlohmann::json id = request.contains("id") ? request.at("id") : nlohmann::json();
   const auto cmd = request.find("cmd");
   if (cmd == request.end())
@@ -89,7 +95,8 @@ std::variant<ControlRequest, ControlParseError> parse_control_request(std::strin
                         "': expected one of " + command_list());
   ControlRequest parsed{id, *command, std::nullopt};
   for (const auto& [key, value] : request.items()) {
-    if (key == "id" || key == "cmd") continue;
+    if (key == "id" || key == "cmd")
+      continue;
     if (*command == ControlCommand::captures && key == "limit") {
       if (!value.is_number_unsigned())
         return fail(id, "field 'limit' must be a non-negative integer, got " +
@@ -97,7 +104,8 @@ std::variant<ControlRequest, ControlParseError> parse_control_request(std::strin
       parsed.limit = value.get<std::size_t>();
       continue;
     }
-    return fail(id, "command '" + std::string(to_string(*command)) + "' takes no field '" + key + "'");
+    return fail(id,
+                "command '" + std::string(to_string(*command)) + "' takes no field '" + key + "'");
   }
   return parsed;
 }
@@ -107,7 +115,8 @@ nlohmann::json make_ok_reply(const nlohmann::json& id, nlohmann::json fields) {
   reply["id"] = id;
   reply["ok"] = true;
   for (auto& [key, value] : fields.items()) {
-    if (key == "id" || key == "ok") continue;
+    if (key == "id" || key == "ok")
+      continue;
     reply[key] = std::move(value);
   }
   return reply;

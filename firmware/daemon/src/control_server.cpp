@@ -52,19 +52,21 @@ class ControlServer::Connection : public std::enable_shared_from_this<ControlSer
 
  private:
   void read_next() {
-    if (closing_) return close();
-    asio::async_read_until(socket_, buffer_, '\n',
-                           [self = shared_from_this()](const boost::system::error_code& error,
-                                                       std::size_t bytes) {
-                             self->on_read(error, bytes);
-                           });
+    if (closing_)
+      return close();
+    asio::async_read_until(
+        socket_, buffer_, '\n',
+        [self = shared_from_this()](const boost::system::error_code& error, std::size_t bytes) {
+          self->on_read(error, bytes);
+        });
   }
 
   void on_read(const boost::system::error_code& error, std::size_t bytes) {
     if (error == asio::error::not_found) {  // the buffer filled up without a newline
       return send(make_oversize_reply(), /*close_after=*/true);
     }
-    if (error) return close();  // EOF, reset, or cancelled by stop()
+    if (error)
+      return close();  // EOF, reset, or cancelled by stop()
     std::string line(bytes, '\0');
     std::istream stream(&buffer_);
     stream.read(line.data(), static_cast<std::streamsize>(bytes));
@@ -97,10 +99,11 @@ class ControlServer::Connection : public std::enable_shared_from_this<ControlSer
     busy_ = true;
     out_ = reply_line(reply);
     asio::async_write(socket_, asio::buffer(out_),
-                      [self = shared_from_this(), close_after](const boost::system::error_code& error,
-                                                               std::size_t) {
+                      [self = shared_from_this(), close_after](
+                          const boost::system::error_code& error, std::size_t) {
                         self->busy_ = false;
-                        if (error || close_after) return self->close();
+                        if (error || close_after)
+                          return self->close();
                         self->read_next();
                       });
   }
@@ -171,8 +174,10 @@ ControlServer::ControlServer(asio::io_context& io, ControlSocketOptions options,
   }
   boost::system::error_code error;
   acceptor_.open(stream_protocol(), error);
-  if (!error) acceptor_.bind(stream_protocol::endpoint(options_.path.string()), error);
-  if (error) throw Error("cannot bind the " + where + ": " + error.message());
+  if (!error)
+    acceptor_.bind(stream_protocol::endpoint(options_.path.string()), error);
+  if (error)
+    throw Error("cannot bind the " + where + ": " + error.message());
   if (::chmod(options_.path.c_str(), static_cast<mode_t>(options_.mode & 07777)) != 0)
     throw_system_error(errno, "cannot set the mode of the " + where);
   if (options_.group) {
@@ -185,7 +190,8 @@ ControlServer::ControlServer(asio::io_context& io, ControlSocketOptions options,
       throw_system_error(errno, "cannot give the " + where + " to group '" + *options_.group + "'");
   }
   acceptor_.listen(asio::socket_base::max_listen_connections, error);
-  if (error) throw Error("cannot listen on the " + where + ": " + error.message());
+  if (error)
+    throw Error("cannot listen on the " + where + ": " + error.message());
   accept_next();
 }
 
@@ -247,7 +253,8 @@ void ControlServer::stop() {
   }
   acceptor_.close(ignored);
   const auto open = connections_;  // stop_when_idle may erase from the set
-  for (const auto& connection : open) connection->stop_when_idle();
+  for (const auto& connection : open)
+    connection->stop_when_idle();
 }
 
 }  // namespace rv::firmware

@@ -13,7 +13,6 @@
 #include "rv/core/error.hpp"
 #include "rv/firmware/capture_clock.hpp"
 #include "rv/firmware/capture_coordinator.hpp"
-#include "rv/firmware/transport/line_source.hpp"
 #include "rv/firmware/card_camera.hpp"
 #include "rv/firmware/gphoto2_camera.hpp"
 #include "rv/firmware/make_rig_gpio.hpp"
@@ -22,6 +21,7 @@
 #include "rv/firmware/session.hpp"
 #include "rv/firmware/sim_camera.hpp"
 #include "rv/firmware/simulated_rig_gpio.hpp"
+#include "rv/firmware/transport/line_source.hpp"
 
 namespace rv::firmware {
 
@@ -67,12 +67,13 @@ std::string default_session_name(const RigConfig& config) {
 nlohmann::json startup_json(const SessionStartup& startup) {
   nlohmann::json interrupted = nlohmann::json::array();
   for (const auto& found : startup.interrupted) {
-    interrupted.push_back({{"session", found.name},
-                           {"resumed", found.resumed},
-                           {"completed", found.recovery.completed},
-                           {"incomplete", found.recovery.incomplete},
-                           {"removed_temporary_files", found.recovery.removed_temporary_files.size()},
-                           {"notes", found.recovery.notes}});
+    interrupted.push_back(
+        {{"session", found.name},
+         {"resumed", found.resumed},
+         {"completed", found.recovery.completed},
+         {"incomplete", found.recovery.incomplete},
+         {"removed_temporary_files", found.recovery.removed_temporary_files.size()},
+         {"notes", found.recovery.notes}});
   }
   return {{"resumed", startup.resumed},
           {"interrupted_sessions", std::move(interrupted)},
@@ -128,13 +129,16 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
       cameras_.push_back(std::make_unique<CardCamera>(camera));
     } else if (options_.simulate || camera.driver == CameraDriver::sim) {
       if (!raws) {
-        if (options_.sim_raws) raws = std::make_shared<VirtualRigRawSource>(*options_.sim_raws);
-        else raws = std::make_shared<SyntheticRawSource>();
+        if (options_.sim_raws)
+          raws = std::make_shared<VirtualRigRawSource>(*options_.sim_raws);
+        else
+          raws = std::make_shared<SyntheticRawSource>();
       }
       SimCameraOptions sim;
       sim.seed = options_.sim_seed;
       for (const auto& [camera_id, fault] : options_.sim_faults)
-        if (camera_id == camera.id) sim.fault = fault;
+        if (camera_id == camera.id)
+          sim.fault = fault;
       auto device = std::make_unique<SimCamera>(camera, raws, sim);
       sim_cameras_.push_back(device.get());
       cameras_.push_back(std::move(device));
@@ -150,15 +154,18 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
     // it, rigd does not.
     for (std::size_t i = 0; i < sim_cameras_.size(); ++i)
       if (sim_cameras_[i] == nullptr && !cameras_[i]->leaves_images_on_card())
-        throw Error("rig '" + config_.id + "': a simulated GPIO driver needs simulated cameras "
+        throw Error("rig '" + config_.id +
+                    "': a simulated GPIO driver needs simulated cameras "
                     "(use --sim, or driver = \"sim\" for every camera)");
   }
 
   for (const auto& sim_fault : options_.sim_faults) {
-    const std::string& camera_id = sim_fault.first;  // a plain reference: clang 14 cannot capture a binding
+    const std::string& camera_id =
+        sim_fault.first;  // a plain reference: clang 14 cannot capture a binding
     const bool known = std::any_of(config_.cameras.begin(), config_.cameras.end(),
                                    [&](const CameraConfig& c) { return c.id == camera_id; });
-    if (!known) throw Error("--sim-fault: rig '" + config_.id + "' has no camera '" + camera_id + "'");
+    if (!known)
+      throw Error("--sim-fault: rig '" + config_.id + "' has no camera '" + camera_id + "'");
   }
 
   // 3. Session: lock the store, recover what a crash interrupted, resume or create.
@@ -177,9 +184,11 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
   for (const auto& problem : startup.unreadable)
     spdlog::error("rigd: a session under {} cannot be opened: {}", root.string(), problem);
   for (const auto& found : startup.interrupted)
-    spdlog::warn("rigd: session '{}' was interrupted; recovery completed {} and marked {} "
-                 "incomplete capture(s){}", found.name, found.recovery.completed.size(),
-                 found.recovery.incomplete.size(), found.resumed ? "; resuming it" : "");
+    spdlog::warn(
+        "rigd: session '{}' was interrupted; recovery completed {} and marked {} "
+        "incomplete capture(s){}",
+        found.name, found.recovery.completed.size(), found.recovery.incomplete.size(),
+        found.resumed ? "; resuming it" : "");
   nlohmann::json started = startup_json(startup);
   started["rig"] = config_.id;
   started["boot_id"] = choice.boot_id;
@@ -198,7 +207,8 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
   coordinator.simulated_time = simulated_time;
   coordinator.after_firing = [this](CaptureId id) { return record_capture_sensors(id); };
   coordinator.on_released = [this](std::size_t camera, std::int64_t release_ns) {
-    if (SimCamera* sim = sim_cameras_.at(camera)) sim->release(release_ns);
+    if (SimCamera* sim = sim_cameras_.at(camera))
+      sim->release(release_ns);
   };
   coordinator_ = std::make_unique<CaptureCoordinator>(config_, *gpio_, cameras_, *session_,
                                                       std::move(coordinator));
@@ -233,18 +243,24 @@ RigDaemon::RigDaemon(RigConfig config, DaemonOptions options)
     signals_.add(SIGTERM);
     signals_.add(SIGINT);
     signals_.async_wait([this](const boost::system::error_code& error, int) {
-      if (!error) stop_on_loop();
+      if (!error)
+        stop_on_loop();
     });
   }
 }
 
 RigDaemon::~RigDaemon() {
-  if (worker_) worker_->stop();  // before the objects it uses go
+  if (worker_)
+    worker_->stop();  // before the objects it uses go
   server_.reset();
 }
 
-const std::filesystem::path& RigDaemon::socket_path() const noexcept { return socket_path_; }
-std::filesystem::path RigDaemon::session_directory() const { return session_->directory(); }
+const std::filesystem::path& RigDaemon::socket_path() const noexcept {
+  return socket_path_;
+}
+std::filesystem::path RigDaemon::session_directory() const {
+  return session_->directory();
+}
 
 void RigDaemon::run() {
   worker_->start();
@@ -258,7 +274,8 @@ void RigDaemon::run() {
   worker_->post([this] {
     boost::asio::post(io_, [this, name = session_->name()] {
       notifier_.ready("rig '" + config_.id + "' running, session " + name);
-      if (notifier_.watchdog_interval()) watchdog_tick();
+      if (notifier_.watchdog_interval())
+        watchdog_tick();
     });
     update_readiness();
   });
@@ -270,7 +287,8 @@ void RigDaemon::run() {
   shutdown_step(kShutdownSteps[3]);
   sensors_->stop();
   shutdown_step(kShutdownSteps[4]);
-  store_sensor_batch(sensors_->take_batch(transport::monotonic_now_ns(), false));  // the last samples
+  store_sensor_batch(
+      sensors_->take_batch(transport::monotonic_now_ns(), false));  // the last samples
   shutdown_step(kShutdownSteps[5]);
   if (coordinator_->settle_refused_captures() > 0)
     spdlog::error(
@@ -300,15 +318,18 @@ void RigDaemon::shutdown_step(std::string_view step) {
 }
 
 void RigDaemon::sensor_tick() {
-  if (stopped_) return;
+  if (stopped_)
+    return;
   auto batch = std::make_shared<SensorBatch>(sensors_->take_batch(transport::monotonic_now_ns()));
-  if (!batch->empty()) worker_->post([this, batch] { store_sensor_batch(*batch); });
+  if (!batch->empty())
+    worker_->post([this, batch] { store_sensor_batch(*batch); });
   // Readiness changes between captures too (a sensor's first sample, a filling disk, a
   // dropped fix): the LED's rest state and the systemd status follow it every tick.
   worker_->post([this] { update_readiness(); });
   sensor_timer_.expires_after(std::chrono::nanoseconds(options_.sensor_flush_ns));
   sensor_timer_.async_wait([this](const boost::system::error_code& error) {
-    if (!error) sensor_tick();
+    if (!error)
+      sensor_tick();
   });
 }
 
@@ -333,12 +354,16 @@ std::vector<std::string> RigDaemon::record_capture_sensors(CaptureId id) {
   }
   // A sensor the rig does not have (or a simulated one without its stream) flags nothing.
   if (sensors_->state(HistorySensor::gnss, now) != "absent") {
-    if (!at.gnss) flags.push_back("gnss-no-fix");
-    else if (at.gnss->stale) flags.push_back("gnss-stale");
+    if (!at.gnss)
+      flags.push_back("gnss-no-fix");
+    else if (at.gnss->stale)
+      flags.push_back("gnss-stale");
   }
   if (sensors_->state(HistorySensor::met, now) != "absent") {
-    if (!at.met) flags.push_back("met-missing");
-    else if (at.met->stale) flags.push_back("met-stale");
+    if (!at.met)
+      flags.push_back("met-missing");
+    else if (at.met->stale)
+      flags.push_back("met-stale");
   }
   return flags;
 }
@@ -346,14 +371,18 @@ std::vector<std::string> RigDaemon::record_capture_sensors(CaptureId id) {
 void RigDaemon::watchdog_tick() {
   // Ping only if the rig thread answered the previous heartbeat: a rig thread stuck in a
   // driver call then stops the pings and systemd restarts rigd (WatchdogSec=).
-  if (stopped_) return;
-  if (heartbeat_returned_) notifier_.watchdog_ping();
-  else spdlog::warn("rigd: the rig thread has not answered for a watchdog half-interval");
+  if (stopped_)
+    return;
+  if (heartbeat_returned_)
+    notifier_.watchdog_ping();
+  else
+    spdlog::warn("rigd: the rig thread has not answered for a watchdog half-interval");
   heartbeat_returned_ = false;
   worker_->post([this] { boost::asio::post(io_, [this] { heartbeat_returned_ = true; }); });
   watchdog_timer_.expires_after(*notifier_.watchdog_interval() / 2);
   watchdog_timer_.async_wait([this](const boost::system::error_code& error) {
-    if (!error) watchdog_tick();
+    if (!error)
+      watchdog_tick();
   });
 }
 
@@ -362,7 +391,8 @@ void RigDaemon::request_stop() {
 }
 
 void RigDaemon::stop_on_loop() {
-  if (stopped_ || !server_) return;
+  if (stopped_ || !server_)
+    return;
   stopped_ = true;
   shutdown_step(kShutdownSteps[0]);
   notifier_.stopping();
@@ -392,16 +422,22 @@ void RigDaemon::handle(const ControlRequest& request, ControlServer::Responder r
 
 nlohmann::json RigDaemon::answer(const ControlRequest& request) {
   switch (request.command) {
-    case ControlCommand::status: return status_fields();
-    case ControlCommand::cameras: return cameras_fields();
-    case ControlCommand::sensors: return sensors_fields();
-    case ControlCommand::captures: return captures_fields(request.limit);
+    case ControlCommand::status:
+      return status_fields();
+    case ControlCommand::cameras:
+      return cameras_fields();
+    case ControlCommand::sensors:
+      return sensors_fields();
+    case ControlCommand::captures:
+      return captures_fields(request.limit);
     case ControlCommand::fire: {
       nlohmann::json fields = fire_fields(gpio_->now_ns());
-      if (fields.contains("error")) throw Error(fields.at("error").get<std::string>());
+      if (fields.contains("error"))
+        throw Error(fields.at("error").get<std::string>());
       return fields;
     }
-    case ControlCommand::shutdown: break;
+    case ControlCommand::shutdown:
+      break;
   }
   return nlohmann::json::object();
 }
@@ -443,11 +479,14 @@ SpaceCheck RigDaemon::next_capture_space() {
 
 std::vector<std::string> RigDaemon::not_ready_reasons(const SpaceCheck& space) {
   std::vector<std::string> reasons;
-  if (!space.fits) reasons.push_back(space.message);
+  if (!space.fits)
+    reasons.push_back(space.message);
   const auto& health = coordinator_->camera_health();
   for (std::size_t i = 0; i < health.size(); ++i)
-    if (!health[i].answered) reasons.push_back(health[i].problem);
-  for (auto& problem : sensors_->problems(transport::monotonic_now_ns())) reasons.push_back(std::move(problem));
+    if (!health[i].answered)
+      reasons.push_back(health[i].problem);
+  for (auto& problem : sensors_->problems(transport::monotonic_now_ns()))
+    reasons.push_back(std::move(problem));
   if (const std::size_t n = coordinator_->unsettled_captures(); n > 0)
     reasons.push_back(
         std::to_string(n) +
@@ -468,7 +507,8 @@ void RigDaemon::update_readiness() {
   status += "; " + std::to_string(coordinator_->captures_fired()) + " capture(s) this run";
   boost::asio::post(io_, [this, ready, status = std::move(status)] {
     indicators_->set_ready(ready);
-    if (status != last_status_) notifier_.status(status);  // systemd hears of changes only
+    if (status != last_status_)
+      notifier_.status(status);  // systemd hears of changes only
     last_status_ = status;
   });
 }
@@ -487,10 +527,11 @@ nlohmann::json RigDaemon::status_fields() {
       {"ready", reasons.empty()},
       {"not_ready_reasons", reasons},
       {"resumed_session", resumed_},
-      {"space", {{"fits", space.fits},
-                 {"available_bytes", space.available_bytes},
-                 {"needed_bytes", space.needed_bytes},
-                 {"message", space.message}}},
+      {"space",
+       {{"fits", space.fits},
+        {"available_bytes", space.available_bytes},
+        {"needed_bytes", space.needed_bytes},
+        {"message", space.message}}},
       {"gnss", sensors_->state(HistorySensor::gnss, transport::monotonic_now_ns())},
       {"met", sensors_->state(HistorySensor::met, transport::monotonic_now_ns())}};
   const auto last = coordinator_->last_capture();
@@ -506,7 +547,7 @@ nlohmann::json RigDaemon::cameras_fields() const {
     const auto& identity = cameras_[i]->identity();
     list.push_back({{"id", config.id},
                     {"role", std::string(to_string(config.role))},
-                    {"driver", sim_cameras_[i]                          ? "sim"
+                    {"driver", sim_cameras_[i]                        ? "sim"
                                : cameras_[i]->leaves_images_on_card() ? "card"
                                                                       : "gphoto2"},
                     {"model", identity.model},
@@ -527,9 +568,11 @@ nlohmann::json RigDaemon::sensors_fields() const {
 nlohmann::json RigDaemon::captures_fields(std::optional<std::size_t> limit) const {
   const auto records = session_->captures();
   std::size_t first = 0;
-  if (limit && *limit < records.size()) first = records.size() - *limit;
+  if (limit && *limit < records.size())
+    first = records.size() - *limit;
   nlohmann::json list = nlohmann::json::array();
-  for (std::size_t i = first; i < records.size(); ++i) list.push_back(to_json(records[i]));
+  for (std::size_t i = first; i < records.size(); ++i)
+    list.push_back(to_json(records[i]));
   return {{"captures", std::move(list)}};
 }
 

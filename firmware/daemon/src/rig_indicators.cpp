@@ -20,22 +20,32 @@ constexpr milliseconds kBlinkHalfPeriod{500};
 
 std::string_view to_string(IndicatorSignal signal) noexcept {
   switch (signal) {
-    case IndicatorSignal::capture_started: return "capture_started";
-    case IndicatorSignal::capture_clean: return "capture_clean";
-    case IndicatorSignal::capture_flagged: return "capture_flagged";
-    case IndicatorSignal::capture_refused: break;
+    case IndicatorSignal::capture_started:
+      return "capture_started";
+    case IndicatorSignal::capture_clean:
+      return "capture_clean";
+    case IndicatorSignal::capture_flagged:
+      return "capture_flagged";
+    case IndicatorSignal::capture_refused:
+      break;
   }
   return "capture_refused";
 }
 
 std::vector<IndicatorStep> indicator_pattern(IndicatorSignal signal) {
   switch (signal) {
-    case IndicatorSignal::capture_started: return {{false, false, milliseconds{0}}};
-    case IndicatorSignal::capture_clean: return {{true, true, kBeep}};
+    case IndicatorSignal::capture_started:
+      return {{false, false, milliseconds{0}}};
+    case IndicatorSignal::capture_clean:
+      return {{true, true, kBeep}};
     case IndicatorSignal::capture_flagged:
-      return {{true, true, kBeep}, {true, false, kGap}, {true, true, kBeep},
-              {true, false, kGap}, {true, true, kBeep}};
-    case IndicatorSignal::capture_refused: break;
+      return {{true, true, kBeep},
+              {true, false, kGap},
+              {true, true, kBeep},
+              {true, false, kGap},
+              {true, true, kBeep}};
+    case IndicatorSignal::capture_refused:
+      break;
   }
   return {{false, true, kLongTone}};
 }
@@ -50,7 +60,8 @@ RigIndicators::RigIndicators(boost::asio::io_context& io, Apply apply, double ti
 void RigIndicators::set_ready(bool ready) {
   const bool changed = ready != ready_;
   ready_ = ready;
-  if (resting_ && (changed || steps_.empty())) play_rest();
+  if (resting_ && (changed || steps_.empty()))
+    play_rest();
 }
 
 void RigIndicators::signal(IndicatorSignal signal) {
@@ -74,7 +85,8 @@ void RigIndicators::play_rest() {
 }
 
 void RigIndicators::play(std::vector<IndicatorStep> steps, bool repeat) {
-  if (stopped_) return;
+  if (stopped_)
+    return;
   timer_.cancel();
   ++generation_;  // a wait that already completed must not step the new pattern
   steps_ = std::move(steps);
@@ -84,23 +96,27 @@ void RigIndicators::play(std::vector<IndicatorStep> steps, bool repeat) {
 }
 
 void RigIndicators::step() {
-  if (stopped_) return;
+  if (stopped_)
+    return;
   if (next_ >= steps_.size()) {
     if (repeat_) {
       next_ = 0;
     } else {
-      if (!resting_) play_rest();
+      if (!resting_)
+        play_rest();
       return;
     }
   }
   const IndicatorStep current = steps_[next_++];
   apply_(current.led, current.buzzer);
-  if (current.duration.count() == 0) return;  // held until the next signal
+  if (current.duration.count() == 0)
+    return;  // held until the next signal
   const auto scaled = std::chrono::microseconds(
       std::llround(static_cast<double>(current.duration.count()) * 1000.0 * time_scale_));
   timer_.expires_after(scaled);
   timer_.async_wait([this, generation = generation_](const boost::system::error_code& error) {
-    if (!error && generation == generation_) step();
+    if (!error && generation == generation_)
+      step();
   });
 }
 

@@ -12,19 +12,25 @@ namespace rv::firmware {
 
 RigWorker::RigWorker(RigGpio& gpio, bool simulated_time, TriggerHandler on_trigger,
                      std::int64_t poll_ns)
-    : gpio_(gpio), simulated_time_(simulated_time), on_trigger_(std::move(on_trigger)),
+    : gpio_(gpio),
+      simulated_time_(simulated_time),
+      on_trigger_(std::move(on_trigger)),
       poll_ns_(poll_ns) {}
 
-RigWorker::~RigWorker() { stop(); }
+RigWorker::~RigWorker() {
+  stop();
+}
 
 void RigWorker::start() {
-  if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
+  if (!thread_.joinable())
+    thread_ = std::thread([this] { loop(); });
 }
 
 void RigWorker::post(Job job) {
   {
     const std::lock_guard lock(mutex_);
-    if (stopping_) return;
+    if (stopping_)
+      return;
     jobs_.push_back(std::move(job));
   }
   wake_.notify_one();
@@ -37,14 +43,16 @@ void RigWorker::stop() {
     jobs_.clear();
   }
   wake_.notify_one();
-  if (thread_.joinable()) thread_.join();
+  if (thread_.joinable())
+    thread_.join();
 }
 
 bool RigWorker::run_one_job() {
   Job job;
   {
     const std::lock_guard lock(mutex_);
-    if (stopping_ || jobs_.empty()) return false;
+    if (stopping_ || jobs_.empty())
+      return false;
     job = std::move(jobs_.front());
     jobs_.pop_front();
   }
@@ -58,7 +66,8 @@ void RigWorker::loop() {
     }
     {
       const std::lock_guard lock(mutex_);
-      if (stopping_) return;
+      if (stopping_)
+        return;
     }
     bool failed = false;
     try {
@@ -68,7 +77,8 @@ void RigWorker::loop() {
         on_trigger_(*edge);
         continue;
       }
-      if (edge) continue;  // a stray sync edge between captures: nothing to do
+      if (edge)
+        continue;  // a stray sync edge between captures: nothing to do
     } catch (const std::exception& error) {
       // At run time a bad read is logged and the loop carries on (chrony's rule).
       spdlog::error("rigd: trigger watch: {}", error.what());

@@ -52,9 +52,12 @@ struct SensorHub::Channel {
   std::int64_t started_ns = 0;
 
   const sensors::ParseCounters* counters() const {
-    if (nmea) return &nmea->counters();
-    if (wxt) return &wxt->counters();
-    if (gpsd) return &gpsd->counters();
+    if (nmea)
+      return &nmea->counters();
+    if (wxt)
+      return &wxt->counters();
+    if (gpsd)
+      return &gpsd->counters();
     return nullptr;
   }
 };
@@ -80,9 +83,13 @@ std::string seconds_text(std::int64_t ns) {
 
 nlohmann::json counters_json(const sensors::ParseCounters& counters) {
   std::uint64_t rejected = 0;
-  for (const auto count : counters.rejected) rejected += count;
-  return {{"lines", counters.lines}, {"decoded", counters.decoded}, {"ignored", counters.ignored},
-          {"rejected", rejected}, {"invalid_values", counters.invalid_values}};
+  for (const auto count : counters.rejected)
+    rejected += count;
+  return {{"lines", counters.lines},
+          {"decoded", counters.decoded},
+          {"ignored", counters.ignored},
+          {"rejected", rejected},
+          {"invalid_values", counters.invalid_values}};
 }
 
 nlohmann::json optional_json(const std::optional<double>& value) {
@@ -132,7 +139,8 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
         ++gnss_->steady_since_jump;
       }
     }
-    if (fix.utc_unix_ms) latest_timed_fix_ = fix;
+    if (fix.utc_unix_ms)
+      latest_timed_fix_ = fix;
     if (fix.has_position()) {
       latest_fix_ = fix;
       gnss_->last_good_ns = fix.monotonic_ns;
@@ -170,11 +178,13 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
   };
 
   switch (config.gnss.source) {
-    case GnssSource::none: break;
+    case GnssSource::none:
+      break;
     case GnssSource::gpsd: {
       gnss_->configured = true;
       gnss_->where = "gpsd at " + config.gnss.host + ":" + std::to_string(config.gnss.port);
-      gnss_->gpsd = std::make_unique<sensors::GpsdJsonParser>(sensors::GpsdJsonSinks{on_fix, on_pps});
+      gnss_->gpsd =
+          std::make_unique<sensors::GpsdJsonParser>(sensors::GpsdJsonSinks{on_fix, on_pps});
       tr::GpsdLineOptions gpsd_options;
       gpsd_options.host = config.gnss.host;
       gpsd_options.port = static_cast<std::uint16_t>(config.gnss.port);
@@ -192,15 +202,18 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
     case GnssSource::nmea_serial:
     case GnssSource::sim: {
       const bool sim = config.gnss.source == GnssSource::sim;
-      if (sim && !options_.sim_gnss_device) break;  // simulated rig without a stream
+      if (sim && !options_.sim_gnss_device)
+        break;  // simulated rig without a stream
       gnss_->nmea = std::make_unique<sensors::NmeaReader>(sensors::NmeaReaderSinks{on_fix, {}});
       serial(*gnss_, sim ? options_.sim_gnss_device->string() : config.gnss.device,
-             config.gnss.baud, [this](std::string_view line, std::int64_t t) { gnss_->nmea->feed_line(line, t); });
+             config.gnss.baud,
+             [this](std::string_view line, std::int64_t t) { gnss_->nmea->feed_line(line, t); });
       break;
     }
   }
   switch (config.met.source) {
-    case MetSource::none: break;
+    case MetSource::none:
+      break;
     case MetSource::nmea_serial:
       met_->nmea = std::make_unique<sensors::NmeaReader>(sensors::NmeaReaderSinks{{}, on_met});
       serial(*met_, config.met.device, config.met.baud > 0 ? config.met.baud : 4800,
@@ -209,7 +222,8 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
     case MetSource::wxt_serial:
     case MetSource::sim: {
       const bool sim = config.met.source == MetSource::sim;
-      if (sim && !options_.sim_met_device) break;
+      if (sim && !options_.sim_met_device)
+        break;
       met_->wxt = std::make_unique<sensors::WxtParser>(on_met);
       serial(*met_, sim ? options_.sim_met_device->string() : config.met.device,
              config.met.baud > 0 ? config.met.baud : 19200,
@@ -219,38 +233,49 @@ SensorHub::SensorHub(boost::asio::io_context& io, const RigConfig& config, Senso
   }
 }
 
-SensorHub::~SensorHub() { stop(); }
+SensorHub::~SensorHub() {
+  stop();
+}
 
 void SensorHub::start() {
   const std::int64_t now = tr::monotonic_now_ns();
   for (Channel* channel : {gnss_.get(), met_.get()}) {
     channel->started_ns = now;
-    if (channel->link) channel->link->start();
+    if (channel->link)
+      channel->link->start();
   }
 }
 
 void SensorHub::stop() {
   for (Channel* channel : {gnss_.get(), met_.get()})
-    if (channel && channel->link) channel->link->stop();
+    if (channel && channel->link)
+      channel->link->stop();
 }
 
 std::string SensorHub::state_locked(const Channel& channel, std::int64_t now_ns) const {
-  if (!channel.configured) return "absent";
+  if (!channel.configured)
+    return "absent";
   switch (channel.link_status.state) {
     case tr::LinkState::stopped:
-    case tr::LinkState::connecting: return "connecting";
-    case tr::LinkState::disconnected: return "disconnected";
-    case tr::LinkState::connected: break;
+    case tr::LinkState::connecting:
+      return "connecting";
+    case tr::LinkState::disconnected:
+      return "disconnected";
+    case tr::LinkState::connected:
+      break;
   }
   const bool lines_current =
       channel.last_line_ns && now_ns - *channel.last_line_ns <= channel.stale_ns;
   const bool garbled = lines_current && channel.lines_since_sample >= kGarbledLines;
   if (!channel.last_sample_ns)
     return garbled ? "garbled" : "waiting";
-  const bool good_is_current = channel.last_good_ns && now_ns - *channel.last_good_ns <= channel.stale_ns;
-  if (good_is_current) return "ok";
+  const bool good_is_current =
+      channel.last_good_ns && now_ns - *channel.last_good_ns <= channel.stale_ns;
+  if (good_is_current)
+    return "ok";
   const bool talking = now_ns - *channel.last_sample_ns <= channel.stale_ns;
-  if (channel.sensor == HistorySensor::gnss && talking) return "no-fix";
+  if (channel.sensor == HistorySensor::gnss && talking)
+    return "no-fix";
   return garbled ? "garbled" : "stale";
 }
 
@@ -264,10 +289,14 @@ std::vector<std::string> SensorHub::problems(std::int64_t now_ns) const {
   std::vector<std::string> out;
   for (const Channel* channel : {gnss_.get(), met_.get()}) {
     const std::string state = state_locked(*channel, now_ns);
-    if (state == "ok" || state == "absent") continue;
-    std::string sentence = channel->label + " (" + channel->source_name + ", " + channel->where + "): ";
-    if (state == "connecting") sentence += "connecting";
-    else if (state == "disconnected") sentence += "disconnected: " + channel->link_status.reason;
+    if (state == "ok" || state == "absent")
+      continue;
+    std::string sentence =
+        channel->label + " (" + channel->source_name + ", " + channel->where + "): ";
+    if (state == "connecting")
+      sentence += "connecting";
+    else if (state == "disconnected")
+      sentence += "disconnected: " + channel->link_status.reason;
     else if (state == "waiting")
       sentence += "no sample yet after " + seconds_text(now_ns - channel->started_ns);
     else if (state == "garbled") {
@@ -283,7 +312,8 @@ std::vector<std::string> SensorHub::problems(std::int64_t now_ns) const {
       sentence += "no position fix for " +
                   seconds_text(now_ns - channel->last_good_ns.value_or(channel->started_ns));
     else
-      sentence += "stale: the newest sample is " + seconds_text(now_ns - *channel->last_sample_ns) + " old";
+      sentence +=
+          "stale: the newest sample is " + seconds_text(now_ns - *channel->last_sample_ns) + " old";
     out.push_back(std::move(sentence));
   }
   if (gnss_->time_jumps > 0 && gnss_->steady_since_jump < kSteadyFixes) {
@@ -301,7 +331,8 @@ std::vector<std::string> SensorHub::problems(std::int64_t now_ns) const {
 SensorBatch SensorHub::take_batch(std::int64_t now_ns, bool evaluate_gaps) {
   std::lock_guard lock(mutex_);
   for (Channel* channel : {gnss_.get(), met_.get()}) {
-    if (!channel->configured || !evaluate_gaps) continue;
+    if (!channel->configured || !evaluate_gaps)
+      continue;
     const std::string state = state_locked(*channel, now_ns);
     if (state != "ok" && !channel->gap_open) {
       // The history stops at the newest usable sample (or at startup, before the first).
@@ -329,10 +360,13 @@ nlohmann::json SensorHub::status(std::int64_t now_ns) const {
                          {"state", state_locked(*channel, now_ns)},
                          {"device", channel->where}};
     entry["last_sample_age_s"] =
-        channel->last_sample_ns ? nlohmann::json(static_cast<double>(now_ns - *channel->last_sample_ns) / 1e9)
-                                : nlohmann::json(nullptr);
-    if (channel->link) entry["link"] = tr::to_json(channel->link->stats());
-    if (const auto* counters = channel->counters()) entry["parser"] = counters_json(*counters);
+        channel->last_sample_ns
+            ? nlohmann::json(static_cast<double>(now_ns - *channel->last_sample_ns) / 1e9)
+            : nlohmann::json(nullptr);
+    if (channel->link)
+      entry["link"] = tr::to_json(channel->link->stats());
+    if (const auto* counters = channel->counters())
+      entry["parser"] = counters_json(*counters);
     entry["lines_since_sample"] = channel->lines_since_sample;
     if (channel->sensor == HistorySensor::gnss)
       entry["time_jumps"] = {
@@ -343,27 +377,27 @@ nlohmann::json SensorHub::status(std::int64_t now_ns) const {
     out[channel->sensor == HistorySensor::gnss ? "gnss" : "met"] = std::move(entry);
   }
   if (latest_fix_) {
-    out["gnss"]["latest"] = {{"latitude_deg", optional_json(latest_fix_->latitude_deg)},
-                             {"longitude_deg", optional_json(latest_fix_->longitude_deg)},
-                             {"ellipsoidal_height_m", optional_json(latest_fix_->ellipsoidal_height_m)},
-                             {"satellites_used", latest_fix_->satellites_used
-                                                     ? nlohmann::json(*latest_fix_->satellites_used)
-                                                     : nlohmann::json(nullptr)},
-                             {"hdop", optional_json(latest_fix_->hdop)}};
+    out["gnss"]["latest"] = {
+        {"latitude_deg", optional_json(latest_fix_->latitude_deg)},
+        {"longitude_deg", optional_json(latest_fix_->longitude_deg)},
+        {"ellipsoidal_height_m", optional_json(latest_fix_->ellipsoidal_height_m)},
+        {"satellites_used", latest_fix_->satellites_used
+                                ? nlohmann::json(*latest_fix_->satellites_used)
+                                : nlohmann::json(nullptr)},
+        {"hdop", optional_json(latest_fix_->hdop)}};
     const double lat = *latest_fix_->latitude_deg;
     const double lon = *latest_fix_->longitude_deg;
     const geodesy::UtmPosition utm = geodesy::utm_of(lat, lon);
-    out["gnss"]["latest"]["utm"] = {{"zone", utm.designator},
-                                    {"easting_m", utm.easting_m},
-                                    {"northing_m", utm.northing_m}};
+    out["gnss"]["latest"]["utm"] = {
+        {"zone", utm.designator}, {"easting_m", utm.easting_m}, {"northing_m", utm.northing_m}};
     out["gnss"]["latest"]["mgrs"] = geodesy::mgrs_of(lat, lon);
     // Each named target from the rig's fix: geodesic range and azimuth (WGS84), and its
     // height above or below the rig in the rig's east-north-up frame.
     nlohmann::json targets = nlohmann::json::array();
     const geodesy::LocalFrame frame({lat, lon, latest_fix_->ellipsoidal_height_m.value_or(0.0)});
     for (const auto& target : targets_) {
-      const geodesy::GeodesicRange range = geodesy::geodesic_inverse(lat, lon, target.latitude_deg,
-                                                                     target.longitude_deg);
+      const geodesy::GeodesicRange range =
+          geodesy::geodesic_inverse(lat, lon, target.latitude_deg, target.longitude_deg);
       const geodesy::EnuPoint enu =
           frame.to_enu({target.latitude_deg, target.longitude_deg, target.height_m});
       targets.push_back({{"name", target.name},

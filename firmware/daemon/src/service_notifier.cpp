@@ -20,18 +20,26 @@ ServiceNotifier::ServiceNotifier() {
 }
 
 void ServiceNotifier::send(std::string_view message) const {
-  if (!enabled_) return;
+  if (!enabled_)
+    return;
   const std::string text(message);
   const int result = sd_notify(/*unset_environment=*/0, text.c_str());
   // A lost notification must not stop the rig; say so once per message in the log.
-  if (result < 0) spdlog::warn("rigd: sd_notify('{}') failed: error {}", text, -result);
+  if (result < 0)
+    spdlog::warn("rigd: sd_notify('{}') failed: error {}", text, -result);
 }
 
 void ServiceNotifier::ready(std::string_view status) const {
   send("READY=1\nSTATUS=" + std::string(status));
 }
-void ServiceNotifier::status(std::string_view status) const { send("STATUS=" + std::string(status)); }
-void ServiceNotifier::watchdog_ping() const { send("WATCHDOG=1"); }
-void ServiceNotifier::stopping() const { send("STOPPING=1\nSTATUS=shutting down"); }
+void ServiceNotifier::status(std::string_view status) const {
+  send("STATUS=" + std::string(status));
+}
+void ServiceNotifier::watchdog_ping() const {
+  send("WATCHDOG=1");
+}
+void ServiceNotifier::stopping() const {
+  send("STOPPING=1\nSTATUS=shutting down");
+}
 
 }  // namespace rv::firmware

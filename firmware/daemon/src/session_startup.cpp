@@ -18,18 +18,23 @@ namespace rv::firmware {
 
 namespace {
 
-std::string errno_text(int error) { return std::error_code(error, std::generic_category()).message(); }
+std::string errno_text(int error) {
+  return std::error_code(error, std::generic_category()).message();
+}
 
 // When the session last changed on disk: its database or, in WAL mode, the WAL beside it.
 std::filesystem::file_time_type last_write(const std::filesystem::path& dir) {
   std::error_code ignored;
   auto newest = std::filesystem::last_write_time(dir / "session.sqlite", ignored);
   const auto wal = std::filesystem::last_write_time(dir / "session.sqlite-wal", ignored);
-  if (!ignored && wal > newest) newest = wal;
+  if (!ignored && wal > newest)
+    newest = wal;
   return newest;
 }
 
-nlohmann::json ids_json(const std::vector<CaptureId>& ids) { return nlohmann::json(ids); }
+nlohmann::json ids_json(const std::vector<CaptureId>& ids) {
+  return nlohmann::json(ids);
+}
 
 }  // namespace
 
@@ -39,7 +44,8 @@ SessionRootLock::SessionRootLock(const std::filesystem::path& root) : path_(root
   if (error)
     throw Error({.file = root.string()}, "cannot create the session store: " + error.message());
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0640);
-  if (fd_ < 0) throw Error({.file = path_.string()}, "cannot open the lock file: " + errno_text(errno));
+  if (fd_ < 0)
+    throw Error({.file = path_.string()}, "cannot open the lock file: " + errno_text(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int flock_error = errno;
     ::close(fd_);
@@ -47,12 +53,14 @@ SessionRootLock::SessionRootLock(const std::filesystem::path& root) : path_(root
     if (flock_error == EWOULDBLOCK)
       throw Error({.file = path_.string()},
                   "another rigd is using this session store (its lock is held); stop it first");
-    throw Error({.file = path_.string()}, "cannot lock the session store: " + errno_text(flock_error));
+    throw Error({.file = path_.string()},
+                "cannot lock the session store: " + errno_text(flock_error));
   }
 }
 
 SessionRootLock::~SessionRootLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the flock
+  if (fd_ >= 0)
+    ::close(fd_);  // closing the descriptor releases the flock
 }
 
 std::string current_boot_id() {
@@ -97,12 +105,14 @@ SessionStartup start_session(const std::filesystem::path& root,
       // into place, so nothing in it was ever acknowledged. Removed, and reported.
       std::error_code error;
       std::filesystem::remove_all(entry.path(), error);
-      startup.removed_temporaries.push_back(entry.path().string() +
-                                            (error ? " (cannot remove: " + error.message() + ")" : ""));
+      startup.removed_temporaries.push_back(
+          entry.path().string() + (error ? " (cannot remove: " + error.message() + ")" : ""));
       continue;
     }
-    if (name.empty() || name.front() == '.' || !entry.is_directory()) continue;
-    if (!std::filesystem::is_regular_file(entry.path() / "session.sqlite")) continue;
+    if (name.empty() || name.front() == '.' || !entry.is_directory())
+      continue;
+    if (!std::filesystem::is_regular_file(entry.path() / "session.sqlite"))
+      continue;
     candidates.push_back({entry.path(), last_write(entry.path())});
   }
   std::sort(candidates.begin(), candidates.end(),
@@ -117,7 +127,8 @@ SessionStartup start_session(const std::filesystem::path& root,
       continue;
     }
     const auto kind = session->last_event_kind();
-    if (kind && is_clean_close(*kind)) continue;
+    if (kind && is_clean_close(*kind))
+      continue;
     const RecoveryReport& report = session->recovery();
     const auto started = session->latest_event_details("daemon_started");
     // No daemon_started at all: the rigd that created it died before recording anything, so
@@ -138,12 +149,15 @@ SessionStartup start_session(const std::filesystem::path& root,
                         {"incomplete", ids_json(report.incomplete)}});
     startup.interrupted.push_back({session->name(), report, false});
   }
-  if (startup.session) return startup;
+  if (startup.session)
+    return startup;
 
   const std::string base = choice.requested_name.empty() ? default_name : choice.requested_name;
   std::string name = base;
-  for (int n = 2; std::filesystem::exists(root / name); ++n) name = base + "-" + std::to_string(n);
-  startup.session = std::make_unique<Session>(Session::create(root, rig_config_path, name, options));
+  for (int n = 2; std::filesystem::exists(root / name); ++n)
+    name = base + "-" + std::to_string(n);
+  startup.session =
+      std::make_unique<Session>(Session::create(root, rig_config_path, name, options));
   return startup;
 }
 

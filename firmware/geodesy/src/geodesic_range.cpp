@@ -12,13 +12,13 @@ namespace {
 // GeographicLib returns azimuths in [-180, 180]; records use [0, 360).
 double compass_deg(double azimuth_deg) {
   double wrapped = std::fmod(azimuth_deg, 360.0);
-  if (wrapped < 0.0) wrapped += 360.0;
+  if (wrapped < 0.0)
+    wrapped += 360.0;
   return wrapped >= 360.0 ? 0.0 : wrapped;
 }
 }  // namespace
 
-GeodesicRange geodesic_inverse(double lat1_deg, double lon1_deg, double lat2_deg,
-                               double lon2_deg) {
+GeodesicRange geodesic_inverse(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg) {
   check_latitude(lat1_deg, "lat1_deg");
   check_longitude(lon1_deg, "lon1_deg");
   check_latitude(lat2_deg, "lat2_deg");

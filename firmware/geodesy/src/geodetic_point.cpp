@@ -18,10 +18,10 @@ std::string shown(double value) {
 }
 
 [[noreturn]] void reject(double value, std::string_view field, std::string expected) {
-  throw Error(ErrorContext{.field = std::string(field),
-                           .expected = std::move(expected),
-                           .got = shown(value)},
-              "invalid geodetic value");
+  throw Error(
+      ErrorContext{
+          .field = std::string(field), .expected = std::move(expected), .got = shown(value)},
+      "invalid geodetic value");
 }
 
 }  // namespace
@@ -37,7 +37,8 @@ void check_longitude(double longitude_deg, std::string_view field) {
 }
 
 void check_finite(double value, std::string_view field) {
-  if (!std::isfinite(value)) reject(value, field, "a finite number");
+  if (!std::isfinite(value))
+    reject(value, field, "a finite number");
 }
 
 void check_point(const GeodeticPoint& point, std::string_view field) {

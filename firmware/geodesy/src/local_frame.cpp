@@ -13,8 +13,8 @@ LocalFrame::LocalFrame(const GeodeticPoint& origin) : origin_(origin) {
 EnuPoint LocalFrame::to_enu(const GeodeticPoint& point) const {
   check_point(point, "point");
   EnuPoint enu;
-  frame_->Forward(point.latitude_deg, point.longitude_deg, point.height_m, enu.east_m,
-                  enu.north_m, enu.up_m);
+  frame_->Forward(point.latitude_deg, point.longitude_deg, point.height_m, enu.east_m, enu.north_m,
+                  enu.up_m);
   return enu;
 }
 

@@ -21,7 +21,8 @@ FireRecord fire_capture(RigGpio& gpio, const ReleaseSchedule& schedule, const Fi
   std::size_t awaited = 0;
   for (std::size_t i = 0; i < cameras; ++i) {
     record.sync[i].has_sync_line = gpio.plan().has_sync(i);
-    if (record.sync[i].has_sync_line) ++awaited;
+    if (record.sync[i].has_sync_line)
+      ++awaited;
   }
 
   record.wake_on = gpio.set_wake(true);
@@ -57,14 +58,17 @@ FireRecord fire_capture(RigGpio& gpio, const ReleaseSchedule& schedule, const Fi
       continue;
     }
     if (awaited == 0 || now_ns >= sync_deadline_ns) {
-      if (!release_asserted) break;
+      if (!release_asserted)
+        break;
       gpio.sleep_until_ns(hold_end_ns);
       continue;
     }
     const std::int64_t deadline_ns =
         release_asserted ? std::min(hold_end_ns, sync_deadline_ns) : sync_deadline_ns;
-    const std::optional<EdgeEvent> edge = gpio.wait_edge(std::max<std::int64_t>(0, deadline_ns - now_ns));
-    if (!edge) continue;
+    const std::optional<EdgeEvent> edge =
+        gpio.wait_edge(std::max<std::int64_t>(0, deadline_ns - now_ns));
+    if (!edge)
+      continue;
     const bool first_sync = edge->source == EdgeSource::sync && edge->camera < cameras &&
                             record.sync[edge->camera].has_sync_line &&
                             !record.sync[edge->camera].exposure_start_ns &&

@@ -6,23 +6,28 @@ namespace rv::firmware {
 
 std::string_view to_string(EdgeSource source) noexcept {
   switch (source) {
-    case EdgeSource::trigger: return "trigger";
-    case EdgeSource::sync: return "sync";
+    case EdgeSource::trigger:
+      return "trigger";
+    case EdgeSource::sync:
+      return "sync";
   }
   return "unknown";
 }
 
 std::string_view to_string(EdgeDirection direction) noexcept {
   switch (direction) {
-    case EdgeDirection::rising: return "rising";
-    case EdgeDirection::falling: return "falling";
+    case EdgeDirection::rising:
+      return "rising";
+    case EdgeDirection::falling:
+      return "falling";
   }
   return "unknown";
 }
 
 std::string describe(const EdgeEvent& event) {
   std::string out(to_string(event.source));
-  if (event.source == EdgeSource::sync) out += " of camera " + std::to_string(event.camera);
+  if (event.source == EdgeSource::sync)
+    out += " of camera " + std::to_string(event.camera);
   char time[48];
   const std::int64_t seconds = event.timestamp_ns / 1'000'000'000;
   const std::int64_t fraction = event.timestamp_ns % 1'000'000'000;

@@ -28,13 +28,19 @@ GpioLinePlan plan_gpio_lines(const RigConfig& config, const GpioRequestOptions& 
 }
 
 std::string describe_line(const GpioLinePlan& plan, unsigned offset) {
-  if (offset == plan.trigger) return "trigger";
-  if (plan.status_led && *plan.status_led == offset) return "status LED";
-  if (plan.buzzer && *plan.buzzer == offset) return "buzzer";
+  if (offset == plan.trigger)
+    return "trigger";
+  if (plan.status_led && *plan.status_led == offset)
+    return "status LED";
+  if (plan.buzzer && *plan.buzzer == offset)
+    return "buzzer";
   for (const CameraLinePlan& camera : plan.cameras) {
-    if (camera.wake == offset) return "wake of camera '" + camera.camera_id + "'";
-    if (camera.release == offset) return "release of camera '" + camera.camera_id + "'";
-    if (camera.sync && *camera.sync == offset) return "sync of camera '" + camera.camera_id + "'";
+    if (camera.wake == offset)
+      return "wake of camera '" + camera.camera_id + "'";
+    if (camera.release == offset)
+      return "release of camera '" + camera.camera_id + "'";
+    if (camera.sync && *camera.sync == offset)
+      return "sync of camera '" + camera.camera_id + "'";
   }
   return "unused";
 }

@@ -20,18 +20,22 @@ std::int64_t monotonic_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-std::string errno_text(int errno_value) { return std::strerror(errno_value); }
+std::string errno_text(int errno_value) {
+  return std::strerror(errno_value);
+}
 
 struct ChipCloser {
   void operator()(gpiod_chip* chip) const noexcept {
-    if (chip) ::gpiod_chip_close(chip);
+    if (chip)
+      ::gpiod_chip_close(chip);
   }
 };
 using ChipHandle = std::unique_ptr<gpiod_chip, ChipCloser>;
 
 // Path, name or label, as documented in the header; one sentence on failure.
 ChipHandle open_chip(const std::string& chip) {
-  if (chip.empty()) throw Error("cannot open GPIO chip: the rig file's [gpio] chip is empty");
+  if (chip.empty())
+    throw Error("cannot open GPIO chip: the rig file's [gpio] chip is empty");
   gpiod_chip* handle = nullptr;
   std::string how;
   if (chip.front() == '/') {
@@ -47,7 +51,8 @@ ChipHandle open_chip(const std::string& chip) {
   if (!handle) {
     const int error = errno;
     throw Error("cannot open GPIO chip " + how + ": " + errno_text(error) +
-                (error == ENOENT ? " (no such chip on this board; check [gpio] chip in the rig file)"
+                (error == ENOENT
+                     ? " (no such chip on this board; check [gpio] chip in the rig file)"
                  : error == EACCES ? " (rigd needs read-write access to the chip device)"
                                    : ""));
   }
@@ -61,7 +66,8 @@ std::string chip_name(gpiod_chip* chip) {
 
 std::string join_offsets(const std::vector<unsigned>& offsets) {
   std::string out;
-  for (unsigned offset : offsets) out += (out.empty() ? "" : ", ") + std::to_string(offset);
+  for (unsigned offset : offsets)
+    out += (out.empty() ? "" : ", ") + std::to_string(offset);
   return out;
 }
 
@@ -85,8 +91,8 @@ struct LibgpiodRigGpio::Lines {
       const int error = errno;
       throw Error("GPIO chip '" + name + "' has no line " + std::to_string(offset) + " (" +
                   describe_line(plan, offset) + "; the chip has " +
-                  std::to_string(::gpiod_chip_num_lines(chip.get())) + " lines): " +
-                  errno_text(error));
+                  std::to_string(::gpiod_chip_num_lines(chip.get())) +
+                  " lines): " + errno_text(error));
     }
     return line;
   }
@@ -100,7 +106,8 @@ struct LibgpiodRigGpio::Lines {
     config.flags = 0;
     const std::vector<int> zeros(GPIOD_LINE_BULK_MAX_LINES, 0);
     const bool output = type == GPIOD_LINE_REQUEST_DIRECTION_OUTPUT;
-    if (::gpiod_line_request_bulk(&bulk, &config, output ? zeros.data() : nullptr) == 0) return;
+    if (::gpiod_line_request_bulk(&bulk, &config, output ? zeros.data() : nullptr) == 0)
+      return;
     const int error = errno;
     std::vector<unsigned> offsets;
     std::string roles;
@@ -137,7 +144,8 @@ struct LibgpiodRigGpio::Lines {
     if (rc != 0) {
       const int error = errno;
       std::vector<unsigned> offsets;
-      for (unsigned i = 0; i < bulk.num_lines; ++i) offsets.push_back(::gpiod_line_offset(bulk.lines[i]));
+      for (unsigned i = 0; i < bulk.num_lines; ++i)
+        offsets.push_back(::gpiod_line_offset(bulk.lines[i]));
       throw Error("cannot set GPIO " + std::string(what) + " lines " + join_offsets(offsets) +
                   " on '" + name + "': " + errno_text(error));
     }
@@ -145,12 +153,13 @@ struct LibgpiodRigGpio::Lines {
   }
 
   void set_single(gpiod_line* line, bool on, const char* what) {
-    if (!line) return;
+    if (!line)
+      return;
     if (::gpiod_line_set_value(line, on ? 1 : 0) != 0) {
       const int error = errno;
       throw Error("cannot set GPIO " + std::string(what) + " line " +
-                  std::to_string(::gpiod_line_offset(line)) + " on '" + name + "': " +
-                  errno_text(error));
+                  std::to_string(::gpiod_line_offset(line)) + " on '" + name +
+                  "': " + errno_text(error));
     }
   }
 };
@@ -173,8 +182,9 @@ LibgpiodRigGpio::LibgpiodRigGpio(GpioLinePlan plan)
 
   l.trigger = l.get(plan_, plan_.trigger);
   l.request_one(plan_, l.trigger,
-                plan_.options.trigger_edges == TriggerEdges::both ? GPIOD_LINE_REQUEST_EVENT_BOTH_EDGES
-                                                                  : GPIOD_LINE_REQUEST_EVENT_FALLING_EDGE,
+                plan_.options.trigger_edges == TriggerEdges::both
+                    ? GPIOD_LINE_REQUEST_EVENT_BOTH_EDGES
+                    : GPIOD_LINE_REQUEST_EVENT_FALLING_EDGE,
                 "an edge-event input");
 
   ::gpiod_line_bulk_init(&l.wake);
@@ -189,7 +199,8 @@ LibgpiodRigGpio::LibgpiodRigGpio(GpioLinePlan plan)
   }
   l.sync.assign(plan_.camera_count(), nullptr);
   for (std::size_t i = 0; i < plan_.camera_count(); ++i) {
-    if (!plan_.cameras[i].sync) continue;
+    if (!plan_.cameras[i].sync)
+      continue;
     l.sync[i] = l.get(plan_, *plan_.cameras[i].sync);
     l.request_one(plan_, l.sync[i], GPIOD_LINE_REQUEST_EVENT_FALLING_EDGE, "an edge-event input");
   }
@@ -206,8 +217,10 @@ LibgpiodRigGpio::LibgpiodRigGpio(GpioLinePlan plan)
 LibgpiodRigGpio::~LibgpiodRigGpio() = default;  // closing the chip releases every line
 
 BulkWriteTiming LibgpiodRigGpio::set_wake(bool asserted) {
-  if (plan_.cameras.empty()) return BulkWriteTiming{monotonic_ns(), monotonic_ns()};
-  return lines_->write(lines_->wake, std::vector<int>(plan_.camera_count(), asserted ? 1 : 0), "wake");
+  if (plan_.cameras.empty())
+    return BulkWriteTiming{monotonic_ns(), monotonic_ns()};
+  return lines_->write(lines_->wake, std::vector<int>(plan_.camera_count(), asserted ? 1 : 0),
+                       "wake");
 }
 
 BulkWriteTiming LibgpiodRigGpio::set_release(const std::vector<bool>& asserted) {
@@ -215,16 +228,24 @@ BulkWriteTiming LibgpiodRigGpio::set_release(const std::vector<bool>& asserted) 
     throw Error("set_release got " + std::to_string(asserted.size()) + " values for " +
                 std::to_string(plan_.camera_count()) + " release lines on '" + lines_->name + "'");
   }
-  if (plan_.cameras.empty()) return BulkWriteTiming{monotonic_ns(), monotonic_ns()};
+  if (plan_.cameras.empty())
+    return BulkWriteTiming{monotonic_ns(), monotonic_ns()};
   std::vector<int> values(asserted.size());
-  std::transform(asserted.begin(), asserted.end(), values.begin(), [](bool v) { return v ? 1 : 0; });
+  std::transform(asserted.begin(), asserted.end(), values.begin(),
+                 [](bool v) { return v ? 1 : 0; });
   return lines_->write(lines_->release, values, "release");
 }
 
-void LibgpiodRigGpio::set_status_led(bool on) { lines_->set_single(lines_->status_led, on, "status LED"); }
-void LibgpiodRigGpio::set_buzzer(bool on) { lines_->set_single(lines_->buzzer, on, "buzzer"); }
+void LibgpiodRigGpio::set_status_led(bool on) {
+  lines_->set_single(lines_->status_led, on, "status LED");
+}
+void LibgpiodRigGpio::set_buzzer(bool on) {
+  lines_->set_single(lines_->buzzer, on, "buzzer");
+}
 
-std::int64_t LibgpiodRigGpio::now_ns() { return monotonic_ns(); }
+std::int64_t LibgpiodRigGpio::now_ns() {
+  return monotonic_ns();
+}
 
 void LibgpiodRigGpio::sleep_until_ns(std::int64_t deadline_ns) {
   timespec ts{};
@@ -241,14 +262,16 @@ std::optional<EdgeEvent> LibgpiodRigGpio::wait_edge(std::int64_t timeout_ns) {
     while (!l.pending.empty()) {
       const EdgeEvent event = l.pending.front();
       l.pending.pop_front();
-      if (event.source == EdgeSource::trigger && !debouncer_.accept(event.timestamp_ns)) continue;
+      if (event.source == EdgeSource::trigger && !debouncer_.accept(event.timestamp_ns))
+        continue;
       return event;
     }
     gpiod_line_bulk watched{};
     ::gpiod_line_bulk_init(&watched);
     ::gpiod_line_bulk_add(&watched, l.trigger);
     for (gpiod_line* line : l.sync) {
-      if (line) ::gpiod_line_bulk_add(&watched, line);
+      if (line)
+        ::gpiod_line_bulk_add(&watched, line);
     }
     const std::int64_t left_ns = std::max<std::int64_t>(0, deadline_ns - monotonic_ns());
     timespec timeout{};
@@ -257,10 +280,12 @@ std::optional<EdgeEvent> LibgpiodRigGpio::wait_edge(std::int64_t timeout_ns) {
     gpiod_line_bulk ready{};
     ::gpiod_line_bulk_init(&ready);
     const int rc = ::gpiod_line_event_wait_bulk(&watched, &timeout, &ready);
-    if (rc == 0) return std::nullopt;
+    if (rc == 0)
+      return std::nullopt;
     if (rc < 0) {
       const int error = errno;
-      if (error == EINTR) return std::nullopt;  // the caller's loop comes back
+      if (error == EINTR)
+        return std::nullopt;  // the caller's loop comes back
       throw Error("cannot wait for GPIO edges on '" + l.name + "': " + errno_text(error));
     }
     for (unsigned i = 0; i < ready.num_lines; ++i) {
@@ -269,34 +294,38 @@ std::optional<EdgeEvent> LibgpiodRigGpio::wait_edge(std::int64_t timeout_ns) {
       const int count = ::gpiod_line_event_read_multiple(line, events, 16);
       if (count < 0) {
         const int error = errno;
-        throw Error("cannot read GPIO edge events of line " + std::to_string(::gpiod_line_offset(line)) +
-                    " (" + describe_line(plan_, ::gpiod_line_offset(line)) + ") on '" + l.name +
+        throw Error("cannot read GPIO edge events of line " +
+                    std::to_string(::gpiod_line_offset(line)) + " (" +
+                    describe_line(plan_, ::gpiod_line_offset(line)) + ") on '" + l.name +
                     "': " + errno_text(error));
       }
       EdgeEvent base;
       if (line != l.trigger) {
         base.source = EdgeSource::sync;
-        base.camera = static_cast<std::size_t>(std::find(l.sync.begin(), l.sync.end(), line) - l.sync.begin());
+        base.camera = static_cast<std::size_t>(std::find(l.sync.begin(), l.sync.end(), line) -
+                                               l.sync.begin());
       }
       for (int e = 0; e < count; ++e) {
         EdgeEvent event = base;
-        event.direction = events[e].event_type == GPIOD_LINE_EVENT_RISING_EDGE ? EdgeDirection::rising
-                                                                               : EdgeDirection::falling;
-        event.timestamp_ns = static_cast<std::int64_t>(events[e].ts.tv_sec) * 1'000'000'000 +
-                             events[e].ts.tv_nsec;
+        event.direction = events[e].event_type == GPIOD_LINE_EVENT_RISING_EDGE
+                              ? EdgeDirection::rising
+                              : EdgeDirection::falling;
+        event.timestamp_ns =
+            static_cast<std::int64_t>(events[e].ts.tv_sec) * 1'000'000'000 + events[e].ts.tv_nsec;
         l.pending.push_back(event);
       }
     }
-    std::stable_sort(l.pending.begin(), l.pending.end(), [](const EdgeEvent& a, const EdgeEvent& b) {
-      return a.timestamp_ns < b.timestamp_ns;
-    });
+    std::stable_sort(
+        l.pending.begin(), l.pending.end(),
+        [](const EdgeEvent& a, const EdgeEvent& b) { return a.timestamp_ns < b.timestamp_ns; });
     if (!l.clock_checked && !l.pending.empty()) {
       l.clock_checked = true;
       // CLOCK_REALTIME stamps (kernels before 5.7) are decades ahead of the uptime clock.
       if (l.pending.back().timestamp_ns > monotonic_ns() + 60'000'000'000) {
-        spdlog::warn("GPIO chip '{}' stamps edges on CLOCK_REALTIME, not CLOCK_MONOTONIC "
-                     "(Linux older than 5.7?): sync skew stays valid, lag estimates do not",
-                     l.name);
+        spdlog::warn(
+            "GPIO chip '{}' stamps edges on CLOCK_REALTIME, not CLOCK_MONOTONIC "
+            "(Linux older than 5.7?): sync skew stays valid, lag estimates do not",
+            l.name);
       }
     }
   }

@@ -12,7 +12,8 @@ std::unique_ptr<RigGpio> make_rig_gpio(const RigConfig& config, const GpioReques
       return std::make_unique<LibgpiodRigGpio>(config, options);
     case GpioDriver::sim: {
       SimulatedGpioOptions sim = sim_options;
-      if (sim.cameras.empty()) sim.cameras = simulated_camera_timings(config, sim.default_jitter_ms);
+      if (sim.cameras.empty())
+        sim.cameras = simulated_camera_timings(config, sim.default_jitter_ms);
       return std::make_unique<SimulatedRigGpio>(plan_gpio_lines(config, options), std::move(sim),
                                                 std::move(clock));
     }

@@ -12,7 +12,8 @@ ReleaseSchedule plan_release_schedule(const std::vector<std::int64_t>& delays_ns
                                       std::int64_t merge_tolerance_ns) {
   ReleaseSchedule schedule;
   schedule.camera_count = delays_ns.size();
-  if (delays_ns.empty()) return schedule;
+  if (delays_ns.empty())
+    return schedule;
   for (std::size_t i = 0; i < delays_ns.size(); ++i) {
     if (delays_ns[i] < 0) {
       throw Error("release schedule: camera " + std::to_string(i) + " has a negative delay (" +
@@ -32,7 +33,8 @@ ReleaseSchedule plan_release_schedule(const std::vector<std::int64_t>& delays_ns
     }
     schedule.steps.back().cameras.push_back(camera);
   }
-  for (ReleaseStep& step : schedule.steps) std::sort(step.cameras.begin(), step.cameras.end());
+  for (ReleaseStep& step : schedule.steps)
+    std::sort(step.cameras.begin(), step.cameras.end());
   return schedule;
 }
 
@@ -47,11 +49,15 @@ ReleaseResult execute_release_schedule(RigGpio& gpio, const ReleaseSchedule& sch
   std::int64_t start_ns = 0;
   for (std::size_t k = 0; k < schedule.steps.size(); ++k) {
     const ReleaseStep& step = schedule.steps[k];
-    if (k > 0) gpio.sleep_until_ns(start_ns + step.offset_ns);
-    for (std::size_t camera : step.cameras) asserted.at(camera) = true;
+    if (k > 0)
+      gpio.sleep_until_ns(start_ns + step.offset_ns);
+    for (std::size_t camera : step.cameras)
+      asserted.at(camera) = true;
     const BulkWriteTiming timing = gpio.set_release(asserted);
-    if (k == 0) start_ns = timing.before_ns;
-    for (std::size_t camera : step.cameras) result.release_ns[camera] = timing.midpoint_ns();
+    if (k == 0)
+      start_ns = timing.before_ns;
+    for (std::size_t camera : step.cameras)
+      result.release_ns[camera] = timing.midpoint_ns();
     result.writes.push_back(timing);
   }
   return result;

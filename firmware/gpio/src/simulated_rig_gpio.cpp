@@ -10,10 +10,14 @@ namespace rv::firmware {
 
 std::string_view to_string(OutputRole role) noexcept {
   switch (role) {
-    case OutputRole::wake: return "wake";
-    case OutputRole::release: return "release";
-    case OutputRole::status_led: return "status-led";
-    case OutputRole::buzzer: return "buzzer";
+    case OutputRole::wake:
+      return "wake";
+    case OutputRole::release:
+      return "release";
+    case OutputRole::status_led:
+      return "status-led";
+    case OutputRole::buzzer:
+      return "buzzer";
   }
   return "unknown";
 }
@@ -39,29 +43,29 @@ SimulatedRigGpio::SimulatedRigGpio(GpioLinePlan plan, SimulatedGpioOptions optio
       wake_(plan_.camera_count(), false),
       release_(plan_.camera_count(), false) {
   if (options_.cameras.empty()) {
-    options_.cameras.assign(plan_.camera_count(),
-                            SimulatedCameraTiming{.lag_mean_ms = 0.0,
-                                                  .lag_jitter_ms = options_.default_jitter_ms,
-                                                  .fires = true});
+    options_.cameras.assign(
+        plan_.camera_count(),
+        SimulatedCameraTiming{
+            .lag_mean_ms = 0.0, .lag_jitter_ms = options_.default_jitter_ms, .fires = true});
   }
   if (options_.cameras.size() != plan_.camera_count()) {
     throw Error("simulated GPIO: " + std::to_string(options_.cameras.size()) +
-                " simulated camera timings for a rig with " +
-                std::to_string(plan_.camera_count()) + " cameras");
+                " simulated camera timings for a rig with " + std::to_string(plan_.camera_count()) +
+                " cameras");
   }
 }
 
 SimulatedRigGpio::SimulatedRigGpio(const RigConfig& config, SimulatedGpioOptions options,
                                    std::shared_ptr<SimulatedClock> clock)
-    : SimulatedRigGpio(plan_gpio_lines(config),
-                       [&] {
-                         if (options.cameras.empty()) {
-                           options.cameras =
-                               simulated_camera_timings(config, options.default_jitter_ms);
-                         }
-                         return std::move(options);
-                       }(),
-                       std::move(clock)) {}
+    : SimulatedRigGpio(
+          plan_gpio_lines(config),
+          [&] {
+            if (options.cameras.empty()) {
+              options.cameras = simulated_camera_timings(config, options.default_jitter_ms);
+            }
+            return std::move(options);
+          }(),
+          std::move(clock)) {}
 
 void SimulatedRigGpio::set_camera_timing(std::size_t camera, const SimulatedCameraTiming& timing) {
   options_.cameras.at(camera) = timing;
@@ -94,7 +98,8 @@ BulkWriteTiming SimulatedRigGpio::set_wake(bool asserted) {
   const BulkWriteTiming timing = begin_write(OutputRole::wake, wake_.size(), change_ns);
   const std::size_t write = writes_.back().index;
   for (std::size_t i = 0; i < wake_.size(); ++i) {
-    if (wake_[i] == asserted) continue;
+    if (wake_[i] == asserted)
+      continue;
     wake_[i] = asserted;
     record_change(write, change_ns, OutputRole::wake, i, plan_.cameras[i].wake, asserted);
   }
@@ -110,10 +115,12 @@ BulkWriteTiming SimulatedRigGpio::set_release(const std::vector<bool>& asserted)
   const BulkWriteTiming timing = begin_write(OutputRole::release, release_.size(), change_ns);
   const std::size_t write = writes_.back().index;
   for (std::size_t i = 0; i < release_.size(); ++i) {
-    if (release_[i] == asserted[i]) continue;
+    if (release_[i] == asserted[i])
+      continue;
     release_[i] = asserted[i];
     record_change(write, change_ns, OutputRole::release, i, plan_.cameras[i].release, asserted[i]);
-    if (!asserted[i]) continue;
+    if (!asserted[i])
+      continue;
     // The camera answers the full press.
     const SimulatedCameraTiming& camera = options_.cameras[i];
     SimulatedResponse response{.camera = i, .release_ns = change_ns, .sync_ns = std::nullopt};
@@ -133,18 +140,23 @@ BulkWriteTiming SimulatedRigGpio::set_release(const std::vector<bool>& asserted)
 }
 
 void SimulatedRigGpio::set_status_led(bool on) {
-  if (!plan_.status_led) return;
+  if (!plan_.status_led)
+    return;
   std::int64_t change_ns = 0;
   begin_write(OutputRole::status_led, 1, change_ns);
-  if (led_ != on) record_change(writes_.back().index, change_ns, OutputRole::status_led, 0, *plan_.status_led, on);
+  if (led_ != on)
+    record_change(writes_.back().index, change_ns, OutputRole::status_led, 0, *plan_.status_led,
+                  on);
   led_ = on;
 }
 
 void SimulatedRigGpio::set_buzzer(bool on) {
-  if (!plan_.buzzer) return;
+  if (!plan_.buzzer)
+    return;
   std::int64_t change_ns = 0;
   begin_write(OutputRole::buzzer, 1, change_ns);
-  if (buzzer_ != on) record_change(writes_.back().index, change_ns, OutputRole::buzzer, 0, *plan_.buzzer, on);
+  if (buzzer_ != on)
+    record_change(writes_.back().index, change_ns, OutputRole::buzzer, 0, *plan_.buzzer, on);
   buzzer_ = on;
 }
 
@@ -171,14 +183,15 @@ bool SimulatedRigGpio::reported(const EdgeEvent& event) const noexcept {
 }
 
 void SimulatedRigGpio::inject_edge(const EdgeEvent& event) {
-  if (reported(event)) queue_.emplace(event.timestamp_ns, event);
+  if (reported(event))
+    queue_.emplace(event.timestamp_ns, event);
 }
 
 void SimulatedRigGpio::press_trigger(std::int64_t at_ns, std::int64_t hold_ns, int bounces,
                                      std::int64_t bounce_period_ns) {
   const auto edge = [](EdgeDirection direction, std::int64_t t_ns) {
-    return EdgeEvent{.source = EdgeSource::trigger, .camera = 0, .direction = direction,
-                     .timestamp_ns = t_ns};
+    return EdgeEvent{
+        .source = EdgeSource::trigger, .camera = 0, .direction = direction, .timestamp_ns = t_ns};
   };
   inject_edge(edge(EdgeDirection::falling, at_ns));
   std::int64_t t_ns = at_ns;
@@ -197,7 +210,8 @@ std::optional<EdgeEvent> SimulatedRigGpio::wait_edge(std::int64_t timeout_ns) {
     const EdgeEvent event = queue_.begin()->second;
     queue_.erase(queue_.begin());
     clock_->advance_to(event.timestamp_ns);  // an edge already in the past is delivered now
-    if (event.source == EdgeSource::trigger && !debouncer_.accept(event.timestamp_ns)) continue;
+    if (event.source == EdgeSource::trigger && !debouncer_.accept(event.timestamp_ns))
+      continue;
     return event;
   }
   clock_->advance_to(deadline_ns);

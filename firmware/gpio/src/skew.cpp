@@ -6,9 +6,12 @@ namespace rv::firmware {
 
 std::string_view to_string(SkewVerdict verdict) noexcept {
   switch (verdict) {
-    case SkewVerdict::within_window: return "within-window";
-    case SkewVerdict::outside_window: return "outside-window";
-    case SkewVerdict::not_measured: return "not-measured";
+    case SkewVerdict::within_window:
+      return "within-window";
+    case SkewVerdict::outside_window:
+      return "outside-window";
+    case SkewVerdict::not_measured:
+      return "not-measured";
   }
   return "unknown";
 }
@@ -47,7 +50,7 @@ SkewAssessment assess_skew(const std::vector<SyncObservation>& cameras, double w
   }
   result.skew_ns = latest_ns - earliest_ns;
   result.verdict = *result.skew_ns <= result.window_ns ? SkewVerdict::within_window
-                                                        : SkewVerdict::outside_window;
+                                                       : SkewVerdict::outside_window;
   return result;
 }
 

@@ -14,7 +14,8 @@ TriggerDebouncer TriggerDebouncer::from_milliseconds(double debounce_ms) noexcep
 bool TriggerDebouncer::accept(std::int64_t timestamp_ns) noexcept {
   if (last_accepted_ns_) {
     const std::int64_t since_ns = timestamp_ns - *last_accepted_ns_;
-    if (since_ns < 0 || since_ns < debounce_ns_) return false;
+    if (since_ns < 0 || since_ns < debounce_ns_)
+      return false;
   }
   last_accepted_ns_ = timestamp_ns;
   return true;

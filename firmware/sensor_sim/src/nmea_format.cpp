@@ -25,8 +25,8 @@ NmeaCoordinate coordinate(double angle_deg, int degree_digits, int minute_decima
   const long long degrees = units / per_degree;
   const double minutes = static_cast<double>(units % per_degree) / scale;
   char text[32];
-  std::snprintf(text, sizeof text, "%0*lld%0*.*f", degree_digits, degrees,
-                minute_decimals + 3, minute_decimals, minutes);
+  std::snprintf(text, sizeof text, "%0*lld%0*.*f", degree_digits, degrees, minute_decimals + 3,
+                minute_decimals, minutes);
   return {text, angle_deg < 0.0 ? negative : positive};
 }
 
@@ -34,7 +34,8 @@ NmeaCoordinate coordinate(double angle_deg, int degree_digits, int minute_decima
 
 std::uint8_t nmea_checksum(std::string_view body) noexcept {
   std::uint8_t sum = 0;
-  for (const char c : body) sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(c));
+  for (const char c : body)
+    sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(c));
   return sum;
 }
 
@@ -42,7 +43,8 @@ std::string nmea_sentence(std::string_view talker, std::string_view type,
                           const std::vector<std::string>& fields) {
   std::string body;
   body.append(talker).append(type);
-  for (const std::string& field : fields) body.append(",").append(field);
+  for (const std::string& field : fields)
+    body.append(",").append(field);
   char tail[8];
   std::snprintf(tail, sizeof tail, "*%02X", nmea_checksum(body));
   return "$" + body + tail;
@@ -50,7 +52,8 @@ std::string nmea_sentence(std::string_view talker, std::string_view type,
 
 std::string fixed(double value, int decimals) {
   const double scale = std::pow(10.0, decimals);
-  if (std::fabs(value) * scale < 0.5) value = 0.0;  // no "-0.0"
+  if (std::fabs(value) * scale < 0.5)
+    value = 0.0;  // no "-0.0"
   char text[48];
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;

@@ -47,13 +47,16 @@ std::string padded(int value, int width) {
 }  // namespace
 
 std::string NmeaReceiverSimOptions::validate() const {
-  if (talker != "GN" && talker != "GP") return "talker must be GN or GP, got '" + talker + "'";
+  if (talker != "GN" && talker != "GP")
+    return "talker must be GN or GP, got '" + talker + "'";
   if (!(std::fabs(geoid_separation_m) < 200.0))
     return "geoid_separation_m must be within +-200 m, got " + std::to_string(geoid_separation_m);
   if (!(horizontal_jitter_m >= 0.0) || !(vertical_jitter_m >= 0.0))
     return "jitter must be >= 0 m";
-  if (!(jitter_time_constant_s >= 0.0)) return "jitter_time_constant_s must be >= 0";
-  if (!(hdop >= 0.5 && hdop <= 20.0)) return "hdop must be within 0.5..20";
+  if (!(jitter_time_constant_s >= 0.0))
+    return "jitter_time_constant_s must be >= 0";
+  if (!(hdop >= 0.5 && hdop <= 20.0))
+    return "hdop must be within 0.5..20";
   return {};
 }
 
@@ -68,10 +71,10 @@ NmeaReceiverSim::NmeaReceiverSim(SimulatedPosition position, NmeaReceiverSimOpti
     throw rv::Error("simulated GNSS receiver: " + problem);
   if (!(std::fabs(position.latitude_deg) <= 89.0) ||
       !(std::fabs(position.longitude_deg) <= 180.0) || !std::isfinite(position.height_m))
-    throw rv::Error("simulated GNSS receiver: position must have |latitude| <= 89 deg and "
-                    "|longitude| <= 180 deg, got " +
-                    std::to_string(position.latitude_deg) + ", " +
-                    std::to_string(position.longitude_deg));
+    throw rv::Error(
+        "simulated GNSS receiver: position must have |latitude| <= 89 deg and "
+        "|longitude| <= 180 deg, got " +
+        std::to_string(position.latitude_deg) + ", " + std::to_string(position.longitude_deg));
 }
 
 std::vector<std::string> NmeaReceiverSim::epoch(std::int64_t utc_unix_ms) {
@@ -83,8 +86,10 @@ std::vector<std::string> NmeaReceiverSim::epoch(std::int64_t utc_unix_ms) {
   const double cos_lat = std::cos(position_.latitude_deg * kPi / 180.0);
   const double latitude = position_.latitude_deg + north / kEarthRadiusM * 180.0 / kPi;
   double longitude = position_.longitude_deg + east / (kEarthRadiusM * cos_lat) * 180.0 / kPi;
-  if (longitude > 180.0) longitude -= 360.0;
-  if (longitude < -180.0) longitude += 360.0;
+  if (longitude > 180.0)
+    longitude -= 360.0;
+  if (longitude < -180.0)
+    longitude += 360.0;
   const double height = position_.height_m + up;
   const double msl = height - options_.geoid_separation_m;
 
@@ -102,9 +107,8 @@ std::vector<std::string> NmeaReceiverSim::epoch(std::int64_t utc_unix_ms) {
   const double hdop = options_.hdop + 0.1 * std::sin(2.0 * kPi * t_s / 900.0);
   const double vdop = 1.45 * hdop;
   const double pdop = std::hypot(hdop, vdop);
-  const int used =
-      std::clamp(static_cast<int>(std::lround(9.5 + 1.5 * std::sin(2.0 * kPi * t_s / 1800.0))),
-                 8, 11);
+  const int used = std::clamp(
+      static_cast<int>(std::lround(9.5 + 1.5 * std::sin(2.0 * kPi * t_s / 1800.0))), 8, 11);
 
   // The sky now: satellites sorted by elevation, the highest `used` in the solution.
   struct InView {
@@ -134,10 +138,10 @@ std::vector<std::string> NmeaReceiverSim::epoch(std::int64_t utc_unix_ms) {
   std::vector<std::string> lines;
 
   // GGA: time, lat, N/S, lon, E/W, quality, used, HDOP, MSL, M, separation, M, age, station.
-  lines.push_back(nmea_sentence(talker, "GGA",
-                                {time, lat.value, lat.hemisphere, lon.value, lon.hemisphere, "1",
-                                 padded(used, 2), fixed(hdop, 1), fixed(msl, 1), "M",
-                                 fixed(options_.geoid_separation_m, 1), "M", "", ""}));
+  lines.push_back(nmea_sentence(
+      talker, "GGA",
+      {time, lat.value, lat.hemisphere, lon.value, lon.hemisphere, "1", padded(used, 2),
+       fixed(hdop, 1), fixed(msl, 1), "M", fixed(options_.geoid_separation_m, 1), "M", "", ""}));
   // GSA: selection mode, fix mode, 12 id slots, PDOP, HDOP, VDOP.
   std::vector<std::string> gsa{"A", "3"};
   for (int slot = 0; slot < 12; ++slot)
@@ -163,23 +167,23 @@ std::vector<std::string> NmeaReceiverSim::epoch(std::int64_t utc_unix_ms) {
   }
   // RMC: time, status, lat, N/S, lon, E/W, speed (knots), course (true), date, magnetic
   // variation, its direction, mode indicator (NMEA 2.3).
-  lines.push_back(nmea_sentence(talker, "RMC",
-                                {time, "A", lat.value, lat.hemisphere, lon.value, lon.hemisphere,
-                                 fixed(speed_m_s / kKnotM_s, 2), fixed(course_deg, 1),
-                                 nmea_date(utc_unix_ms), "", "", "A"}));
+  lines.push_back(nmea_sentence(
+      talker, "RMC",
+      {time, "A", lat.value, lat.hemisphere, lon.value, lon.hemisphere,
+       fixed(speed_m_s / kKnotM_s, 2), fixed(course_deg, 1), nmea_date(utc_unix_ms), "", "", "A"}));
   // ZDA: time, day, month, year, local zone hours, minutes.
   const UtcBreakdown utc = utc_breakdown(utc_unix_ms);
-  lines.push_back(nmea_sentence(talker, "ZDA",
-                                {time, padded(utc.day, 2), padded(utc.month, 2),
-                                 padded(utc.year, 4), "00", "00"}));
+  lines.push_back(nmea_sentence(
+      talker, "ZDA",
+      {time, padded(utc.day, 2), padded(utc.month, 2), padded(utc.year, 4), "00", "00"}));
   // GST: time, range RMS, semi-major, semi-minor, orientation, lat, lon, height 1-sigma (m).
   const double lat_sigma = 1.4 * hdop;
   const double lon_sigma = 1.1 * hdop;
   const double alt_sigma = 2.4 * hdop;
-  lines.push_back(nmea_sentence(talker, "GST",
-                                {time, fixed(1.6 * hdop, 1), fixed(1.05 * lat_sigma, 1),
-                                 fixed(0.95 * lon_sigma, 1), "8.0", fixed(lat_sigma, 1),
-                                 fixed(lon_sigma, 1), fixed(alt_sigma, 1)}));
+  lines.push_back(nmea_sentence(
+      talker, "GST",
+      {time, fixed(1.6 * hdop, 1), fixed(1.05 * lat_sigma, 1), fixed(0.95 * lon_sigma, 1), "8.0",
+       fixed(lat_sigma, 1), fixed(lon_sigma, 1), fixed(alt_sigma, 1)}));
 
   last_ = {.utc_unix_ms = utc_unix_ms,
            .latitude_deg = latitude,

@@ -11,8 +11,8 @@
 #include <cerrno>
 #include <cstring>
 #include <deque>
-#include <utility>
 #include <system_error>
+#include <utility>
 
 #include "rv/core/error.hpp"
 #include "rv/firmware/sensor_sim/utc_clock.hpp"
@@ -21,14 +21,19 @@ namespace rv::firmware::sensor_sim {
 
 namespace {
 
-void set_cloexec(int fd) { ::fcntl(fd, F_SETFD, ::fcntl(fd, F_GETFD) | FD_CLOEXEC); }
+void set_cloexec(int fd) {
+  ::fcntl(fd, F_SETFD, ::fcntl(fd, F_GETFD) | FD_CLOEXEC);
+}
 
 }  // namespace
 
 std::string PtyStreamOptions::validate() const {
-  if (link.empty()) return "link path is empty";
-  if (period.count() <= 0) return "period must be > 0 ms, got " + std::to_string(period.count());
-  if (max_backlog_bytes == 0) return "max_backlog_bytes must be > 0";
+  if (link.empty())
+    return "link path is empty";
+  if (period.count() <= 0)
+    return "period must be > 0 ms, got " + std::to_string(period.count());
+  if (max_backlog_bytes == 0)
+    return "max_backlog_bytes must be > 0";
   if (drop_for && (drop_for->after.count() < 0 || drop_for->duration.count() <= 0))
     return "drop_for needs after >= 0 ms and duration > 0 ms";
   return {};
@@ -88,7 +93,8 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
     const fs::path temporary = options.link.string() + ".new";
     fs::remove(temporary, error);
     fs::create_symlink(slave_path, temporary, error);
-    if (!error) fs::rename(temporary, options.link, error);
+    if (!error)
+      fs::rename(temporary, options.link, error);
     if (error)
       throw rv::Error("cannot create the simulated device link '" + options.link.string() +
                       "' -> '" + slave_path + "': " + error.message());
@@ -102,8 +108,10 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
   }
 
   void close_device() {
-    if (master >= 0) ::close(master);
-    if (slave >= 0) ::close(slave);
+    if (master >= 0)
+      ::close(master);
+    if (slave >= 0)
+      ::close(slave);
     master = slave = -1;
     pending.clear();
     recent_writes.clear();
@@ -112,7 +120,8 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
   }
 
   void vanish() {
-    if (master < 0) return;
+    if (master < 0)
+      return;
     remove_link();
     close_device();
     slave_path.clear();
@@ -120,7 +129,8 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
   }
 
   void reappear() {
-    if (stopped || master >= 0) return;
+    if (stopped || master >= 0)
+      return;
     try {
       open_device();
     } catch (const rv::Error& error) {
@@ -132,14 +142,17 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
   std::size_t write_some(const std::string& bytes) {
     for (;;) {
       const ::ssize_t n = ::write(master, bytes.data(), bytes.size());
-      if (n >= 0) return static_cast<std::size_t>(n);
-      if (errno != EINTR) return 0;
+      if (n >= 0)
+        return static_cast<std::size_t>(n);
+      if (errno != EINTR)
+        return 0;
     }
   }
 
   std::size_t unread_bytes() const {
     int count = 0;
-    if (::ioctl(slave, FIONREAD, &count) != 0 || count < 0) return 0;
+    if (::ioctl(slave, FIONREAD, &count) != 0 || count < 0)
+      return 0;
     return static_cast<std::size_t>(count);
   }
 
@@ -149,7 +162,8 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
       const std::size_t n = write_some(pending);
       stats.bytes_written += n;
       pending.erase(0, n);
-      if (pending.empty()) ++stats.lines_written;
+      if (pending.empty())
+        ++stats.lines_written;
     }
     // The kernel counts bytes once its flip buffer has handed them to the slave's line
     // discipline, a little after write() (a work queue: usually microseconds, longer on a
@@ -161,11 +175,14 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
     }
     std::size_t backlog = master >= 0 ? unread_bytes() + recent_bytes : 0;
     for (; index < lines.size(); ++index) {
-      if (master < 0 || !pending.empty()) break;
+      if (master < 0 || !pending.empty())
+        break;
       const std::string bytes = lines[index] + options.line_ending;
-      if (backlog + bytes.size() > options.max_backlog_bytes) break;
+      if (backlog + bytes.size() > options.max_backlog_bytes)
+        break;
       const std::size_t n = write_some(bytes);
-      if (n == 0) break;
+      if (n == 0)
+        break;
       stats.bytes_written += n;
       backlog += n;
       recent_writes.emplace_back(now, n);
@@ -183,19 +200,23 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
   void schedule_tick() {
     const auto now = std::chrono::steady_clock::now();
     next_tick += options.period;
-    if (next_tick + options.period < now) next_tick = now + options.period;  // fell behind
+    if (next_tick + options.period < now)
+      next_tick = now + options.period;  // fell behind
     tick_timer.expires_at(next_tick);
     tick_timer.async_wait([self = shared_from_this()](const boost::system::error_code& error) {
-      if (error || self->stopped) return;
+      if (error || self->stopped)
+        return;
       self->tick();
     });
   }
 
   void tick() {
     ++stats.ticks;
-    if (master < 0 && !drop_timer_armed) reappear();
+    if (master < 0 && !drop_timer_armed)
+      reappear();
     std::vector<std::string> lines;
-    if (generator) lines = generator();
+    if (generator)
+      lines = generator();
     send(lines);
     schedule_tick();
   }
@@ -207,7 +228,8 @@ struct PtyStream::Impl : std::enable_shared_from_this<PtyStream::Impl> {
     drop_timer_armed = true;
     drop_timer.expires_after(duration);
     drop_timer.async_wait([self = shared_from_this()](const boost::system::error_code& error) {
-      if (error || self->stopped) return;
+      if (error || self->stopped)
+        return;
       self->drop_timer_armed = false;
       self->reappear();
     });
@@ -223,11 +245,14 @@ PtyStream::PtyStream(boost::asio::io_context& io, PtyStreamOptions options,
   impl_->open_device();
 }
 
-PtyStream::~PtyStream() { stop(); }
+PtyStream::~PtyStream() {
+  stop();
+}
 
 void PtyStream::start() {
   Impl& s = *impl_;
-  if (s.running || s.stopped) return;
+  if (s.running || s.stopped)
+    return;
   s.running = true;
   s.next_tick = std::chrono::steady_clock::now();
   if (s.options.align_to_realtime) {
@@ -241,30 +266,36 @@ void PtyStream::start() {
   if (s.options.drop_for) {
     const DropWindow window = *s.options.drop_for;
     s.drop_timer.expires_after(window.after);
-    s.drop_timer.async_wait(
-        [self = impl_, window](const boost::system::error_code& error) {
-          if (error || self->stopped) return;
-          self->vanish_for(window.duration);
-        });
+    s.drop_timer.async_wait([self = impl_, window](const boost::system::error_code& error) {
+      if (error || self->stopped)
+        return;
+      self->vanish_for(window.duration);
+    });
   }
 }
 
 void PtyStream::stop() {
-  if (!impl_) return;
+  if (!impl_)
+    return;
   Impl& s = *impl_;
-  if (s.stopped) return;
+  if (s.stopped)
+    return;
   s.stopped = true;
   s.tick_timer.cancel();
   s.drop_timer.cancel();
-  if (s.master >= 0) s.remove_link();
+  if (s.master >= 0)
+    s.remove_link();
   s.close_device();
 }
 
 void PtyStream::vanish_for(std::chrono::milliseconds duration) {
-  if (!impl_->stopped) impl_->vanish_for(duration);
+  if (!impl_->stopped)
+    impl_->vanish_for(duration);
 }
 
-const std::filesystem::path& PtyStream::link() const noexcept { return impl_->options.link; }
+const std::filesystem::path& PtyStream::link() const noexcept {
+  return impl_->options.link;
+}
 
 PtyStreamStats PtyStream::stats() const {
   PtyStreamStats out = impl_->stats;

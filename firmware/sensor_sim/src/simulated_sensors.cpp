@@ -19,15 +19,21 @@ std::int64_t floor_to(std::int64_t ms, std::int64_t period_ms) {
 
 SimulatedSensors::SimulatedSensors(std::unique_ptr<PtyStream> gnss, std::unique_ptr<PtyStream> met)
     : gnss_(std::move(gnss)), met_(std::move(met)) {
-  if (gnss_) paths_.gnss = gnss_->link();
-  if (met_) paths_.met = met_->link();
+  if (gnss_)
+    paths_.gnss = gnss_->link();
+  if (met_)
+    paths_.met = met_->link();
 }
 
-SimulatedSensors::~SimulatedSensors() { stop(); }
+SimulatedSensors::~SimulatedSensors() {
+  stop();
+}
 
 void SimulatedSensors::stop() {
-  if (gnss_) gnss_->stop();
-  if (met_) met_->stop();
+  if (gnss_)
+    gnss_->stop();
+  if (met_)
+    met_->stop();
 }
 
 std::unique_ptr<SimulatedSensors> start_simulated_sensors(boost::asio::io_context& io,
@@ -55,8 +61,7 @@ std::unique_ptr<SimulatedSensors> start_simulated_sensors(boost::asio::io_contex
       generator = make_replay_generator(*options.gnss_replay_log, options.gnss_replay);
     } else {
       if (!position)
-        throw rv::Error("simulated GNSS receiver: the rig config '" +
-                        config.source_file.string() +
+        throw rv::Error("simulated GNSS receiver: the rig config '" + config.source_file.string() +
                         "' gives no position (sensors.gnss latitude_deg, longitude_deg, "
                         "height_m)");
       auto receiver = std::make_shared<NmeaReceiverSim>(*position, options.receiver);
@@ -75,13 +80,12 @@ std::unique_ptr<SimulatedSensors> start_simulated_sensors(boost::asio::io_contex
 
   std::unique_ptr<PtyStream> met;
   if (want_met && options.met_replay_log) {
-    met = std::make_unique<PtyStream>(
-        io,
-        PtyStreamOptions{.link = dir / "met.tty",
-                         .period = options.met_replay_period,
-                         .align_to_realtime = !options.utc_clock,
-                         .drop_for = options.met_drop_for},
-        make_replay_generator(*options.met_replay_log));
+    met = std::make_unique<PtyStream>(io,
+                                      PtyStreamOptions{.link = dir / "met.tty",
+                                                       .period = options.met_replay_period,
+                                                       .align_to_realtime = !options.utc_clock,
+                                                       .drop_for = options.met_drop_for},
+                                      make_replay_generator(*options.met_replay_log));
   } else if (want_met) {
     WxtStationSimOptions station = options.station;
     if (position) {
@@ -91,14 +95,17 @@ std::unique_ptr<SimulatedSensors> start_simulated_sensors(boost::asio::io_contex
     auto wxt = std::make_shared<WxtStationSim>(station);
     met = std::make_unique<PtyStream>(
         io,
-        PtyStreamOptions{
-            .link = dir / "met.tty", .period = options.met_period, .drop_for = options.met_drop_for},
+        PtyStreamOptions{.link = dir / "met.tty",
+                         .period = options.met_period,
+                         .drop_for = options.met_drop_for},
         [wxt, clock] { return std::vector<std::string>{wxt->composite_message(clock())}; });
   }
 
   auto sensors = std::make_unique<SimulatedSensors>(std::move(gnss), std::move(met));
-  if (sensors->gnss()) sensors->gnss()->start();
-  if (sensors->met()) sensors->met()->start();
+  if (sensors->gnss())
+    sensors->gnss()->start();
+  if (sensors->met())
+    sensors->met()->start();
   return sensors;
 }
 

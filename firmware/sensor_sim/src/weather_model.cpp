@@ -15,7 +15,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Saturation vapour pressure over water, hPa (Magnus; Alduchov & Eskridge 1996, eq. 21).
-double saturation_hpa(double t_c) { return 6.1094 * std::exp(17.625 * t_c / (t_c + 243.04)); }
+double saturation_hpa(double t_c) {
+  return 6.1094 * std::exp(17.625 * t_c / (t_c + 243.04));
+}
 
 double wrap_deg(double angle) {
   angle = std::fmod(angle, 360.0);
@@ -25,15 +27,18 @@ double wrap_deg(double angle) {
 }  // namespace
 
 std::string WeatherModelOptions::validate() const {
-  if (!(std::fabs(latitude_deg) <= 90.0)) return "latitude_deg must be within +-90";
-  if (!(std::fabs(longitude_deg) <= 180.0)) return "longitude_deg must be within +-180";
+  if (!(std::fabs(latitude_deg) <= 90.0))
+    return "latitude_deg must be within +-90";
+  if (!(std::fabs(longitude_deg) <= 180.0))
+    return "longitude_deg must be within +-180";
   if (!(mean_temperature_c > -60.0 && mean_temperature_c < 60.0))
     return "mean_temperature_c must be within -60..60";
   if (!(temperature_amplitude_c >= 0.0 && temperature_amplitude_c <= 30.0))
     return "temperature_amplitude_c must be within 0..30";
   if (!(max_temperature_solar_hour > 9.0 && max_temperature_solar_hour < 20.0))
     return "max_temperature_solar_hour must be within 9..20";
-  if (!(dew_point_depression_c >= 0.0)) return "dew_point_depression_c must be >= 0";
+  if (!(dew_point_depression_c >= 0.0))
+    return "dew_point_depression_c must be >= 0";
   if (!(mean_pressure_hpa > 500.0 && mean_pressure_hpa < 1100.0))
     return "mean_pressure_hpa must be within 500..1100";
   if (!(mean_wind_speed_m_s >= 0.0 && mean_wind_speed_m_s < 40.0))
@@ -52,9 +57,8 @@ WeatherModel::WeatherModel(WeatherModelOptions options)
 }
 
 double WeatherModel::solar_hour(std::int64_t utc_unix_ms) const noexcept {
-  const double utc_hour = static_cast<double>(((utc_unix_ms % 86'400'000) + 86'400'000) %
-                                              86'400'000) /
-                          3'600'000.0;
+  const double utc_hour =
+      static_cast<double>(((utc_unix_ms % 86'400'000) + 86'400'000) % 86'400'000) / 3'600'000.0;
   return std::fmod(utc_hour + options_.longitude_deg / 15.0 + 48.0, 24.0);
 }
 
@@ -73,7 +77,8 @@ double WeatherModel::diurnal_shape(std::int64_t utc_unix_ms) const noexcept {
   const double sunrise = std::min(sunrise_solar_hour(utc_unix_ms), peak - 3.0);
   const double hour = solar_hour(utc_unix_ms);
   const double rise_h = peak - sunrise;
-  if (hour >= sunrise && hour < peak) return -std::cos(kPi * (hour - sunrise) / rise_h);
+  if (hour >= sunrise && hour < peak)
+    return -std::cos(kPi * (hour - sunrise) / rise_h);
   const double fall_h = 24.0 - rise_h;
   const double since_peak = std::fmod(hour - peak + 24.0, 24.0);
   return std::cos(kPi * since_peak / fall_h);
@@ -108,7 +113,8 @@ WeatherState WeatherModel::sample(std::int64_t utc_unix_ms) {
                direction_noise_deg_.step(random_, dt_s));
   const double spread_deg = random_.uniform(10.0, 40.0);
   w.wind_direction_min_deg = wrap_deg(w.wind_direction_deg - spread_deg);
-  w.wind_direction_max_deg = wrap_deg(w.wind_direction_deg + spread_deg * random_.uniform(0.6, 1.0));
+  w.wind_direction_max_deg =
+      wrap_deg(w.wind_direction_deg + spread_deg * random_.uniform(0.6, 1.0));
   return w;
 }
 

@@ -13,7 +13,8 @@ namespace {
 
 std::string direction_text(double degrees) {
   long whole = std::lround(degrees) % 360;
-  if (whole < 0) whole += 360;
+  if (whole < 0)
+    whole += 360;
   char text[8];
   std::snprintf(text, sizeof text, "%03ld", whole);
   return text;
@@ -73,7 +74,8 @@ std::string WxtStationSim::composite_message(std::int64_t utc_unix_ms) {
   m += ",Vh=0.0N";
   m += ",Vs=" + fixed(supply_v, 1) + "V";
   m += ",Vr=3.520V";
-  if (options_.with_crc) m += wxt_crc_text(wxt_crc(m));
+  if (options_.with_crc)
+    m += wxt_crc_text(wxt_crc(m));
   return m;
 }
 

@@ -12,7 +12,8 @@ using rv::firmware::transport::LineSplitter;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  GpsdJsonParser parser(GpsdJsonSinks{.on_fix = [](const GnssFix&) {}, .on_pps = [](const PpsSample&) {}});
+  GpsdJsonParser parser(
+      GpsdJsonSinks{.on_fix = [](const GnssFix&) {}, .on_pps = [](const PpsSample&) {}});
   LineSplitter splitter(16384);
   std::int64_t monotonic_ns = 0;
   splitter.feed(bytes, [&](std::string_view line) {
@@ -21,6 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   });
   parser.feed_line(splitter.pending(), monotonic_ns + 1);
   const ParseCounters& c = parser.counters();
-  if (c.lines != c.blank_lines + c.decoded + c.ignored + c.rejected_total()) std::abort();
+  if (c.lines != c.blank_lines + c.decoded + c.ignored + c.rejected_total())
+    std::abort();
   return 0;
 }

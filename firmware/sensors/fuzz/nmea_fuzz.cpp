@@ -26,7 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   reader.feed_line(splitter.pending(), monotonic_ns + 1);
   reader.flush();
   const ParseCounters& c = reader.counters();
-  if (c.lines != c.blank_lines + c.decoded + c.ignored + c.rejected_total()) std::abort();
-  if (fixes != reader.gnss().fixes_emitted()) std::abort();
+  if (c.lines != c.blank_lines + c.decoded + c.ignored + c.rejected_total())
+    std::abort();
+  if (fixes != reader.gnss().fixes_emitted())
+    std::abort();
   return 0;
 }

@@ -14,9 +14,10 @@ using rv::firmware::transport::LineSplitter;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   WxtParser plain([](const MetSample&) {});
-  WxtParser strict([](const MetSample&) {},
-                   WxtParserOptions{.max_line_bytes = 512, .address = '0', .require_crc = true,
-                                    .solar_radiation_scale_w_m2 = 1.0});
+  WxtParser strict([](const MetSample&) {}, WxtParserOptions{.max_line_bytes = 512,
+                                                             .address = '0',
+                                                             .require_crc = true,
+                                                             .solar_radiation_scale_w_m2 = 1.0});
   LineSplitter splitter(512);
   std::int64_t monotonic_ns = 0;
   splitter.feed(bytes, [&](std::string_view line) {
@@ -26,7 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   });
   for (const WxtParser* parser : {&plain, &strict}) {
     const ParseCounters& c = parser->counters();
-    if (c.lines != c.blank_lines + c.decoded + c.ignored + c.rejected_total()) std::abort();
+    if (c.lines != c.blank_lines + c.decoded + c.ignored + c.rejected_total())
+      std::abort();
   }
   return 0;
 }

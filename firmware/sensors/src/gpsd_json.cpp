@@ -19,38 +19,47 @@ struct Members {
 
   std::optional<double> number(const char* key) {
     const auto found = object.find(key);
-    if (found == object.end() || found->is_null()) return std::nullopt;
+    if (found == object.end() || found->is_null())
+      return std::nullopt;
     if (!found->is_number()) {
-      if (bad.empty()) bad = key;
+      if (bad.empty())
+        bad = key;
       return std::nullopt;
     }
     const double value = found->get<double>();
-    if (!std::isfinite(value)) return std::nullopt;
+    if (!std::isfinite(value))
+      return std::nullopt;
     return value;
   }
   std::optional<std::int64_t> integer(const char* key) {
     const auto found = object.find(key);
-    if (found == object.end() || found->is_null()) return std::nullopt;
+    if (found == object.end() || found->is_null())
+      return std::nullopt;
     if (!found->is_number_integer()) {
-      if (bad.empty()) bad = key;
+      if (bad.empty())
+        bad = key;
       return std::nullopt;
     }
     return found->get<std::int64_t>();
   }
   std::optional<int> small_integer(const char* key) {
     const auto value = integer(key);
-    if (!value) return std::nullopt;
+    if (!value)
+      return std::nullopt;
     if (*value < -1'000'000 || *value > 1'000'000) {
-      if (bad.empty()) bad = key;
+      if (bad.empty())
+        bad = key;
       return std::nullopt;
     }
     return static_cast<int>(*value);
   }
   std::optional<std::string_view> text(const char* key) {
     const auto found = object.find(key);
-    if (found == object.end() || found->is_null()) return std::nullopt;
+    if (found == object.end() || found->is_null())
+      return std::nullopt;
     if (!found->is_string()) {
-      if (bad.empty()) bad = key;
+      if (bad.empty())
+        bad = key;
       return std::nullopt;
     }
     return std::string_view(found->get_ref<const std::string&>());
@@ -58,23 +67,34 @@ struct Members {
 };
 
 FixQuality quality_from(int mode, std::optional<int> status) {
-  if (mode < 2) return FixQuality::none;
+  if (mode < 2)
+    return FixQuality::none;
   switch (status.value_or(1)) {
-    case 2: return FixQuality::dgps;
-    case 3: return FixQuality::rtk;
-    case 4: return FixQuality::float_rtk;
+    case 2:
+      return FixQuality::dgps;
+    case 3:
+      return FixQuality::rtk;
+    case 4:
+      return FixQuality::float_rtk;
     case 5:
-    case 6: return FixQuality::estimated;
-    case 7: return FixQuality::manual;
-    case 8: return FixQuality::simulation;
-    case 9: return FixQuality::pps;
-    default: return FixQuality::gps;
+    case 6:
+      return FixQuality::estimated;
+    case 7:
+      return FixQuality::manual;
+    case 8:
+      return FixQuality::simulation;
+    case 9:
+      return FixQuality::pps;
+    default:
+      return FixQuality::gps;
   }
 }
 
 // sec * 1e9 + nsec without overflow for any plausible time (|sec| < 9.2e9).
-std::optional<std::int64_t> to_ns(std::optional<std::int64_t> sec, std::optional<std::int64_t> nsec) {
-  if (!sec || !nsec || *sec < 0 || *sec > 9'000'000'000LL || *nsec < 0 || *nsec >= 1'000'000'000LL) {
+std::optional<std::int64_t> to_ns(std::optional<std::int64_t> sec,
+                                  std::optional<std::int64_t> nsec) {
+  if (!sec || !nsec || *sec < 0 || *sec > 9'000'000'000LL || *nsec < 0 ||
+      *nsec >= 1'000'000'000LL) {
     return std::nullopt;
   }
   return *sec * 1'000'000'000LL + *nsec;
@@ -111,7 +131,8 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
   }
   Members members{object};
   const auto class_name = members.text("class");
-  if (!class_name) return reject(RejectReason::malformed_json, "object without a string \"class\"");
+  if (!class_name)
+    return reject(RejectReason::malformed_json, "object without a string \"class\"");
 
   if (*class_name == "TPV") {
     const auto mode = members.small_integer("mode");
@@ -132,16 +153,22 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
     fix.gpsd_epv_m = members.number("epv");
     fix.speed_m_s = members.number("speed");
     fix.course_deg = members.number("track");
-    if (!members.bad.empty()) return reject(RejectReason::malformed_json, "TPV member \"" + members.bad + "\" has the wrong type");
+    if (!members.bad.empty())
+      return reject(RejectReason::malformed_json,
+                    "TPV member \"" + members.bad + "\" has the wrong type");
     if (time) {
       fix.utc_unix_ms = parse_iso8601_utc_ms(*time);
-      if (!fix.utc_unix_ms) return reject(RejectReason::bad_field, "TPV time '" + std::string(*time) + "' is not ISO 8601 UTC");
+      if (!fix.utc_unix_ms)
+        return reject(RejectReason::bad_field,
+                      "TPV time '" + std::string(*time) + "' is not ISO 8601 UTC");
       std::int64_t of_day = *fix.utc_unix_ms % ms_per_day;
-      if (of_day < 0) of_day += ms_per_day;
+      if (of_day < 0)
+        of_day += ms_per_day;
       fix.utc_time_of_day_ms = static_cast<std::int32_t>(of_day);
     }
     const int fix_mode = mode.value_or(0);
-    if (fix_mode >= 1 && fix_mode <= 3) fix.mode = static_cast<FixMode>(fix_mode);
+    if (fix_mode >= 1 && fix_mode <= 3)
+      fix.mode = static_cast<FixMode>(fix_mode);
     fix.quality = quality_from(fix_mode, status);
     if (fix_mode >= 2 && lat && lon && std::abs(*lat) <= 90.0 && std::abs(*lon) <= 180.0) {
       fix.latitude_deg = lat;
@@ -154,7 +181,8 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
       if (!fix.ellipsoidal_height_m && fix.altitude_msl_m && geoid) {
         fix.ellipsoidal_height_m = *fix.altitude_msl_m + *geoid;
       }
-      if (!fix.altitude_msl_m && alt_hae && geoid) fix.altitude_msl_m = *alt_hae - *geoid;
+      if (!fix.altitude_msl_m && alt_hae && geoid)
+        fix.altitude_msl_m = *alt_hae - *geoid;
     }
     if (sky_ && monotonic_ns - sky_->monotonic_ns <= sky_max_age_ns) {
       fix.satellites_in_view = sky_->satellites_in_view;
@@ -180,7 +208,8 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
       ++counters_.invalid_values;
       return LineOutcome::decoded;
     }
-    if (sinks_.on_fix) sinks_.on_fix(fix);
+    if (sinks_.on_fix)
+      sinks_.on_fix(fix);
     return LineOutcome::decoded;
   }
   if (*class_name == "SKY") {
@@ -191,19 +220,25 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
     sky.hdop = members.number("hdop");
     sky.vdop = members.number("vdop");
     sky.pdop = members.number("pdop");
-    if (!members.bad.empty()) return reject(RejectReason::malformed_json, "SKY member \"" + members.bad + "\" has the wrong type");
+    if (!members.bad.empty())
+      return reject(RejectReason::malformed_json,
+                    "SKY member \"" + members.bad + "\" has the wrong type");
     const auto satellites = object.find("satellites");
     if (satellites != object.end() && satellites->is_array()) {
       int in_view = 0;
       int used = 0;
       for (const json& satellite : *satellites) {
-        if (!satellite.is_object()) continue;
+        if (!satellite.is_object())
+          continue;
         ++in_view;
         const auto flag = satellite.find("used");
-        if (flag != satellite.end() && flag->is_boolean() && flag->get<bool>()) ++used;
+        if (flag != satellite.end() && flag->is_boolean() && flag->get<bool>())
+          ++used;
       }
-      if (!sky.satellites_in_view) sky.satellites_in_view = in_view;
-      if (!sky.satellites_used) sky.satellites_used = used;
+      if (!sky.satellites_in_view)
+        sky.satellites_in_view = in_view;
+      if (!sky.satellites_used)
+        sky.satellites_used = used;
     }
     sky_ = sky;
     ++counters_.decoded;
@@ -219,7 +254,9 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
     gst.lat = members.number("lat");
     gst.lon = members.number("lon");
     gst.alt = members.number("alt");
-    if (!members.bad.empty()) return reject(RejectReason::malformed_json, "GST member \"" + members.bad + "\" has the wrong type");
+    if (!members.bad.empty())
+      return reject(RejectReason::malformed_json,
+                    "GST member \"" + members.bad + "\" has the wrong type");
     gst_ = gst;
     ++counters_.decoded;
     return LineOutcome::decoded;
@@ -229,8 +266,9 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
     const auto clock_ns = to_ns(members.integer("clock_sec"), members.integer("clock_nsec"));
     const auto precision = members.small_integer("precision");
     if (!members.bad.empty() || !real_ns || !clock_ns) {
-      return reject(RejectReason::bad_field, std::string(*class_name) +
-                                                 " needs integer real_sec, real_nsec, clock_sec, clock_nsec");
+      return reject(
+          RejectReason::bad_field,
+          std::string(*class_name) + " needs integer real_sec, real_nsec, clock_sec, clock_nsec");
     }
     PpsSample sample;
     sample.monotonic_ns = monotonic_ns;
@@ -240,7 +278,8 @@ LineOutcome GpsdJsonParser::parse(std::string_view line, std::int64_t monotonic_
     sample.offset_ns = *real_ns - *clock_ns;
     sample.precision_log2_s = precision;
     ++counters_.decoded;
-    if (sinks_.on_pps) sinks_.on_pps(sample);
+    if (sinks_.on_pps)
+      sinks_.on_pps(sample);
     return LineOutcome::decoded;
   }
   counters_.count_ignored(*class_name);

@@ -7,9 +7,11 @@ namespace rv::firmware::sensors {
 namespace {
 
 bool all_digits(std::string_view text) noexcept {
-  if (text.empty()) return false;
+  if (text.empty())
+    return false;
   for (const char c : text) {
-    if (c < '0' || c > '9') return false;
+    if (c < '0' || c > '9')
+      return false;
   }
   return true;
 }
@@ -22,8 +24,10 @@ int two_digits(std::string_view text, std::size_t at) noexcept {
 
 bool parse_optional_number(std::string_view text, std::optional<double>& out) noexcept {
   out.reset();
-  if (text.empty()) return true;
-  if (text.front() == '+') text.remove_prefix(1);
+  if (text.empty())
+    return true;
+  if (text.front() == '+')
+    text.remove_prefix(1);
   bool seen_digit = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -33,7 +37,8 @@ bool parse_optional_number(std::string_view text, std::optional<double>& out) no
       return false;  // no exponent, no "inf"/"nan", no white space
     }
   }
-  if (!seen_digit) return false;
+  if (!seen_digit)
+    return false;
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc{} || end != text.data() + text.size() || !std::isfinite(value)) {
@@ -45,28 +50,36 @@ bool parse_optional_number(std::string_view text, std::optional<double>& out) no
 
 bool parse_optional_int(std::string_view text, std::optional<int>& out) noexcept {
   out.reset();
-  if (text.empty()) return true;
-  if (!all_digits(text) || text.size() > 9) return false;
+  if (text.empty())
+    return true;
+  if (!all_digits(text) || text.size() > 9)
+    return false;
   int value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc{} || end != text.data() + text.size()) return false;
+  if (error != std::errc{} || end != text.data() + text.size())
+    return false;
   out = value;
   return true;
 }
 
 bool parse_time_of_day_ms(std::string_view text, std::optional<std::int32_t>& out) noexcept {
   out.reset();
-  if (text.empty()) return true;
-  if (text.size() < 6 || !all_digits(text.substr(0, 6))) return false;
+  if (text.empty())
+    return true;
+  if (text.size() < 6 || !all_digits(text.substr(0, 6)))
+    return false;
   const int hours = two_digits(text, 0);
   const int minutes = two_digits(text, 2);
   const int seconds = two_digits(text, 4);
-  if (hours > 23 || minutes > 59 || seconds > 60) return false;
+  if (hours > 23 || minutes > 59 || seconds > 60)
+    return false;
   int fraction_ms = 0;
   if (text.size() > 6) {
-    if (text[6] != '.') return false;
+    if (text[6] != '.')
+      return false;
     const std::string_view fraction = text.substr(7);
-    if (!fraction.empty() && !all_digits(fraction)) return false;
+    if (!fraction.empty() && !all_digits(fraction))
+      return false;
     // Round the fraction to milliseconds from at most four digits (receivers send 0 to 3).
     double scale = 100.0;
     double value_ms = 0.0;
@@ -83,8 +96,10 @@ bool parse_time_of_day_ms(std::string_view text, std::optional<std::int32_t>& ou
 bool parse_coordinate(std::string_view value, std::string_view hemisphere, bool is_latitude,
                       std::optional<double>& out) noexcept {
   out.reset();
-  if (value.empty() && hemisphere.empty()) return true;
-  if (value.empty() || hemisphere.size() != 1) return false;
+  if (value.empty() && hemisphere.empty())
+    return true;
+  if (value.empty() || hemisphere.size() != 1)
+    return false;
   const std::size_t degree_digits = is_latitude ? 2 : 3;
   const std::size_t dot = value.find('.');
   const std::size_t integer_digits = dot == std::string_view::npos ? value.size() : dot;
@@ -94,12 +109,15 @@ bool parse_coordinate(std::string_view value, std::string_view hemisphere, bool 
     return false;
   }
   std::optional<double> minutes;
-  if (!parse_optional_number(value.substr(integer_digits - 2), minutes) || !minutes) return false;
+  if (!parse_optional_number(value.substr(integer_digits - 2), minutes) || !minutes)
+    return false;
   int degrees = 0;
   std::from_chars(value.data(), value.data() + integer_digits - 2, degrees);
-  if (*minutes >= 60.0) return false;
+  if (*minutes >= 60.0)
+    return false;
   double result = degrees + *minutes / 60.0;
-  if (result > (is_latitude ? 90.0 : 180.0)) return false;
+  if (result > (is_latitude ? 90.0 : 180.0))
+    return false;
   const char side = hemisphere.front();
   if (is_latitude ? side == 'S' : side == 'W') {
     result = -result;
@@ -122,13 +140,16 @@ bool valid_civil_date(const CivilDate& date) noexcept {
 
 bool parse_ddmmyy(std::string_view text, std::optional<CivilDate>& out) noexcept {
   out.reset();
-  if (text.empty()) return true;
-  if (text.size() != 6 || !all_digits(text)) return false;
+  if (text.empty())
+    return true;
+  if (text.size() != 6 || !all_digits(text))
+    return false;
   const int yy = two_digits(text, 4);
   const CivilDate date{.year = yy >= 80 ? 1900 + yy : 2000 + yy,
                        .month = two_digits(text, 2),
                        .day = two_digits(text, 0)};
-  if (!valid_civil_date(date)) return false;
+  if (!valid_civil_date(date))
+    return false;
   out = date;
   return true;
 }

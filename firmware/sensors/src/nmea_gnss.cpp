@@ -30,7 +30,8 @@ bool is_nmea_gnss_type(std::string_view type) noexcept {
 NmeaGnssAccumulator::Epoch* NmeaGnssAccumulator::epoch_for(
     std::optional<std::int32_t> time_of_day_ms, unsigned type_bit, std::int64_t monotonic_ns,
     const std::string& talker) {
-  if (open_ && time_of_day_ms && open_->time_of_day_ms && *open_->time_of_day_ms != *time_of_day_ms) {
+  if (open_ && time_of_day_ms && open_->time_of_day_ms &&
+      *open_->time_of_day_ms != *time_of_day_ms) {
     emit(*open_);
     open_.reset();
   }
@@ -45,7 +46,8 @@ NmeaGnssAccumulator::Epoch* NmeaGnssAccumulator::epoch_for(
     open_->fix.source = SensorSource::nmea;
     open_->fix.talker = talker;
   }
-  if (!open_->time_of_day_ms) open_->time_of_day_ms = time_of_day_ms;
+  if (!open_->time_of_day_ms)
+    open_->time_of_day_ms = time_of_day_ms;
   open_->types |= type_bit;
   return &*open_;
 }
@@ -61,11 +63,16 @@ void NmeaGnssAccumulator::emit(Epoch& epoch) {
   GnssFix& fix = epoch.fix;
   const std::int64_t now_ns = fix.monotonic_ns;
   if (gsa_ && now_ns - gsa_monotonic_ns_ <= constellation_max_age_ns) {
-    if (!fix.mode) fix.mode = gsa_->mode;
-    if (!fix.pdop) fix.pdop = gsa_->pdop;
-    if (!fix.hdop) fix.hdop = gsa_->hdop;
-    if (!fix.vdop) fix.vdop = gsa_->vdop;
-    if (!fix.satellites_used && gsa_used_since_fix_ > 0) fix.satellites_used = gsa_used_since_fix_;
+    if (!fix.mode)
+      fix.mode = gsa_->mode;
+    if (!fix.pdop)
+      fix.pdop = gsa_->pdop;
+    if (!fix.hdop)
+      fix.hdop = gsa_->hdop;
+    if (!fix.vdop)
+      fix.vdop = gsa_->vdop;
+    if (!fix.satellites_used && gsa_used_since_fix_ > 0)
+      fix.satellites_used = gsa_used_since_fix_;
   }
   int in_view = 0;
   bool any_in_view = false;
@@ -75,7 +82,8 @@ void NmeaGnssAccumulator::emit(Epoch& epoch) {
       any_in_view = true;
     }
   }
-  if (any_in_view) fix.satellites_in_view = in_view;
+  if (any_in_view)
+    fix.satellites_in_view = in_view;
 
   if (epoch.time_of_day_ms) {
     fix.utc_time_of_day_ms = epoch.time_of_day_ms;
@@ -100,7 +108,8 @@ void NmeaGnssAccumulator::emit(Epoch& epoch) {
   emitted_any_ = true;
   gsa_used_since_fix_ = 0;
   ++fixes_emitted_;
-  if (sink_) sink_(fix);
+  if (sink_)
+    sink_(fix);
 }
 
 void NmeaGnssAccumulator::flush() {
@@ -118,9 +127,11 @@ DecodeResult NmeaGnssAccumulator::consume(const NmeaSentence& sentence, std::int
   if (type == "GGA") {
     const auto decoded = decode_gga(sentence);
     const auto* gga = decoded_or(decoded, result);
-    if (!gga) return result;
+    if (!gga)
+      return result;
     Epoch* epoch = epoch_for(gga->time_of_day_ms, gga_bit, monotonic_ns, talker);
-    if (!epoch) return result;
+    if (!epoch)
+      return result;
     GnssFix& fix = epoch->fix;
     fix.quality = gga->quality;
     if (gga->quality != FixQuality::none) {
@@ -134,17 +145,21 @@ DecodeResult NmeaGnssAccumulator::consume(const NmeaSentence& sentence, std::int
     }
     fix.geoid_separation_m = gga->geoid_separation_m;
     fix.satellites_used = gga->satellites_used;
-    if (gga->hdop) fix.hdop = gga->hdop;
+    if (gga->hdop)
+      fix.hdop = gga->hdop;
     fix.dgps_age_s = gga->dgps_age_s;
     after_merge(*epoch);
   } else if (type == "RMC") {
     const auto decoded = decode_rmc(sentence);
     const auto* rmc = decoded_or(decoded, result);
-    if (!rmc) return result;
+    if (!rmc)
+      return result;
     Epoch* epoch = epoch_for(rmc->time_of_day_ms, rmc_bit, monotonic_ns, talker);
-    if (!epoch) return result;
+    if (!epoch)
+      return result;
     GnssFix& fix = epoch->fix;
-    if (rmc->date) epoch->date = rmc->date;
+    if (rmc->date)
+      epoch->date = rmc->date;
     if (rmc->valid) {
       if (!epoch->position_from_gga) {
         fix.latitude_deg = rmc->latitude_deg;
@@ -155,22 +170,28 @@ DecodeResult NmeaGnssAccumulator::consume(const NmeaSentence& sentence, std::int
     } else if (rmc->latitude_deg || rmc->speed_m_s) {
       ++result.invalid_values;
     }
-    if (!fix.quality) fix.quality = rmc->quality;
+    if (!fix.quality)
+      fix.quality = rmc->quality;
     after_merge(*epoch);
   } else if (type == "ZDA") {
     const auto decoded = decode_zda(sentence);
     const auto* zda = decoded_or(decoded, result);
-    if (!zda) return result;
+    if (!zda)
+      return result;
     Epoch* epoch = epoch_for(zda->time_of_day_ms, zda_bit, monotonic_ns, talker);
-    if (!epoch) return result;
-    if (zda->date) epoch->date = zda->date;
+    if (!epoch)
+      return result;
+    if (zda->date)
+      epoch->date = zda->date;
     after_merge(*epoch);
   } else if (type == "GST") {
     const auto decoded = decode_gst(sentence);
     const auto* gst = decoded_or(decoded, result);
-    if (!gst) return result;
+    if (!gst)
+      return result;
     Epoch* epoch = epoch_for(gst->time_of_day_ms, gst_bit, monotonic_ns, talker);
-    if (!epoch) return result;
+    if (!epoch)
+      return result;
     GnssFix& fix = epoch->fix;
     fix.range_rms_m = gst->range_rms_m;
     fix.error_ellipse_major_m = gst->major_m;
@@ -183,19 +204,23 @@ DecodeResult NmeaGnssAccumulator::consume(const NmeaSentence& sentence, std::int
   } else if (type == "GSA") {
     const auto decoded = decode_gsa(sentence);
     const auto* gsa = decoded_or(decoded, result);
-    if (!gsa) return result;
+    if (!gsa)
+      return result;
     gsa_ = *gsa;
     gsa_monotonic_ns_ = monotonic_ns;
     gsa_used_since_fix_ += gsa->satellites_used;  // GN receivers send one GSA per system
   } else if (type == "GSV") {
     const auto decoded = decode_gsv(sentence);
     const auto* gsv = decoded_or(decoded, result);
-    if (!gsv) return result;
+    if (!gsv)
+      return result;
     if (in_view_by_talker_.size() < 16 || in_view_by_talker_.count(talker) != 0) {
-      in_view_by_talker_[talker] = InView{.count = gsv->satellites_in_view, .monotonic_ns = monotonic_ns};
+      in_view_by_talker_[talker] =
+          InView{.count = gsv->satellites_in_view, .monotonic_ns = monotonic_ns};
     }
   } else {
-    result.rejection = Rejection{.reason = RejectReason::bad_framing, .field = 0,
+    result.rejection = Rejection{.reason = RejectReason::bad_framing,
+                                 .field = 0,
                                  .detail = "not a GNSS sentence: " + std::string(type)};
   }
   return result;

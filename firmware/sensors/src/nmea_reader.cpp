@@ -26,18 +26,21 @@ LineOutcome NmeaReader::feed_line(std::string_view line, std::int64_t monotonic_
   const NmeaSentence& sentence = std::get<NmeaSentence>(framed);
   if (!sentence.proprietary && is_nmea_gnss_type(sentence.type)) {
     DecodeResult result = gnss_.consume(sentence, monotonic_ns);
-    if (result.rejection) return reject(std::move(*result.rejection));
+    if (result.rejection)
+      return reject(std::move(*result.rejection));
     counters_.invalid_values += result.invalid_values;
     ++counters_.decoded;
     return LineOutcome::decoded;
   }
   if (!sentence.proprietary && is_nmea_weather_type(sentence.type)) {
     NmeaWeatherResult result = decode_nmea_weather(sentence, monotonic_ns);
-    if (result.decode.rejection) return reject(std::move(*result.decode.rejection));
+    if (result.decode.rejection)
+      return reject(std::move(*result.decode.rejection));
     counters_.invalid_values += result.decode.invalid_values;
     ignored_transducers_ += result.ignored_transducers;
     ++counters_.decoded;
-    if (result.sample && sinks_.on_met) sinks_.on_met(*result.sample);
+    if (result.sample && sinks_.on_met)
+      sinks_.on_met(*result.sample);
     return LineOutcome::decoded;
   }
   counters_.count_ignored(sentence.type);

@@ -6,9 +6,12 @@ namespace rv::firmware::sensors {
 namespace {
 
 int hex_value(char c) noexcept {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= '0' && c <= '9')
+    return c - '0';
+  if (c >= 'A' && c <= 'F')
+    return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f')
+    return c - 'a' + 10;
   return -1;
 }
 
@@ -17,7 +20,9 @@ std::string hex_byte(unsigned value) {
   return {digits[(value >> 4U) & 0xFU], digits[value & 0xFU]};
 }
 
-bool is_upper_alnum(char c) noexcept { return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'); }
+bool is_upper_alnum(char c) noexcept {
+  return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
 
 Rejection reject(RejectReason reason, std::string detail) {
   return Rejection{.reason = reason, .field = 0, .detail = std::move(detail)};
@@ -89,7 +94,8 @@ NmeaFramingResult parse_nmea_sentence(std::string_view line, const NmeaFramingOp
   }
   for (const char c : address) {
     if (!is_upper_alnum(c)) {
-      return reject(RejectReason::bad_framing, "address '" + std::string(address) + "' is not A-Z/0-9");
+      return reject(RejectReason::bad_framing,
+                    "address '" + std::string(address) + "' is not A-Z/0-9");
     }
   }
   if (address.front() == 'P') {
@@ -108,7 +114,8 @@ NmeaFramingResult parse_nmea_sentence(std::string_view line, const NmeaFramingOp
     while (true) {
       const std::size_t next = rest.find(',');
       sentence.fields.push_back(rest.substr(0, next));
-      if (next == std::string_view::npos) break;
+      if (next == std::string_view::npos)
+        break;
       rest = rest.substr(next + 1);
     }
   }

@@ -15,12 +15,14 @@ struct Decoder {
   NmeaWeatherResult& result;
 
   bool fail(RejectReason reason, std::size_t field, const std::string& detail) {
-    result.decode.rejection = Rejection{.reason = reason, .field = static_cast<int>(field),
+    result.decode.rejection = Rejection{.reason = reason,
+                                        .field = static_cast<int>(field),
                                         .detail = std::string(s.type) + " " + detail};
     return false;
   }
   bool need(std::size_t count) {
-    if (s.field_count() >= count) return true;
+    if (s.field_count() >= count)
+      return true;
     return fail(RejectReason::truncated, s.field_count(),
                 "has " + std::to_string(s.field_count()) + " fields, expected at least " +
                     std::to_string(count));
@@ -32,7 +34,8 @@ struct Decoder {
                   "field " + std::to_string(field) + ": expected a number, got '" +
                       std::string(s.field(field)) + "'");
     }
-    if (!out) ++result.decode.invalid_values;
+    if (!out)
+      ++result.decode.invalid_values;
     return true;
   }
   bool unit(std::size_t field, std::string_view allowed) {
@@ -47,18 +50,24 @@ struct Decoder {
 };
 
 std::optional<double> speed_to_m_s(std::optional<double> value, std::string_view unit) {
-  if (!value) return std::nullopt;
-  if (unit == "M") return *value;
-  if (unit == "N") return *value * units::knot_m_s;
-  if (unit == "K") return *value * units::km_h_m_s;
-  if (unit == "S") return *value * units::mph_m_s;
+  if (!value)
+    return std::nullopt;
+  if (unit == "M")
+    return *value;
+  if (unit == "N")
+    return *value * units::knot_m_s;
+  if (unit == "K")
+    return *value * units::km_h_m_s;
+  if (unit == "S")
+    return *value * units::mph_m_s;
   return std::nullopt;
 }
 
 std::string upper(std::string_view text) {
   std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](char c) { return static_cast<char>(std::toupper(static_cast<unsigned char>(c))); });
+  std::transform(out.begin(), out.end(), out.begin(), [](char c) {
+    return static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  });
   return out;
 }
 
@@ -66,16 +75,21 @@ std::string upper(std::string_view text) {
 // AIR (B&G "AIRTEMP", Airmar "TempAir", NMEA 4 "ENV_OUTAIR_T") or, for pressure, BARO/PRESS.
 bool is_air_name(std::string_view name, bool pressure) {
   const std::string text = upper(name);
-  if (text.empty() || text == "0") return true;
-  if (text.find("AIR") != std::string::npos) return true;
-  return pressure && (text.find("BARO") != std::string::npos || text.find("PRESS") != std::string::npos);
+  if (text.empty() || text == "0")
+    return true;
+  if (text.find("AIR") != std::string::npos)
+    return true;
+  return pressure &&
+         (text.find("BARO") != std::string::npos || text.find("PRESS") != std::string::npos);
 }
 
 void decode_mwv(Decoder& d, MetSample& m) {
-  if (!d.need(5)) return;
+  if (!d.need(5))
+    return;
   std::optional<double> angle;
   std::optional<double> speed;
-  if (!d.number(1, angle) || !d.number(3, speed) || !d.unit(4, "KMNS")) return;
+  if (!d.number(1, angle) || !d.number(3, speed) || !d.unit(4, "KMNS"))
+    return;
   const std::string_view reference = d.s.field(2);
   if (reference != "R" && reference != "T") {
     d.fail(RejectReason::bad_field, 2, "field 2: expected R or T");
@@ -92,11 +106,14 @@ void decode_mwv(Decoder& d, MetSample& m) {
   }
   m.wind_direction_deg = angle;
   m.wind_speed_m_s = speed_to_m_s(speed, d.s.field(4));
-  if (angle) m.wind_reference = reference == "R" ? WindReference::relative_apparent : WindReference::relative_true;
+  if (angle)
+    m.wind_reference =
+        reference == "R" ? WindReference::relative_apparent : WindReference::relative_true;
 }
 
 void decode_mwd(Decoder& d, MetSample& m) {
-  if (!d.need(8)) return;
+  if (!d.need(8))
+    return;
   std::optional<double> true_deg;
   std::optional<double> magnetic_deg;
   std::optional<double> knots;
@@ -116,12 +133,14 @@ void decode_mwd(Decoder& d, MetSample& m) {
 }
 
 void decode_mtw(Decoder& d, MetSample& m) {
-  if (!d.need(2) || !d.unit(2, "C")) return;
+  if (!d.need(2) || !d.unit(2, "C"))
+    return;
   d.number(1, m.water_temperature_c);
 }
 
 void decode_mda(Decoder& d, MetSample& m) {
-  if (!d.need(20)) return;
+  if (!d.need(20))
+    return;
   std::optional<double> inhg, bar, air, water, rh, absolute, dew, dir_true, dir_mag, knots, m_s;
   if (!d.number(1, inhg) || !d.unit(2, "I") || !d.number(3, bar) || !d.unit(4, "B") ||
       !d.number(5, air) || !d.unit(6, "C") || !d.number(7, water) || !d.unit(8, "C") ||
@@ -152,8 +171,9 @@ void decode_mda(Decoder& d, MetSample& m) {
 void decode_xdr(Decoder& d, MetSample& m) {
   const std::size_t count = d.s.field_count();
   if (count < 4 || count % 4 != 0) {
-    d.fail(RejectReason::truncated, count,
-           "has " + std::to_string(count) + " fields, expected quadruples (type, value, unit, name)");
+    d.fail(
+        RejectReason::truncated, count,
+        "has " + std::to_string(count) + " fields, expected quadruples (type, value, unit, name)");
     return;
   }
   for (std::size_t first = 1; first + 3 <= count; first += 4) {
@@ -168,19 +188,25 @@ void decode_xdr(Decoder& d, MetSample& m) {
       continue;
     }
     std::optional<double> value;
-    if (!d.number(first + 1, value)) return;
+    if (!d.number(first + 1, value))
+      return;
     if (temperature) {
-      if (!d.unit(first + 2, "CF")) return;
-      if (value) m.air_temperature_c = unit == "F" ? units::fahrenheit_to_celsius(*value) : *value;
+      if (!d.unit(first + 2, "CF"))
+        return;
+      if (value)
+        m.air_temperature_c = unit == "F" ? units::fahrenheit_to_celsius(*value) : *value;
     } else if (pressure) {
       // B bar, P pascal (NMEA); H hPa (Vaisala WXT).
-      if (!d.unit(first + 2, "BPH")) return;
+      if (!d.unit(first + 2, "BPH"))
+        return;
       if (value) {
         m.pressure_pa = *value * (unit == "B" ? units::bar_pa : unit == "H" ? units::hpa_pa : 1.0);
       }
     } else {
-      if (!d.unit(first + 2, "P")) return;  // percent relative humidity
-      if (value) m.relative_humidity_percent = value;
+      if (!d.unit(first + 2, "P"))
+        return;  // percent relative humidity
+      if (value)
+        m.relative_humidity_percent = value;
     }
   }
 }
@@ -211,7 +237,8 @@ NmeaWeatherResult decode_nmea_weather(const NmeaSentence& sentence, std::int64_t
   } else {
     decoder.fail(RejectReason::bad_framing, 0, "is not a weather sentence");
   }
-  if (!result.decode.rejection && !sample.empty()) result.sample = sample;
+  if (!result.decode.rejection && !sample.empty())
+    result.sample = sample;
   return result;
 }
 

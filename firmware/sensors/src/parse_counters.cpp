@@ -6,13 +6,20 @@ namespace rv::firmware::sensors {
 
 const char* to_string(RejectReason reason) noexcept {
   switch (reason) {
-    case RejectReason::bad_framing: return "bad framing";
-    case RejectReason::missing_checksum: return "missing checksum";
-    case RejectReason::bad_checksum: return "bad checksum";
-    case RejectReason::too_long: return "too long";
-    case RejectReason::truncated: return "truncated";
-    case RejectReason::bad_field: return "bad field";
-    case RejectReason::malformed_json: return "malformed JSON";
+    case RejectReason::bad_framing:
+      return "bad framing";
+    case RejectReason::missing_checksum:
+      return "missing checksum";
+    case RejectReason::bad_checksum:
+      return "bad checksum";
+    case RejectReason::too_long:
+      return "too long";
+    case RejectReason::truncated:
+      return "truncated";
+    case RejectReason::bad_field:
+      return "bad field";
+    case RejectReason::malformed_json:
+      return "malformed JSON";
   }
   return "unknown reason";
 }

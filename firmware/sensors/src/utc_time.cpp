@@ -28,7 +28,8 @@ std::optional<std::int64_t> parse_iso8601_utc_ms(std::string_view text) noexcept
   }
   auto number = [&](std::size_t at, std::size_t length, int& out) {
     for (std::size_t i = at; i < at + length; ++i) {
-      if (text[i] < '0' || text[i] > '9') return false;
+      if (text[i] < '0' || text[i] > '9')
+        return false;
     }
     std::from_chars(text.data() + at, text.data() + at + length, out);
     return true;
@@ -45,11 +46,13 @@ std::optional<std::int64_t> parse_iso8601_utc_ms(std::string_view text) noexcept
   std::string_view fraction = text.substr(19, text.size() - 20);
   std::int64_t fraction_ms = 0;
   if (!fraction.empty()) {
-    if (fraction.front() != '.') return std::nullopt;
+    if (fraction.front() != '.')
+      return std::nullopt;
     fraction.remove_prefix(1);
     std::int64_t scale = 100;
     for (const char c : fraction) {
-      if (c < '0' || c > '9') return std::nullopt;
+      if (c < '0' || c > '9')
+        return std::nullopt;
       fraction_ms += (c - '0') * scale;  // truncated to ms
       scale /= 10;
     }

@@ -15,63 +15,106 @@ bool is_address(char c) noexcept {
 
 // The meaning of one parameter's value with its unit letter, or nullopt for a unit the
 // parameter does not have.
-enum class Quantity { direction, speed, temperature, humidity, pressure, rain, duration, intensity, heating, supply, solar, unused };
+enum class Quantity {
+  direction,
+  speed,
+  temperature,
+  humidity,
+  pressure,
+  rain,
+  duration,
+  intensity,
+  heating,
+  supply,
+  solar,
+  unused
+};
 
 Quantity quantity_of(std::string_view key) noexcept {
-  if (key == "Dn" || key == "Dm" || key == "Dx") return Quantity::direction;
-  if (key == "Sn" || key == "Sm" || key == "Sx") return Quantity::speed;
-  if (key == "Ta") return Quantity::temperature;
-  if (key == "Ua") return Quantity::humidity;
-  if (key == "Pa") return Quantity::pressure;
-  if (key == "Rc") return Quantity::rain;
-  if (key == "Rd") return Quantity::duration;
-  if (key == "Ri") return Quantity::intensity;
-  if (key == "Th") return Quantity::heating;
-  if (key == "Vs") return Quantity::supply;
-  if (key == "Sr") return Quantity::solar;
+  if (key == "Dn" || key == "Dm" || key == "Dx")
+    return Quantity::direction;
+  if (key == "Sn" || key == "Sm" || key == "Sx")
+    return Quantity::speed;
+  if (key == "Ta")
+    return Quantity::temperature;
+  if (key == "Ua")
+    return Quantity::humidity;
+  if (key == "Pa")
+    return Quantity::pressure;
+  if (key == "Rc")
+    return Quantity::rain;
+  if (key == "Rd")
+    return Quantity::duration;
+  if (key == "Ri")
+    return Quantity::intensity;
+  if (key == "Th")
+    return Quantity::heating;
+  if (key == "Vs")
+    return Quantity::supply;
+  if (key == "Sr")
+    return Quantity::solar;
   return Quantity::unused;
 }
 
 std::optional<double> to_si(Quantity quantity, double value, char unit) noexcept {
   switch (quantity) {
     case Quantity::direction:
-      if (unit == 'D') return value;
+      if (unit == 'D')
+        return value;
       break;
     case Quantity::speed:
-      if (unit == 'M') return value;
-      if (unit == 'K') return value * units::km_h_m_s;
-      if (unit == 'S') return value * units::mph_m_s;
-      if (unit == 'N') return value * units::knot_m_s;
+      if (unit == 'M')
+        return value;
+      if (unit == 'K')
+        return value * units::km_h_m_s;
+      if (unit == 'S')
+        return value * units::mph_m_s;
+      if (unit == 'N')
+        return value * units::knot_m_s;
       break;
     case Quantity::temperature:
     case Quantity::heating:
-      if (unit == 'C') return value;
-      if (unit == 'F') return units::fahrenheit_to_celsius(value);
+      if (unit == 'C')
+        return value;
+      if (unit == 'F')
+        return units::fahrenheit_to_celsius(value);
       break;
     case Quantity::humidity:
-      if (unit == 'P') return value;
+      if (unit == 'P')
+        return value;
       break;
     case Quantity::pressure:
-      if (unit == 'H') return value * units::hpa_pa;
-      if (unit == 'P') return value;
-      if (unit == 'B') return value * units::bar_pa;
-      if (unit == 'M') return value * units::mmhg_pa;
-      if (unit == 'I') return value * units::inhg_pa;
+      if (unit == 'H')
+        return value * units::hpa_pa;
+      if (unit == 'P')
+        return value;
+      if (unit == 'B')
+        return value * units::bar_pa;
+      if (unit == 'M')
+        return value * units::mmhg_pa;
+      if (unit == 'I')
+        return value * units::inhg_pa;
       break;
     case Quantity::rain:
-      if (unit == 'M') return value;
-      if (unit == 'I') return value * units::inch_mm;
+      if (unit == 'M')
+        return value;
+      if (unit == 'I')
+        return value * units::inch_mm;
       break;
     case Quantity::duration:
-      if (unit == 's') return value;
+      if (unit == 's')
+        return value;
       break;
     case Quantity::intensity:
-      if (unit == 'M') return value;
-      if (unit == 'I') return value * units::inch_mm;
+      if (unit == 'M')
+        return value;
+      if (unit == 'I')
+        return value * units::inch_mm;
       break;
     case Quantity::supply:
     case Quantity::solar:
-      if (unit == 'V') return value;
+      if (unit == 'V')
+        return value;
       break;
     case Quantity::unused:
       return value;
@@ -80,21 +123,36 @@ std::optional<double> to_si(Quantity quantity, double value, char unit) noexcept
 }
 
 std::optional<double>* slot_of(std::string_view key, MetSample& m) noexcept {
-  if (key == "Dn") return &m.wind_direction_min_deg;
-  if (key == "Dm") return &m.wind_direction_deg;
-  if (key == "Dx") return &m.wind_direction_max_deg;
-  if (key == "Sn") return &m.wind_speed_min_m_s;
-  if (key == "Sm") return &m.wind_speed_m_s;
-  if (key == "Sx") return &m.wind_speed_max_m_s;
-  if (key == "Ta") return &m.air_temperature_c;
-  if (key == "Ua") return &m.relative_humidity_percent;
-  if (key == "Pa") return &m.pressure_pa;
-  if (key == "Rc") return &m.rain_accumulation_mm;
-  if (key == "Rd") return &m.rain_duration_s;
-  if (key == "Ri") return &m.rain_intensity_mm_h;
-  if (key == "Th") return &m.heating_temperature_c;
-  if (key == "Vs") return &m.supply_voltage_v;
-  if (key == "Sr") return &m.global_horizontal_irradiance_w_m2;
+  if (key == "Dn")
+    return &m.wind_direction_min_deg;
+  if (key == "Dm")
+    return &m.wind_direction_deg;
+  if (key == "Dx")
+    return &m.wind_direction_max_deg;
+  if (key == "Sn")
+    return &m.wind_speed_min_m_s;
+  if (key == "Sm")
+    return &m.wind_speed_m_s;
+  if (key == "Sx")
+    return &m.wind_speed_max_m_s;
+  if (key == "Ta")
+    return &m.air_temperature_c;
+  if (key == "Ua")
+    return &m.relative_humidity_percent;
+  if (key == "Pa")
+    return &m.pressure_pa;
+  if (key == "Rc")
+    return &m.rain_accumulation_mm;
+  if (key == "Rd")
+    return &m.rain_duration_s;
+  if (key == "Ri")
+    return &m.rain_intensity_mm_h;
+  if (key == "Th")
+    return &m.heating_temperature_c;
+  if (key == "Vs")
+    return &m.supply_voltage_v;
+  if (key == "Sr")
+    return &m.global_horizontal_irradiance_w_m2;
   return nullptr;
 }
 
@@ -127,10 +185,12 @@ std::string wxt_crc_characters(std::uint16_t crc) {
 WxtDecoded decode_wxt_line(std::string_view line, std::int64_t monotonic_ns,
                            const WxtParserOptions& options) {
   if (line.size() > options.max_line_bytes) {
-    return reject(RejectReason::too_long, 0,
-                  std::to_string(line.size()) + " bytes, limit " + std::to_string(options.max_line_bytes));
+    return reject(
+        RejectReason::too_long, 0,
+        std::to_string(line.size()) + " bytes, limit " + std::to_string(options.max_line_bytes));
   }
-  while (!line.empty() && (line.back() == '\r' || line.back() == '\n')) line.remove_suffix(1);
+  while (!line.empty() && (line.back() == '\r' || line.back() == '\n'))
+    line.remove_suffix(1);
   // The 3-character CRC encodes 6 bits per character as 0x40 | bits, so its characters run
   // to 0x7F (DEL): allowed there, and only there.
   for (std::size_t i = 0; i < line.size(); ++i) {
@@ -147,17 +207,20 @@ WxtDecoded decode_wxt_line(std::string_view line, std::int64_t monotonic_ns,
                   std::string("address '") + line[0] + "', expected '" + *options.address + "'");
   }
   const std::size_t comma = line.find(',');
-  const std::string_view command = line.substr(1, comma == std::string_view::npos ? line.size() - 1 : comma - 1);
+  const std::string_view command =
+      line.substr(1, comma == std::string_view::npos ? line.size() - 1 : comma - 1);
   const bool data = (command.size() >= 2 && (command[0] == 'R' || command[0] == 'r') &&
                      command[1] >= '0' && command[1] <= '5');
   if (!data) {
     for (const char c : command) {
       if (!(c >= 'A' && c <= 'Z') && !(c >= 'a' && c <= 'z')) {
-        return reject(RejectReason::bad_framing, 0, "'" + std::string(command) + "' is not a WXT command");
+        return reject(RejectReason::bad_framing, 0,
+                      "'" + std::string(command) + "' is not a WXT command");
       }
     }
     if (command.empty() || command.size() > 3) {
-      return reject(RejectReason::bad_framing, 0, "'" + std::string(command) + "' is not a WXT command");
+      return reject(RejectReason::bad_framing, 0,
+                    "'" + std::string(command) + "' is not a WXT command");
     }
     WxtDecoded ignored;
     ignored.ignored = true;
@@ -166,7 +229,8 @@ WxtDecoded decode_wxt_line(std::string_view line, std::int64_t monotonic_ns,
 
   std::string_view body = line;
   if (command[0] == 'r') {
-    if (line.size() < 6) return reject(RejectReason::truncated, 0, "CRC message too short");
+    if (line.size() < 6)
+      return reject(RejectReason::truncated, 0, "CRC message too short");
     const std::string_view crc_text = line.substr(line.size() - 3);
     body = line.substr(0, line.size() - 3);
     const std::string expected = wxt_crc_characters(wxt_crc16(body));
@@ -182,7 +246,8 @@ WxtDecoded decode_wxt_line(std::string_view line, std::int64_t monotonic_ns,
   const std::string_view body_command =
       body.substr(1, body_comma == std::string_view::npos ? body.size() - 1 : body_comma - 1);
   if (body_command.size() != 2) {
-    return reject(RejectReason::bad_framing, 0, "'" + std::string(body_command) + "' is not aR0..aR5");
+    return reject(RejectReason::bad_framing, 0,
+                  "'" + std::string(body_command) + "' is not aR0..aR5");
   }
 
   WxtDecoded decoded;
@@ -200,12 +265,14 @@ WxtDecoded decode_wxt_line(std::string_view line, std::int64_t monotonic_ns,
       ++field_number;
       const RejectReason cut = last ? RejectReason::truncated : RejectReason::bad_field;
       if (field.empty()) {
-        if (last) break;  // a trailing comma
+        if (last)
+          break;  // a trailing comma
         return reject(RejectReason::bad_field, field_number, "empty field");
       }
       const std::size_t equals = field.find('=');
       if (equals == std::string_view::npos) {
-        return reject(cut, field_number, "field '" + std::string(field) + "': expected Xx=<value><unit>");
+        return reject(cut, field_number,
+                      "field '" + std::string(field) + "': expected Xx=<value><unit>");
       }
       if (equals != 2) {
         return reject(RejectReason::bad_field, field_number,
@@ -260,14 +327,16 @@ WxtDecoded decode_wxt_line(std::string_view line, std::int64_t monotonic_ns,
           ++decoded.unused_parameters;
         }
       }
-      if (last) break;
+      if (last)
+        break;
       rest = rest.substr(next + 1);
     }
   }
   if (sample.wind_direction_deg || sample.wind_direction_min_deg || sample.wind_direction_max_deg) {
     sample.wind_reference = WindReference::instrument_north_mark;
   }
-  if (!sample.empty()) decoded.sample = sample;
+  if (!sample.empty())
+    decoded.sample = sample;
   return decoded;
 }
 
@@ -291,7 +360,8 @@ LineOutcome WxtParser::feed_line(std::string_view line, std::int64_t monotonic_n
   ++counters_.decoded;
   counters_.invalid_values += decoded.decode.invalid_values;
   unused_parameters_ += decoded.unused_parameters;
-  if (decoded.sample && on_met_) on_met_(*decoded.sample);
+  if (decoded.sample && on_met_)
+    on_met_(*decoded.sample);
   return LineOutcome::decoded;
 }
 

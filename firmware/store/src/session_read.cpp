@@ -5,11 +5,11 @@
 #include <system_error>
 #include <vector>
 
+#include "file_hash.hpp"
 #include "rv/core/error.hpp"
 #include "rv/firmware/durable_file.hpp"
 #include "rv/firmware/session.hpp"
 #include "rv/firmware/sha256.hpp"
-#include "file_hash.hpp"
 #include "sqlite_database.hpp"
 
 namespace rv::firmware {
@@ -124,14 +124,17 @@ DatabaseSettings Session::database_settings() const {
 
 std::optional<std::string> Session::last_event_kind() const {
   auto statement = db_->prepare("SELECT kind FROM events ORDER BY id DESC LIMIT 1");
-  if (!statement.step()) return std::nullopt;
+  if (!statement.step())
+    return std::nullopt;
   return statement.text(0);
 }
 
 std::optional<nlohmann::json> Session::latest_event_details(std::string_view kind) const {
-  auto statement = db_->prepare("SELECT details FROM events WHERE kind = ?1 ORDER BY id DESC LIMIT 1");
+  auto statement =
+      db_->prepare("SELECT details FROM events WHERE kind = ?1 ORDER BY id DESC LIMIT 1");
   statement.bind(1, kind);
-  if (!statement.step()) return std::nullopt;
+  if (!statement.step())
+    return std::nullopt;
   return nlohmann::json::parse(statement.text(0), nullptr, /*allow_exceptions=*/false);
 }
 

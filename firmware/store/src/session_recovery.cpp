@@ -5,11 +5,11 @@
 #include <fstream>
 #include <system_error>
 
+#include "file_hash.hpp"
 #include "rv/core/error.hpp"
 #include "rv/firmware/durable_file.hpp"
 #include "rv/firmware/session.hpp"
 #include "rv/firmware/sha256.hpp"
-#include "file_hash.hpp"
 #include "sqlite_database.hpp"
 
 namespace rv::firmware {

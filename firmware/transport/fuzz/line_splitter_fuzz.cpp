@@ -9,7 +9,8 @@
 #include "rv/firmware/transport/line_splitter.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  if (size == 0) return 0;
+  if (size == 0)
+    return 0;
   const std::size_t chunk_bytes = 1 + (data[0] & 0x1f);
   const std::size_t max_line_bytes = 1 + ((data[0] >> 5) * 40);
   rv::firmware::transport::LineSplitter splitter(max_line_bytes);
@@ -22,7 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   while (!rest.empty()) {
     const std::string_view piece = rest.substr(0, chunk_bytes);
     splitter.feed(piece, check);
-    if (splitter.pending_bytes() > max_line_bytes) std::abort();
+    if (splitter.pending_bytes() > max_line_bytes)
+      std::abort();
     rest.remove_prefix(piece.size());
   }
   return 0;

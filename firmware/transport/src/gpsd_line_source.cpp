@@ -20,10 +20,14 @@ namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 
 std::string GpsdLineOptions::validate() const {
-  if (host.empty()) return "the gpsd host is empty";
-  if (port == 0) return "the gpsd port must be in 1..65535";
-  if (max_line_bytes == 0) return "max_line_bytes must be positive";
-  if (connect_timeout_ms < 1) return "connect_timeout_ms must be positive";
+  if (host.empty())
+    return "the gpsd host is empty";
+  if (port == 0)
+    return "the gpsd port must be in 1..65535";
+  if (max_line_bytes == 0)
+    return "max_line_bytes must be positive";
+  if (connect_timeout_ms < 1)
+    return "connect_timeout_ms must be positive";
   return backoff.validate();
 }
 
@@ -40,17 +44,21 @@ struct GpsdLineSource::Impl : std::enable_shared_from_this<GpsdLineSource::Impl>
                std::move(on_status)) {}
 
   void start() {
-    if (running) return;
+    if (running)
+      return;
     running = true;
     backoff.reset();
     asio::post(socket.get_executor(), [self = shared_from_this(), generation = generation] {
-      if (self->running && generation == self->generation) self->try_connect();
+      if (self->running && generation == self->generation)
+        self->try_connect();
     });
   }
 
   void stop(bool notify) {
-    if (!notify) intake.detach_handlers();
-    if (!running) return;
+    if (!notify)
+      intake.detach_handlers();
+    if (!running)
+      return;
     running = false;
     close();
     retry_timer.cancel();
@@ -74,9 +82,10 @@ struct GpsdLineSource::Impl : std::enable_shared_from_this<GpsdLineSource::Impl>
     Handler handler;
 
     template <typename... Args>
-      requires std::invocable<Handler&, Args...>
+    requires std::invocable<Handler&, Args...>
     void operator()(Args&&... args) {
-      if (!self->running || generation != self->generation) return;
+      if (!self->running || generation != self->generation)
+        return;
       handler(std::forward<Args>(args)...);
     }
   };
@@ -97,17 +106,17 @@ struct GpsdLineSource::Impl : std::enable_shared_from_this<GpsdLineSource::Impl>
     resolver.async_resolve(
         options.host, std::to_string(options.port),
         current([this](const boost::system::error_code& error, tcp::resolver::results_type found) {
-          if (error) return fail("cannot resolve " + name + ": " + error.message());
-          asio::async_connect(socket, found,
-                              current([this](const boost::system::error_code& connect_error,
-                                             const tcp::endpoint&) {
-                                if (connect_error)
-                                  return fail("cannot connect to " + name + ": " +
-                                              connect_error.message());
-                                connect_timer.cancel();
-                                intake.set_connected("connected to " + name);
-                                read_next();
-                              }));
+          if (error)
+            return fail("cannot resolve " + name + ": " + error.message());
+          asio::async_connect(
+              socket, found,
+              current([this](const boost::system::error_code& connect_error, const tcp::endpoint&) {
+                if (connect_error)
+                  return fail("cannot connect to " + name + ": " + connect_error.message());
+                connect_timer.cancel();
+                intake.set_connected("connected to " + name);
+                read_next();
+              }));
         }));
   }
 
@@ -117,12 +126,13 @@ struct GpsdLineSource::Impl : std::enable_shared_from_this<GpsdLineSource::Impl>
         current([this](const boost::system::error_code& error, std::size_t bytes) {
           if (bytes > 0 && intake.on_bytes(std::string_view(chunk.data(), bytes)) > 0) {
             backoff.reset();
-            if (!watch_sent) send_watch();  // the first line is gpsd's VERSION banner
+            if (!watch_sent)
+              send_watch();  // the first line is gpsd's VERSION banner
           }
           if (error)
-            return fail(error == asio::error::eof ? name + " closed the connection"
-                                                  : "reading from " + name +
-                                                        " failed: " + error.message());
+            return fail(error == asio::error::eof
+                            ? name + " closed the connection"
+                            : "reading from " + name + " failed: " + error.message());
           read_next();
         }));
   }
@@ -143,7 +153,8 @@ struct GpsdLineSource::Impl : std::enable_shared_from_this<GpsdLineSource::Impl>
                             " ms");
     retry_timer.expires_after(std::chrono::milliseconds(delay_ms));
     retry_timer.async_wait(current([this](const boost::system::error_code& error) {
-      if (!error) try_connect();
+      if (!error)
+        try_connect();
     }));
   }
 
@@ -169,15 +180,23 @@ GpsdLineOptions checked(GpsdLineOptions options) {
 }
 }  // namespace
 
-GpsdLineSource::GpsdLineSource(asio::io_context& io, GpsdLineOptions options,
-                               LineHandler on_line, StatusHandler on_status)
+GpsdLineSource::GpsdLineSource(asio::io_context& io, GpsdLineOptions options, LineHandler on_line,
+                               StatusHandler on_status)
     : impl_(std::make_shared<Impl>(io, checked(std::move(options)), std::move(on_line),
                                    std::move(on_status))) {}
 
-GpsdLineSource::~GpsdLineSource() { impl_->stop(/*notify=*/false); }
+GpsdLineSource::~GpsdLineSource() {
+  impl_->stop(/*notify=*/false);
+}
 
-void GpsdLineSource::start() { impl_->start(); }
-void GpsdLineSource::stop() { impl_->stop(/*notify=*/true); }
-LineSourceStats GpsdLineSource::stats() const { return impl_->intake.stats(); }
+void GpsdLineSource::start() {
+  impl_->start();
+}
+void GpsdLineSource::stop() {
+  impl_->stop(/*notify=*/true);
+}
+LineSourceStats GpsdLineSource::stats() const {
+  return impl_->intake.stats();
+}
 
 }  // namespace rv::firmware::transport

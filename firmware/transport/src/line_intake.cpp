@@ -16,17 +16,20 @@ LineIntake::LineIntake(std::string source, std::size_t max_line_bytes, Monotonic
 }
 
 std::size_t LineIntake::on_bytes(std::string_view bytes) {
-  if (bytes.empty()) return 0;
+  if (bytes.empty())
+    return 0;
   const std::int64_t received_ns = clock_();
   const std::uint64_t overlong_before = splitter_.overlong_lines();
   const std::size_t delivered = splitter_.feed(bytes, [&](std::string_view line) {
-    if (on_line_) on_line_(line, received_ns);
+    if (on_line_)
+      on_line_(line, received_ns);
   });
   std::lock_guard lock(mutex_);
   stats_.bytes += bytes.size();
   stats_.lines += delivered;
   stats_.overlong_lines += splitter_.overlong_lines() - overlong_before;
-  if (delivered > 0) stats_.last_line_ns = received_ns;
+  if (delivered > 0)
+    stats_.last_line_ns = received_ns;
   return delivered;
 }
 
@@ -38,7 +41,8 @@ void LineIntake::set_connected(std::string reason) {
   {
     std::lock_guard lock(mutex_);
     ++stats_.connects;
-    if (stats_.connects > 1) ++stats_.reconnects;
+    if (stats_.connects > 1)
+      ++stats_.reconnects;
   }
   change_state(LinkState::connected, std::move(reason));
 }
@@ -47,7 +51,8 @@ void LineIntake::set_disconnected(std::string reason) {
   const bool dropped = splitter_.drop_partial();
   {
     std::lock_guard lock(mutex_);
-    if (dropped) ++stats_.partial_lines;
+    if (dropped)
+      ++stats_.partial_lines;
     ++stats_.failures;
     stats_.last_error = reason;
   }
@@ -83,7 +88,8 @@ void LineIntake::change_state(LinkState state, std::string reason) {
     std::lock_guard lock(mutex_);
     stats_.status = status;
   }
-  if (on_status_) on_status_(status);
+  if (on_status_)
+    on_status_(status);
 }
 
 }  // namespace rv::firmware::transport

@@ -14,10 +14,14 @@ std::int64_t monotonic_now_ns() noexcept {
 
 std::string_view to_string(LinkState state) noexcept {
   switch (state) {
-    case LinkState::stopped: return "stopped";
-    case LinkState::connecting: return "connecting";
-    case LinkState::connected: return "connected";
-    case LinkState::disconnected: return "disconnected";
+    case LinkState::stopped:
+      return "stopped";
+    case LinkState::connecting:
+      return "connecting";
+    case LinkState::connected:
+      return "connected";
+    case LinkState::disconnected:
+      return "disconnected";
   }
   return "unknown";
 }
@@ -35,7 +39,8 @@ nlohmann::json to_json(const LineSourceStats& stats) {
   out["connects"] = stats.connects;
   out["reconnects"] = stats.reconnects;
   out["failures"] = stats.failures;
-  out["last_error"] = stats.last_error.empty() ? nlohmann::json() : nlohmann::json(stats.last_error);
+  out["last_error"] =
+      stats.last_error.empty() ? nlohmann::json() : nlohmann::json(stats.last_error);
   out["last_line_ns"] = stats.last_line_ns ? nlohmann::json(*stats.last_line_ns) : nlohmann::json();
   return out;
 }

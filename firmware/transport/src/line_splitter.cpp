@@ -23,7 +23,8 @@ std::size_t LineSplitter::feed(std::string_view bytes, const LineSink& sink) {
         buffer_.append(piece);
       }
     }
-    if (end == std::string_view::npos) break;  // the line goes on in the next chunk
+    if (end == std::string_view::npos)
+      break;  // the line goes on in the next chunk
     if (!discarding_ && !buffer_.empty()) {
       sink(buffer_);
       ++delivered;

@@ -28,7 +28,7 @@ std::int64_t ReconnectBackoff::next_delay_ms() noexcept {
   const std::int64_t delay_ms = next_ms_;
   const double grown = static_cast<double>(next_ms_) * policy_.factor;
   next_ms_ = grown >= static_cast<double>(policy_.max_ms) ? policy_.max_ms
-                                                           : static_cast<std::int64_t>(grown);
+                                                          : static_cast<std::int64_t>(grown);
   next_ms_ = std::max(next_ms_, policy_.initial_ms);
   return delay_ms;
 }

@@ -16,10 +16,14 @@ namespace rv::firmware::transport {
 namespace asio = boost::asio;
 
 std::string SerialLineOptions::validate() const {
-  if (device.empty()) return "the serial device path is empty";
-  if (baud == 0) return "the baud rate of '" + device + "' must be positive";
-  if (max_line_bytes == 0) return "max_line_bytes of '" + device + "' must be positive";
-  if (read_chunk_bytes == 0) return "read_chunk_bytes of '" + device + "' must be positive";
+  if (device.empty())
+    return "the serial device path is empty";
+  if (baud == 0)
+    return "the baud rate of '" + device + "' must be positive";
+  if (max_line_bytes == 0)
+    return "max_line_bytes of '" + device + "' must be positive";
+  if (read_chunk_bytes == 0)
+    return "read_chunk_bytes of '" + device + "' must be positive";
   return backoff.validate();
 }
 
@@ -35,19 +39,23 @@ struct SerialLineSource::Impl : std::enable_shared_from_this<SerialLineSource::I
         chunk(options.read_chunk_bytes) {}
 
   void start() {
-    if (running) return;
+    if (running)
+      return;
     running = true;
     backoff.reset();
     asio::post(port.get_executor(), [self = shared_from_this(), generation = generation] {
-      if (self->running && generation == self->generation) self->try_open();
+      if (self->running && generation == self->generation)
+        self->try_open();
     });
   }
 
   // `notify`: report the `stopped` state (not from the destructor, whose owner may be
   // half-destroyed).
   void stop(bool notify) {
-    if (!notify) intake.detach_handlers();
-    if (!running) return;
+    if (!notify)
+      intake.detach_handlers();
+    if (!running)
+      return;
     running = false;
     ++generation;
     retry_timer.cancel();
@@ -65,10 +73,14 @@ struct SerialLineSource::Impl : std::enable_shared_from_this<SerialLineSource::I
       step = "configure";
       using serial = asio::serial_port_base;
       port.set_option(serial::baud_rate(options.baud), error);
-      if (!error) port.set_option(serial::character_size(8), error);
-      if (!error) port.set_option(serial::parity(serial::parity::none), error);
-      if (!error) port.set_option(serial::stop_bits(serial::stop_bits::one), error);
-      if (!error) port.set_option(serial::flow_control(serial::flow_control::none), error);
+      if (!error)
+        port.set_option(serial::character_size(8), error);
+      if (!error)
+        port.set_option(serial::parity(serial::parity::none), error);
+      if (!error)
+        port.set_option(serial::stop_bits(serial::stop_bits::one), error);
+      if (!error)
+        port.set_option(serial::flow_control(serial::flow_control::none), error);
     }
     if (error) {
       boost::system::error_code ignored;
@@ -89,7 +101,8 @@ struct SerialLineSource::Impl : std::enable_shared_from_this<SerialLineSource::I
 
   void on_read(std::uint64_t read_generation, const boost::system::error_code& error,
                std::size_t bytes) {
-    if (!running || read_generation != generation) return;  // stopped or a stale read
+    if (!running || read_generation != generation)
+      return;  // stopped or a stale read
     if (bytes > 0 && intake.on_bytes(std::string_view(chunk.data(), bytes)) > 0)
       backoff.reset();  // lines flow again: the next failure retries quickly
     if (error) {
@@ -109,9 +122,10 @@ struct SerialLineSource::Impl : std::enable_shared_from_this<SerialLineSource::I
     intake.set_disconnected(std::move(reason) + "; retrying in " + std::to_string(delay_ms) +
                             " ms");
     retry_timer.expires_after(std::chrono::milliseconds(delay_ms));
-    retry_timer.async_wait([self = shared_from_this(), generation = generation](
-                               const boost::system::error_code& error) {
-      if (error || !self->running || generation != self->generation) return;
+    retry_timer.async_wait([self = shared_from_this(),
+                            generation = generation](const boost::system::error_code& error) {
+      if (error || !self->running || generation != self->generation)
+        return;
       self->try_open();
     });
   }
@@ -140,10 +154,18 @@ SerialLineSource::SerialLineSource(asio::io_context& io, SerialLineOptions optio
     : impl_(std::make_shared<Impl>(io, checked(std::move(options)), std::move(on_line),
                                    std::move(on_status))) {}
 
-SerialLineSource::~SerialLineSource() { impl_->stop(/*notify=*/false); }
+SerialLineSource::~SerialLineSource() {
+  impl_->stop(/*notify=*/false);
+}
 
-void SerialLineSource::start() { impl_->start(); }
-void SerialLineSource::stop() { impl_->stop(/*notify=*/true); }
-LineSourceStats SerialLineSource::stats() const { return impl_->intake.stats(); }
+void SerialLineSource::start() {
+  impl_->start();
+}
+void SerialLineSource::stop() {
+  impl_->stop(/*notify=*/true);
+}
+LineSourceStats SerialLineSource::stats() const {
+  return impl_->intake.stats();
+}
 
 }  // namespace rv::firmware::transport

@@ -74,8 +74,8 @@ toml::table parse_base_scene(const fs::path& scene_file, const ErrorContext& nam
       where.line = static_cast<int>(error.source().begin.line);
       where.column = static_cast<int>(error.source().begin.column);
     }
-    throw Error(std::move(where), "syntax error in the base scene" + by + ": " +
-                                      std::string(error.description()));
+    throw Error(std::move(where),
+                "syntax error in the base scene" + by + ": " + std::string(error.description()));
   }
 }
 
@@ -163,11 +163,11 @@ void check_axes(const std::vector<BatchAxis>& axes, const std::string& file) {
       ErrorContext where = axis.where;
       where.expected = "each scene key set by one axis only";
       where.got = quote_for_message(axis.key);
-      throw Error(std::move(where),
-                  earlier.key_path == axis.key_path
-                      ? "duplicate axis key (also at " + where_text(earlier.where) + ")"
-                      : "axis key overlaps '" + earlier.key + "' (at " + where_text(earlier.where) +
-                            ")");
+      throw Error(
+          std::move(where),
+          earlier.key_path == axis.key_path
+              ? "duplicate axis key (also at " + where_text(earlier.where) + ")"
+              : "axis key overlaps '" + earlier.key + "' (at " + where_text(earlier.where) + ")");
     }
     std::vector<std::string> own{axis.label};
     if (!axis.names.empty())
@@ -223,8 +223,7 @@ BatchFile read_batch_file(const std::filesystem::path& path) {
   const std::string scene = root.required<std::string>("scene");
   if (scene.empty())
     root.fail("scene", "empty path", "the base scene file, relative to the batch file", "''");
-  batch.scene_file = (fs::path(scene).is_absolute() ? fs::path(scene)
-                                                    : path.parent_path() / scene)
+  batch.scene_file = (fs::path(scene).is_absolute() ? fs::path(scene) : path.parent_path() / scene)
                          .lexically_normal();
   batch.name = root.optional<std::string>("name", path.stem().string());
   if (batch.name.empty())

@@ -48,8 +48,8 @@ std::string item_scene_toml(const BatchFile& batch, const BatchItem& item,
          << absolute_text(folder) << ",\n"
          << "# not to this file's.\n\n";
   else
-    text << "# Relative paths in this file were rebased to be relative to "
-         << absolute_text(folder) << ".\n\n";
+    text << "# Relative paths in this file were rebased to be relative to " << absolute_text(folder)
+         << ".\n\n";
   text << toml::toml_formatter{item.scene} << "\n";
   return text.str();
 }

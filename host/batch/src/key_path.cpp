@@ -71,7 +71,8 @@ std::string join_key_path(const std::vector<std::string>& parts, std::size_t cou
 namespace {
 
 template <typename Table>
-Table& walk_to_parent(Table& scene, const BatchAxis& axis, const std::filesystem::path& scene_file) {
+Table& walk_to_parent(Table& scene, const BatchAxis& axis,
+                      const std::filesystem::path& scene_file) {
   Table* table = &scene;
   for (std::size_t depth = 0; depth + 1 < axis.key_path.size(); ++depth) {
     auto* node = table->get(axis.key_path[depth]);
@@ -81,10 +82,9 @@ Table& walk_to_parent(Table& scene, const BatchAxis& axis, const std::filesystem
       where.expected = "a key whose parent table is in the base scene";
       where.got = quote_for_message(axis.key);
       const std::string parent = join_key_path(axis.key_path, depth + 1);
-      throw Error(std::move(where),
-                  "the base scene '" + scene_file.string() +
-                      (node ? "' has '" + parent + "', but it is not a table"
-                            : "' has no table [" + parent + "]"));
+      throw Error(std::move(where), "the base scene '" + scene_file.string() +
+                                        (node ? "' has '" + parent + "', but it is not a table"
+                                              : "' has no table [" + parent + "]"));
     }
     table = child;
   }

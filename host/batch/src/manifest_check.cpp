@@ -100,10 +100,11 @@ void check_manifest_inputs(const BatchFile& batch, const std::vector<BatchItem>&
                 "manifest: results do not match the items");
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (items[i].index != i + 1 || items[i].settings.size() != batch.axes.size())
-      throw Error(ErrorContext{.file = batch.file.string(),
-                               .expected = "the items of expand(batch), in order",
-                               .got = "item " + items[i].id + " at position " + std::to_string(i + 1)},
-                  "manifest: items out of order or not of this batch");
+      throw Error(
+          ErrorContext{.file = batch.file.string(),
+                       .expected = "the items of expand(batch), in order",
+                       .got = "item " + items[i].id + " at position " + std::to_string(i + 1)},
+          "manifest: items out of order or not of this batch");
     check_item_result(results[i], items[i].id);
   }
 }

@@ -18,19 +18,19 @@ nlohmann::json manifest_json(const BatchFile& batch, const std::vector<BatchItem
   manifest["software"] = {{"name", "rview batch"},
                           {"version", build_info::version},
                           {"git_describe", build_info::git_describe}};
-  manifest["batch"] = {{"name", batch.name},
-                       {"file", batch.file.string()},
-                       {"scene", batch.scene_file.string()}};
+  manifest["batch"] = {
+      {"name", batch.name}, {"file", batch.file.string()}, {"scene", batch.scene_file.string()}};
 
   nlohmann::json axes = nlohmann::json::array();
   for (const auto& axis : batch.axes) {
     nlohmann::json values = nlohmann::json::array();
     for (std::size_t v = 0; v < axis.values.size(); ++v)
       values.push_back(detail::toml_to_json(*axis.values.get(v), batch.file.string(), axis.key));
-    axes.push_back({{"key", axis.key},
-                    {"label", axis.label},
-                    {"values", std::move(values)},
-                    {"names", axis.names.empty() ? nlohmann::json(nullptr) : nlohmann::json(axis.names)}});
+    axes.push_back(
+        {{"key", axis.key},
+         {"label", axis.label},
+         {"values", std::move(values)},
+         {"names", axis.names.empty() ? nlohmann::json(nullptr) : nlohmann::json(axis.names)}});
   }
   manifest["axes"] = std::move(axes);
 
@@ -41,10 +41,11 @@ nlohmann::json manifest_json(const BatchFile& batch, const std::vector<BatchItem
     const ItemResult& result = results[i];
     nlohmann::json settings = nlohmann::json::array();
     for (const auto& setting : item.settings)
-      settings.push_back({{"key", setting.key},
-                          {"label", setting.label},
-                          {"value", setting.value},
-                          {"name", setting.named ? nlohmann::json(setting.name) : nlohmann::json(nullptr)}});
+      settings.push_back(
+          {{"key", setting.key},
+           {"label", setting.label},
+           {"value", setting.value},
+           {"name", setting.named ? nlohmann::json(setting.name) : nlohmann::json(nullptr)}});
     entries.push_back({{"index", item.index},
                        {"id", item.id},
                        {"folder", item.folder},
@@ -63,10 +64,9 @@ nlohmann::json manifest_json(const BatchFile& batch, const std::vector<BatchItem
 void write_manifest(const std::filesystem::path& out_dir, const BatchFile& batch,
                     const std::vector<BatchItem>& items, const std::vector<ItemResult>& results) {
   // Both texts first: a bad result throws before either file is touched.
-  const std::string json =
-      manifest_json(batch, items, results)
-          .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
-      "\n";
+  const std::string json = manifest_json(batch, items, results)
+                               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+                           "\n";
   const std::string csv = manifest_csv(batch, items, results);
   std::error_code error;
   std::filesystem::create_directories(out_dir, error);

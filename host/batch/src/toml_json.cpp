@@ -39,13 +39,15 @@ nlohmann::json toml_to_json(const toml::node& node, const std::string& file,
       nlohmann::json array = nlohmann::json::array();
       const toml::array& elements = *node.as_array();
       for (std::size_t i = 0; i < elements.size(); ++i)
-        array.push_back(toml_to_json(*elements.get(i), file, field + "[" + std::to_string(i) + "]"));
+        array.push_back(
+            toml_to_json(*elements.get(i), file, field + "[" + std::to_string(i) + "]"));
       return array;
     }
     case toml::node_type::table: {
       nlohmann::json object = nlohmann::json::object();
       for (const auto& [key, value] : *node.as_table())
-        object[std::string(key.str())] = toml_to_json(value, file, field + "." + std::string(key.str()));
+        object[std::string(key.str())] =
+            toml_to_json(value, file, field + "." + std::string(key.str()));
       return object;
     }
     case toml::node_type::date:

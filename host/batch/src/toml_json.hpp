@@ -2,8 +2,8 @@
 // Private to rv_batch: TOML values as JSON, for the manifest and for comparing values.
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
+#include <nlohmann/json.hpp>
 
 #include "rv/core/error.hpp"
 

@@ -10,8 +10,9 @@
 namespace rv::brdf {
 
 GaussLegendreRule gauss_legendre_rule(int n) {
-  if (n < 1) throw Error({.field = "n", .expected = ">= 1", .got = std::to_string(n)},
-                         "Gauss–Legendre rule needs at least one node");
+  if (n < 1)
+    throw Error({.field = "n", .expected = ">= 1", .got = std::to_string(n)},
+                "Gauss–Legendre rule needs at least one node");
   GaussLegendreRule rule;
   const auto count = static_cast<std::size_t>(n);
   rule.nodes.resize(count);
@@ -35,7 +36,8 @@ GaussLegendreRule gauss_legendre_rule(int n) {
       derivative = nd * (x * pn - pn_1) / (x * x - 1.0);
       const double step = pn / derivative;
       x -= step;
-      if (std::abs(step) < 1e-16) break;
+      if (std::abs(step) < 1e-16)
+        break;
     }
     const double w = 2.0 / ((1.0 - x * x) * derivative * derivative);
     const auto lo = static_cast<std::size_t>(i);
@@ -45,7 +47,8 @@ GaussLegendreRule gauss_legendre_rule(int n) {
     rule.weights[lo] = w;
     rule.weights[hi] = w;
   }
-  if (n % 2 == 1) rule.nodes[count / 2] = 0.0;
+  if (n % 2 == 1)
+    rule.nodes[count / 2] = 0.0;
   return rule;
 }
 
@@ -78,7 +81,8 @@ Estimate qk15(const std::function<double(double)>& f, double a, double b) {
   auto value = [&](double x) {
     const double v = f(x);
     if (!std::isfinite(v)) {
-      throw Error({.field = "integrand", .expected = "a finite value",
+      throw Error({.field = "integrand",
+                   .expected = "a finite value",
                    .got = std::to_string(v) + " at x = " + std::to_string(x)},
                   "adaptive quadrature: integrand is not finite");
     }
@@ -91,7 +95,8 @@ Estimate qk15(const std::function<double(double)>& f, double a, double b) {
     const double dx = half * kXgk[j];
     const double sum = value(centre - dx) + value(centre + dx);
     kronrod += kWgk[j] * sum;
-    if (j % 2 == 1) gauss += kWg[j / 2] * sum;
+    if (j % 2 == 1)
+      gauss += kWg[j / 2] * sum;
   }
   return {kronrod * half, gauss * half};
 }
@@ -99,7 +104,8 @@ Estimate qk15(const std::function<double(double)>& f, double a, double b) {
 double adaptive(const std::function<double(double)>& f, double a, double b, double tolerance,
                 int depth, const AdaptiveOptions& options) {
   const Estimate e = qk15(f, a, b);
-  if (std::abs(e.kronrod - e.gauss) <= tolerance) return e.kronrod;
+  if (std::abs(e.kronrod - e.gauss) <= tolerance)
+    return e.kronrod;
   if (depth >= options.max_depth) {
     throw Error({.field = "integrand",
                  .expected = "convergence to " + std::to_string(tolerance),
@@ -116,12 +122,13 @@ double adaptive(const std::function<double(double)>& f, double a, double b, doub
 
 double integrate_adaptive(const std::function<double(double)>& f, double a, double b,
                           const AdaptiveOptions& options) {
-  if (a == b) return 0.0;
+  if (a == b)
+    return 0.0;
   // The tolerance is set from a first coarse estimate so that the relative target applies to
   // the whole integral, not to each piece.
   const Estimate first = qk15(f, a, b);
-  const double tolerance = std::max(options.absolute_tolerance,
-                                    options.relative_tolerance * std::abs(first.kronrod));
+  const double tolerance =
+      std::max(options.absolute_tolerance, options.relative_tolerance * std::abs(first.kronrod));
   return adaptive(f, a, b, tolerance, 0, options);
 }
 

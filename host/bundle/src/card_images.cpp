@@ -30,7 +30,8 @@ std::vector<CardImage> add_card_images(CaptureContext& capture, const fs::path& 
   const auto session = report.find("session");
   if (session == report.end() || !session->is_string() ||
       canonical_or_self(session->get<std::string>()) != canonical_or_self(capture.session_dir)) {
-    throw Error({.file = file, .field = "session",
+    throw Error({.file = file,
+                 .field = "session",
                  .expected = "the session " + capture.session_dir.string(),
                  .got = session != report.end() ? session->dump() : "nothing"},
                 "the ingest report is of another session: run rview ingest on this one");
@@ -44,28 +45,35 @@ std::vector<CardImage> add_card_images(CaptureContext& capture, const fs::path& 
   for (std::size_t i = 0; i < on_card->size(); ++i) {
     const nlohmann::json& entry = (*on_card)[i];
     const std::string field = "on_card[" + std::to_string(i) + "]";
-    if (!entry.is_object() || !entry.contains("capture_id") || !entry["capture_id"].is_number_integer() ||
-        !entry.contains("camera") || !entry["camera"].is_string() || !entry.contains("file") ||
-        !entry["file"].is_string()) {
+    if (!entry.is_object() || !entry.contains("capture_id") ||
+        !entry["capture_id"].is_number_integer() || !entry.contains("camera") ||
+        !entry["camera"].is_string() || !entry.contains("file") || !entry["file"].is_string()) {
       throw Error({.file = file, .field = field, .expected = "capture_id, camera and file"},
                   "bad ingest report");
     }
-    if (entry["capture_id"].get<std::int64_t>() != capture.capture_id) continue;
+    if (entry["capture_id"].get<std::int64_t>() != capture.capture_id)
+      continue;
     const std::string camera = entry["camera"].get<std::string>();
     const firmware::CameraConfig* config = nullptr;
     for (const auto& c : rig.cameras)
-      if (c.id == camera) config = &c;
+      if (c.id == camera)
+        config = &c;
     if (config == nullptr) {
-      throw Error({.file = file, .field = field + ".camera",
-                   .expected = "a camera of " + capture.rig_file.string(), .got = camera},
+      throw Error({.file = file,
+                   .field = field + ".camera",
+                   .expected = "a camera of " + capture.rig_file.string(),
+                   .got = camera},
                   "the ingest report names a camera the rig file lacks");
     }
     const std::string role(firmware::to_string(config->role));
-    if (capture.images_by_role.count(role)) continue;  // the tethered download stands
+    if (capture.images_by_role.count(role))
+      continue;  // the tethered download stands
     const fs::path image = entry["file"].get<std::string>();
     if (!fs::is_regular_file(image)) {
-      throw Error({.file = file, .field = field + ".file",
-                   .expected = "the card file (is the card mounted?)", .got = image.string()},
+      throw Error({.file = file,
+                   .field = field + ".file",
+                   .expected = "the card file (is the card mounted?)",
+                   .got = image.string()},
                   "card image not found");
     }
     capture.images_by_role[role] = image;

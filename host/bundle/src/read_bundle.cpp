@@ -103,22 +103,26 @@ BundleSummary read_bundle(const fs::path& dir, image::RadianceImage* sky_map, Sk
     sphere::check_sphere_map(map, s.sky.string());
     sky_bands = map.band_names();
   } else {
-    for (const auto& band : image::read_exr_header(s.sky).bands) sky_bands.push_back(band.name);
+    for (const auto& band : image::read_exr_header(s.sky).bands)
+      sky_bands.push_back(band.name);
   }
   if (sky_bands != s.bands)
-    throw Error({.file = s.sky.string(), .field = "bands", .expected = "the bands bundle.json lists"},
-                "sky map and bundle disagree");
+    throw Error(
+        {.file = s.sky.string(), .field = "bands", .expected = "the bands bundle.json lists"},
+        "sky map and bundle disagree");
   if (const auto at_range = files.optional_object("at_range")) {
     s.at_range = dir / at_range->string("image");
     s.at_range_camera = dir / at_range->string("camera");
     for (const fs::path& p : {s.at_range, s.at_range_camera})
       if (!fs::is_regular_file(p))
-        throw Error({.file = p.string(), .field = "files.at_range", .expected = "a file of the bundle"},
-                    "bundle file missing");
+        throw Error(
+            {.file = p.string(), .field = "files.at_range", .expected = "a file of the bundle"},
+            "bundle file missing");
   }
   horizontal_irradiance(j, s);
   s.filled_sun = filled_sun_disk(j, s.bands);
-  if (sky_map != nullptr) *sky_map = std::move(map);
+  if (sky_map != nullptr)
+    *sky_map = std::move(map);
   return s;
 }
 

@@ -21,6 +21,7 @@ nlohmann::json sun_profile(const image::RadianceImage& sphere, const Vec3& sun_e
                            const nlohmann::json& aureole_report);
 
 // Writes DIR/sun-fit.json, .csv and .png atomically; returns the file names written.
-std::vector<std::string> write_sun_profile(const std::filesystem::path& dir, const nlohmann::json& profile);
+std::vector<std::string> write_sun_profile(const std::filesystem::path& dir,
+                                           const nlohmann::json& profile);
 
 }  // namespace rv::bundle

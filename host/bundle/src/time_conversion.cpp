@@ -29,8 +29,8 @@ sun::CivilTime civil_utc_from_ns(std::int64_t utc_ns) {
 }
 
 std::string format_utc(const sun::CivilTime& t) {
-  return fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:06.3f}Z", t.year, t.month, t.day, t.hour, t.minute,
-                     t.second);
+  return fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:06.3f}Z", t.year, t.month, t.day, t.hour,
+                     t.minute, t.second);
 }
 
 }  // namespace rv::bundle

@@ -18,7 +18,8 @@ BandNoise band_noise(const JsonReader& bands, const char* band) {
               .shot_dn_per_e = b.number("shot_dn_per_e"),
               .read_variance_dn2 = b.number("read_variance_dn2"),
               .prnu_rel = b.number("prnu_rel")};
-  if (!(n.signal_dn_per_radiance > 0) || n.shot_dn_per_e < 0 || n.read_variance_dn2 < 0 || n.prnu_rel < 0)
+  if (!(n.signal_dn_per_radiance > 0) || n.shot_dn_per_e < 0 || n.read_variance_dn2 < 0 ||
+      n.prnu_rel < 0)
     b.bad("", "signal_dn_per_radiance > 0 and non-negative noise terms");
   return n;
 }
@@ -36,10 +37,13 @@ Vec3 optical_axis(const CameraPointing& p) {
   return {std::sin(az) * std::cos(dep), std::cos(az) * std::cos(dep), -std::sin(dep)};
 }
 
-AtRangeView AtRangeView::load(const fs::path& image_file, const fs::path& camera_file, const CameraPointing& pointing) {
+AtRangeView AtRangeView::load(const fs::path& image_file, const fs::path& camera_file,
+                              const CameraPointing& pointing) {
   if (image_file.empty() || camera_file.empty())
-    throw Error({.field = "files.at_range", .expected = "an at-range image and camera in the bundle"},
-                "the bundle left the at-range frame out (no [range] calibration, or no at-range image): nothing to insert into");
+    throw Error(
+        {.field = "files.at_range", .expected = "an at-range image and camera in the bundle"},
+        "the bundle left the at-range frame out (no [range] calibration, or no at-range image): "
+        "nothing to insert into");
   AtRangeView v;
   v.image_file_ = image_file;
   v.camera_file_ = camera_file;
@@ -48,9 +52,12 @@ AtRangeView AtRangeView::load(const fs::path& image_file, const fs::path& camera
   const image::RadianceImage raw = image::read_exr(image_file);
   for (const char* band : {"R", "G1", "G2", "B"})
     if (!raw.has_band(band))
-      throw Error({.file = image_file.string(), .field = band, .expected = "bands R, G1, G2, B (rview bundle's at-range.exr)"},
+      throw Error({.file = image_file.string(),
+                   .field = band,
+                   .expected = "bands R, G1, G2, B (rview bundle's at-range.exr)"},
                   "not an at-range frame");
-  v.photo_ = image::RadianceImage(raw.width(), raw.height(), {{.name = "R"}, {.name = "G"}, {.name = "B"}});
+  v.photo_ = image::RadianceImage(raw.width(), raw.height(),
+                                  {{.name = "R"}, {.name = "G"}, {.name = "B"}});
   const auto& r = raw.plane("R");
   const auto& g1 = raw.plane("G1");
   const auto& g2 = raw.plane("G2");
@@ -70,7 +77,8 @@ AtRangeView AtRangeView::load(const fs::path& image_file, const fs::path& camera
     cam.bad("width_px", "width_px and height_px > 0");
   // The model is in full-resolution photosites with pixel centres at integers (OpenCV); the
   // image has one pixel per 2 × 2 block: x_image = (x_photosite + 0.5) · scale.
-  const double sx = static_cast<double>(raw.width()) / full_width, sy = static_cast<double>(raw.height()) / full_height;
+  const double sx = static_cast<double>(raw.width()) / full_width,
+               sy = static_cast<double>(raw.height()) / full_height;
   v.intrinsics_ = {.fx_px = cam.number("fx_px") * sx,
                    .fy_px = cam.number("fy_px") * sy,
                    .cx_px = (cam.number("cx_px") + 0.5) * sx,

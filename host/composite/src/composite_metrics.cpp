@@ -31,8 +31,9 @@ ContrastRegions contrast_regions(const std::vector<float>& coverage, std::size_t
   return r;
 }
 
-nlohmann::json composite_metrics(const image::RadianceImage& image, const std::vector<float>& coverage,
-                                 double px_per_deg, double range_m) {
+nlohmann::json composite_metrics(const image::RadianceImage& image,
+                                 const std::vector<float>& coverage, double px_per_deg,
+                                 double range_m) {
   const std::size_t w = image.width(), h = image.height();
   double area_px = 0;
   for (const float a : coverage)
@@ -62,10 +63,11 @@ nlohmann::json composite_metrics(const image::RadianceImage& image, const std::v
     const double nv = static_cast<double>(regions.vehicle.size()),
                  nb = static_cast<double>(regions.background.size());
     const double lv = nv > 0 ? sv / nv : 0, lb = nb > 0 ? sb / nb : 0;
-    contrast[image.bands()[b].name] = {{"vehicle_mean", lv},
-                                       {"background_mean", lb},
-                                       {"weber_contrast", lb > 0 ? nlohmann::json((lv - lb) / lb) : nlohmann::json(nullptr)},
-                                       {"background_pixels", nb}};
+    contrast[image.bands()[b].name] = {
+        {"vehicle_mean", lv},
+        {"background_mean", lb},
+        {"weber_contrast", lb > 0 ? nlohmann::json((lv - lb) / lb) : nlohmann::json(nullptr)},
+        {"background_pixels", nb}};
   }
   j["contrast"] = contrast;
   return j;

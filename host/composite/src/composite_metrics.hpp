@@ -24,7 +24,8 @@ ContrastRegions contrast_regions(const std::vector<float>& coverage, std::size_t
 
 // Contrast C = (L_vehicle − L_background) / L_background (Weber), the means over the regions
 // above.
-nlohmann::json composite_metrics(const image::RadianceImage& image, const std::vector<float>& coverage,
-                                 double px_per_deg, double range_m);
+nlohmann::json composite_metrics(const image::RadianceImage& image,
+                                 const std::vector<float>& coverage, double px_per_deg,
+                                 double range_m);
 
 }  // namespace rv::composite

@@ -41,13 +41,14 @@ struct ShadowStage {
 // away from the sun and by three heights all round (blocked sky falls off as (h/d)², under
 // 1 % beyond that), on the eye grid.
 ShadowStage physical_shadow_stage(const render::CompositeSpec& spec, const AtRangeView& view,
-                                  const render::PinholeCamera& eye, const EyeGrid& grid, const Placement& placement,
-                                  const geometry::RayScene& vehicle, const render::EnvironmentLight& field,
+                                  const render::PinholeCamera& eye, const EyeGrid& grid,
+                                  const Placement& placement, const geometry::RayScene& vehicle,
+                                  const render::EnvironmentLight& field,
                                   const std::optional<render::SunDisk>& sun, const Vec3& bounds_lo,
                                   const Vec3& bounds_hi, unsigned threads);
 
 struct EmpiricalShadow {
-  std::vector<double> ratio{};  // per band
+  std::vector<double> ratio{};        // per band
   std::vector<double> ratio_sigma{};  // per band: from the patches' standard errors
   nlohmann::json json = nlohmann::json::object();
 };

@@ -10,7 +10,8 @@
 namespace rv::composite {
 namespace {
 
-Placement on_terrain(const AtRangeView& view, double azimuth_deg, double ground_range_m, double depression_m) {
+Placement on_terrain(const AtRangeView& view, double azimuth_deg, double ground_range_m,
+                     double depression_m) {
   Placement p;
   p.azimuth_deg = std::fmod(azimuth_deg + 360.0, 360.0);
   p.ground_range_m = ground_range_m;
@@ -34,11 +35,13 @@ nlohmann::json Placement::to_json() const {
   return j;
 }
 
-Placement place_at_pixel(const AtRangeView& view, double x, double y, double range_m, double depression_m) {
-  if (!(x >= 0 && y >= 0 && x < static_cast<double>(view.width()) && y < static_cast<double>(view.height())))
+Placement place_at_pixel(const AtRangeView& view, double x, double y, double range_m,
+                         double depression_m) {
+  if (!(x >= 0 && y >= 0 && x < static_cast<double>(view.width()) &&
+        y < static_cast<double>(view.height())))
     throw Error({.field = "composite.pixel",
-                 .expected = "a pixel inside the at-range frame (" + std::to_string(view.width()) + " × " +
-                             std::to_string(view.height()) + ")",
+                 .expected = "a pixel inside the at-range frame (" + std::to_string(view.width()) +
+                             " × " + std::to_string(view.height()) + ")",
                  .got = "[" + std::to_string(x) + ", " + std::to_string(y) + "]"},
                 "the vehicle's pixel is outside the photograph");
   if (!(range_m > 0) || !std::isfinite(range_m))
@@ -49,16 +52,21 @@ Placement place_at_pixel(const AtRangeView& view, double x, double y, double ran
   p.detail["pixel"] = {x, y};
   // Where that pixel's own ray meets the terrain: a pixel on the terrain at the given range
   // agrees with it; a large difference means the pixel or the range is not what was meant.
-  if (d.z < 0) p.detail["pixel_ray_ground_range_m"] = view.pointing().height_m / -d.z * std::hypot(d.x, d.y);
-  else p.detail["pixel_ray_ground_range_m"] = nullptr;
+  if (d.z < 0)
+    p.detail["pixel_ray_ground_range_m"] = view.pointing().height_m / -d.z * std::hypot(d.x, d.y);
+  else
+    p.detail["pixel_ray_ground_range_m"] = nullptr;
   return p;
 }
 
-Placement place_geographic(const AtRangeView& view, double rig_latitude_deg, double rig_longitude_deg,
-                           double latitude_deg, double longitude_deg, double depression_m) {
-  const auto g = firmware::geodesy::geodesic_inverse(rig_latitude_deg, rig_longitude_deg, latitude_deg, longitude_deg);
+Placement place_geographic(const AtRangeView& view, double rig_latitude_deg,
+                           double rig_longitude_deg, double latitude_deg, double longitude_deg,
+                           double depression_m) {
+  const auto g = firmware::geodesy::geodesic_inverse(rig_latitude_deg, rig_longitude_deg,
+                                                     latitude_deg, longitude_deg);
   if (!(g.distance_m > 1.0))
-    throw Error({.field = "composite.latitude_deg", .expected = "a place at least 1 m from the rig",
+    throw Error({.field = "composite.latitude_deg",
+                 .expected = "a place at least 1 m from the rig",
                  .got = std::to_string(g.distance_m) + " m"},
                 "the vehicle stands on the rig");
   Placement p = on_terrain(view, g.forward_azimuth_deg, g.distance_m, depression_m);

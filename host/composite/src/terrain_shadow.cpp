@@ -20,7 +20,8 @@ constexpr double kPi = std::numbers::pi;
 // stratified grid stays stratified on the disk.
 std::pair<double, double> concentric_disk(double u1, double u2) {
   const double a = 2 * u1 - 1, b = 2 * u2 - 1;
-  if (a == 0 && b == 0) return {0, 0};
+  if (a == 0 && b == 0)
+    return {0, 0};
   double r, phi;
   if (std::abs(a) > std::abs(b)) {
     r = a;
@@ -33,34 +34,42 @@ std::pair<double, double> concentric_disk(double u1, double u2) {
 }
 
 std::size_t grid_side(std::size_t samples) {
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(samples)))));
+  return std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(samples)))));
 }
 }  // namespace
 
-TerrainShadow::TerrainShadow(const geometry::RayScene& occluder, const render::EnvironmentLight& sky,
-                             const std::optional<render::SunDisk>& sun, std::size_t sky_samples, std::size_t sun_samples)
+TerrainShadow::TerrainShadow(const geometry::RayScene& occluder,
+                             const render::EnvironmentLight& sky,
+                             const std::optional<render::SunDisk>& sun, std::size_t sky_samples,
+                             std::size_t sun_samples)
     : occluder_(&occluder) {
   const std::size_t bands = sky.band_count();
-  if (sky_samples == 0 || sun_samples == 0) throw Error("terrain shadow: at least one sky and one sun sample");
+  if (sky_samples == 0 || sun_samples == 0)
+    throw Error("terrain shadow: at least one sky and one sun sample");
   // E_sky on the open, level terrain: exact over the map's pixels.
   unshadowed_.assign(bands, 0.0);
   render::ExactIrradiance exact(sky);
   exact.irradiance({0, 0, 1}, unshadowed_);
   sun_.assign(bands, 0.0);
   if (sun && sun->direction_enu.z > 0) {
-    if (sun->radiance.size() != bands) throw Error("terrain shadow: the sun's bands are not the sky's");
-    for (std::size_t b = 0; b < bands; ++b) sun_[b] = sun->radiance[b] * sun->solid_angle_sr() * sun->direction_enu.z;
+    if (sun->radiance.size() != bands)
+      throw Error("terrain shadow: the sun's bands are not the sky's");
+    for (std::size_t b = 0; b < bands; ++b)
+      sun_[b] = sun->radiance[b] * sun->solid_angle_sr() * sun->direction_enu.z;
     // Points on the disk: a stratified square mapped concentrically, tilted by the radius.
     const render::Frame frame = render::Frame::around(sun->direction_enu);
     const std::size_t n = grid_side(sun_samples);
     const double tan_r = std::tan(sun->angular_radius_rad);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j) {
-        const auto [dx, dy] = concentric_disk((static_cast<double>(i) + 0.5) / double(n), (static_cast<double>(j) + 0.5) / double(n));
+        const auto [dx, dy] = concentric_disk((static_cast<double>(i) + 0.5) / double(n),
+                                              (static_cast<double>(j) + 0.5) / double(n));
         sun_points_.push_back(normalized(frame.to_world({dx * tan_r, dy * tan_r, 1.0})));
       }
   }
-  for (std::size_t b = 0; b < bands; ++b) unshadowed_[b] += sun_[b];
+  for (std::size_t b = 0; b < bands; ++b)
+    unshadowed_[b] += sun_[b];
   // Sky directions: a jittered n × n grid of the map's importance sampling, fixed (seeded).
   const std::size_t n = grid_side(sky_samples);
   const double count = static_cast<double>(n * n);
@@ -71,16 +80,19 @@ TerrainShadow::TerrainShadow(const geometry::RayScene& occluder, const render::E
       const double u1 = (static_cast<double>(i) + random.uniform()) / double(n);
       const double u2 = (static_cast<double>(j) + random.uniform()) / double(n);
       const render::EnvironmentLight::Sample s = sky.sample(u1, u2);
-      if (!(s.pdf_sr > 0) || !(s.direction.z > 0)) continue;  // the ground half lights nothing here
+      if (!(s.pdf_sr > 0) || !(s.direction.z > 0))
+        continue;  // the ground half lights nothing here
       sky.radiance(s.direction, value);
       Direction d{s.direction, std::vector<double>(bands)};
-      for (std::size_t b = 0; b < bands; ++b) d.weight[b] = value[b] * s.direction.z / (s.pdf_sr * count);
+      for (std::size_t b = 0; b < bands; ++b)
+        d.weight[b] = value[b] * s.direction.z / (s.pdf_sr * count);
       sky_.push_back(std::move(d));
     }
   for (std::size_t b = 0; b < bands; ++b)
     if (!(unshadowed_[b] > 0) || !std::isfinite(unshadowed_[b]))
-      throw Error({.field = "band " + std::to_string(b), .expected = "a lit terrain (irradiance > 0)"},
-                  "terrain shadow: the field lights nothing from above");
+      throw Error(
+          {.field = "band " + std::to_string(b), .expected = "a lit terrain (irradiance > 0)"},
+          "terrain shadow: the field lights nothing from above");
 }
 
 void TerrainShadow::ratio(const Vec3& p, std::span<double> out, double& sun_visible) const {
@@ -89,10 +101,12 @@ void TerrainShadow::ratio(const Vec3& p, std::span<double> out, double& sun_visi
   const Vec3 origin = p + Vec3{0, 0, 1e-4};
   for (const Direction& d : sky_)
     if (occluder_->occluded(origin, d.d, 0.0, kFar))
-      for (std::size_t b = 0; b < out.size(); ++b) blocked[b] += d.weight[b];
+      for (std::size_t b = 0; b < out.size(); ++b)
+        blocked[b] += d.weight[b];
   std::size_t visible = 0;
   for (const Vec3& s : sun_points_)
-    if (!occluder_->occluded(origin, s, 0.0, kFar)) ++visible;
+    if (!occluder_->occluded(origin, s, 0.0, kFar))
+      ++visible;
   sun_visible = sun_points_.empty() ? 1.0 : double(visible) / double(sun_points_.size());
   for (std::size_t b = 0; b < out.size(); ++b) {
     blocked[b] += sun_[b] * (1.0 - sun_visible);
@@ -115,9 +129,9 @@ std::vector<double> TerrainShadow::sky_estimate_sigma() const {
   return sigma;
 }
 
-ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamera& camera, double terrain_z_m,
-                         std::size_t x0, std::size_t y0, std::size_t width, std::size_t height, unsigned threads,
-                         std::size_t rows_per_pixel) {
+ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamera& camera,
+                         double terrain_z_m, std::size_t x0, std::size_t y0, std::size_t width,
+                         std::size_t height, unsigned threads, std::size_t rows_per_pixel) {
   const std::size_t rays = std::max<std::size_t>(1, rows_per_pixel);
   ShadowField f{.x0 = x0, .y0 = y0, .width = width, .height = height};
   const std::size_t bands = shadow.band_count();
@@ -153,13 +167,16 @@ ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamer
   f.umbra_mean.assign(bands, 0.0);
   for (std::size_t i = 0; i < width * height; ++i) {
     const bool umbra = f.sun_visible[i] == 0.0f;
-    if (umbra) ++f.umbra_points;
+    if (umbra)
+      ++f.umbra_points;
     for (std::size_t b = 0; b < bands; ++b) {
       f.minimum[b] = std::min(f.minimum[b], double(f.ratio[b][i]));
-      if (umbra) f.umbra_mean[b] += double(f.ratio[b][i]);
+      if (umbra)
+        f.umbra_mean[b] += double(f.ratio[b][i]);
     }
   }
-  for (auto& m : f.umbra_mean) m = f.umbra_points > 0 ? m / double(f.umbra_points) : 1.0;
+  for (auto& m : f.umbra_mean)
+    m = f.umbra_points > 0 ? m / double(f.umbra_points) : 1.0;
   return f;
 }
 

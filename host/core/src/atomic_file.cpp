@@ -17,11 +17,13 @@ std::atomic<unsigned> temp_counter{0};
 
 void fsync_path(const std::filesystem::path& path, int open_flags) {
   const int fd = ::open(path.c_str(), open_flags | O_CLOEXEC);
-  if (fd < 0) throw_system_error(errno, "cannot open '" + path.string() + "' to flush it");
+  if (fd < 0)
+    throw_system_error(errno, "cannot open '" + path.string() + "' to flush it");
   const int rc = ::fsync(fd);
   const int saved = errno;
   ::close(fd);
-  if (rc != 0) throw_system_error(saved, "cannot flush '" + path.string() + "' to disk");
+  if (rc != 0)
+    throw_system_error(saved, "cannot flush '" + path.string() + "' to disk");
 }
 
 }  // namespace
@@ -58,27 +60,30 @@ void AtomicFile::commit() {
     throw_system_error(errno, "cannot move finished output onto '" + destination_.string() + "'");
   }
   committed_ = true;
-  const auto dir = destination_.parent_path().empty() ? std::filesystem::path(".")
-                                                      : destination_.parent_path();
+  const auto dir =
+      destination_.parent_path().empty() ? std::filesystem::path(".") : destination_.parent_path();
   fsync_path(dir, O_RDONLY | O_DIRECTORY);
 }
 
 void write_file_atomically(const std::filesystem::path& destination, std::string_view bytes) {
   AtomicFile file(destination);
   const int fd = ::open(file.temp_path().c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw_system_error(errno, "cannot create '" + file.temp_path().string() + "'");
+  if (fd < 0)
+    throw_system_error(errno, "cannot create '" + file.temp_path().string() + "'");
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
     if (n < 0) {
-      if (errno == EINTR) continue;
+      if (errno == EINTR)
+        continue;
       const int saved = errno;
       ::close(fd);
       throw_system_error(saved, "cannot write '" + destination.string() + "'");
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::close(fd) != 0) throw_system_error(errno, "cannot write '" + destination.string() + "'");
+  if (::close(fd) != 0)
+    throw_system_error(errno, "cannot write '" + destination.string() + "'");
   file.commit();
 }
 

@@ -17,7 +17,8 @@ std::filesystem::path data_directory() {
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     const auto installed = exe.parent_path().parent_path() / "share" / "renderview";
-    if (std::filesystem::is_directory(installed, ec)) return installed;
+    if (std::filesystem::is_directory(installed, ec))
+      return installed;
   }
   return std::filesystem::path(build_info::source_data_dir);
 }

@@ -10,16 +10,19 @@ std::string format_error(const ErrorContext& context, const std::string& descrip
     out += context.file;
     if (context.line) {
       out += ":" + std::to_string(*context.line);
-      if (context.column) out += ":" + std::to_string(*context.column);
+      if (context.column)
+        out += ":" + std::to_string(*context.column);
     }
     out += ": ";
   }
-  if (!context.field.empty()) out += "field '" + context.field + "': ";
+  if (!context.field.empty())
+    out += "field '" + context.field + "': ";
   out += description;
   if (!context.expected.empty()) {
     out += (description.empty() ? "" : ": ");
     out += "expected " + context.expected;
-    if (!context.got.empty()) out += ", got " + context.got;
+    if (!context.got.empty())
+      out += ", got " + context.got;
   } else if (!context.got.empty()) {
     out += " (got " + context.got + ")";
   }

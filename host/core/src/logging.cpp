@@ -13,7 +13,7 @@ void init_logging(std::string_view level) {
   const auto parsed = spdlog::level::from_str(std::string(level));
   // spdlog maps unknown names to "off"; only accept "off" when it was asked for.
   if (parsed == spdlog::level::off && level != "off") {
-    throw Error({.field = "--log-level",
+    throw Error({.field = "log_level",
                  .expected = "one of trace, debug, info, warn, error, critical, off",
                  .got = "'" + std::string(level) + "'"},
                 "unknown log level");

@@ -8,7 +8,8 @@ namespace rv {
 
 std::string_view trim(std::string_view text) noexcept {
   const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) return {};
+  if (first == std::string_view::npos)
+    return {};
   const auto last = text.find_last_not_of(" \t\r\n");
   return text.substr(first, last - first + 1);
 }
@@ -19,7 +20,8 @@ double parse_finite_double(std::string_view text, ErrorContext context) {
   const char* begin = body.data();
   const char* end = body.data() + body.size();
   // from_chars rejects a leading '+'; accept it as people write it.
-  if (begin != end && *begin == '+') ++begin;
+  if (begin != end && *begin == '+')
+    ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   context.got = "'" + std::string(text) + "'";
   if (body.empty() || ec != std::errc() || ptr != end) {
@@ -41,7 +43,8 @@ std::vector<double> parse_double_list(std::string_view text, std::size_t count,
     const auto comma = text.find(',', start);
     const auto item = text.substr(start, comma == std::string_view::npos ? comma : comma - start);
     values.push_back(parse_finite_double(item, context));
-    if (comma == std::string_view::npos) break;
+    if (comma == std::string_view::npos)
+      break;
     start = comma + 1;
   }
   if (values.size() != count) {

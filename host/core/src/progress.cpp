@@ -15,7 +15,8 @@ ProgressReporter::ProgressReporter(std::string label, std::size_t total, std::FI
       last_draw_(start_) {}
 
 ProgressReporter::~ProgressReporter() {
-  if (!finished_) finish();
+  if (!finished_)
+    finish();
 }
 
 void ProgressReporter::update(std::size_t done) {
@@ -31,14 +32,17 @@ void ProgressReporter::finish() {
   finished_ = true;
   done_ = total_;
   draw();
-  if (visible_) std::fputc('\n', stream_);
+  if (visible_)
+    std::fputc('\n', stream_);
 }
 
 void ProgressReporter::draw() {
-  if (!visible_) return;
+  if (!visible_)
+    return;
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
+  const double fraction =
+      total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
   std::fprintf(stream_, "\r%s: %zu/%zu (%3.0f%%) %.1f s", label_.c_str(), done_, total_,
                100.0 * fraction, elapsed_s);
   std::fflush(stream_);

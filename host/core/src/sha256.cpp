@@ -7,8 +7,13 @@
 
 namespace rv {
 
+// Owns the OpenSSL context: freed with it, whichever Sha256 holds it last.
 struct Sha256::Context {
   EVP_MD_CTX* ctx = nullptr;
+  Context() = default;
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  ~Context() { EVP_MD_CTX_free(ctx); }
 };
 
 namespace {
@@ -51,10 +56,9 @@ Sha256& Sha256::operator=(const Sha256& other) {
   return *this;
 }
 
-Sha256::~Sha256() {
-  if (context_)
-    EVP_MD_CTX_free(context_->ctx);
-}
+Sha256::Sha256(Sha256&&) noexcept = default;
+Sha256& Sha256::operator=(Sha256&&) noexcept = default;
+Sha256::~Sha256() = default;
 
 void Sha256::update(const void* data, std::size_t size) noexcept {
   if (size > 0 && EVP_DigestUpdate(context_->ctx, data, size) != 1)

@@ -260,21 +260,25 @@ struct NearMiss {
   std::string path;
   toml::source_position position;
 };
-void find_near_miss(const TomlDocument& document, const toml::table& table, const TomlTableState* state,
-                    const std::string& prefix, std::string_view missing_path, std::optional<NearMiss>& best,
+void find_near_miss(const TomlDocument& document, const toml::table& table,
+                    const TomlTableState* state, const std::string& prefix,
+                    std::string_view missing_path, std::optional<NearMiss>& best,
                     std::size_t& best_distance) {
   for (const auto& [key, node] : in_source_order(table)) {
-    const std::string path = prefix.empty() ? std::string(key->str()) : prefix + "." + std::string(key->str());
+    const std::string path =
+        prefix.empty() ? std::string(key->str()) : prefix + "." + std::string(key->str());
     const bool known = state != nullptr && state->is_known(key->str());
     if (!known && path != missing_path) {
       const std::size_t distance = edit_distance(path, missing_path);
-      if (distance < best_distance && distance < std::max<std::size_t>(missing_path.size() / 2, 1)) {
+      if (distance < best_distance &&
+          distance < std::max<std::size_t>(missing_path.size() / 2, 1)) {
         best = NearMiss{path, key->source().begin};
         best_distance = distance;
       }
     }
     if (const auto* child = node->as_table())
-      find_near_miss(document, *child, document.find_state(*child), path, missing_path, best, best_distance);
+      find_near_miss(document, *child, document.find_state(*child), path, missing_path, best,
+                     best_distance);
   }
 }
 
@@ -299,9 +303,11 @@ void find_near_miss(const TomlDocument& document, const toml::table& table, cons
   }
   std::optional<NearMiss> near;
   std::size_t distance = 3;
-  find_near_miss(document, document.root, document.find_state(document.root), "", where.field, near, distance);
+  find_near_miss(document, document.root, document.find_state(document.root), "", where.field, near,
+                 distance);
   if (near) {
-    ErrorContext at = context_at(file, toml::source_region{near->position, near->position, {}}, near->path);
+    ErrorContext at =
+        context_at(file, toml::source_region{near->position, near->position, {}}, near->path);
     at.expected = "[" + where.field + "] (" + description + ")";
     throw Error(std::move(at), "unknown key (did you mean '" + where.field + "'?)");
   }

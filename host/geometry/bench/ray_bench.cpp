@@ -27,7 +27,8 @@ struct Fixture {
   std::unique_ptr<rv::geometry::RayScene> scene;
   std::vector<Ray> rays;
   Fixture() {
-    mesh = rv::geometry::make_tank_model({.subdivisions = rv::geometry::tank_subdivisions_for(1'000'000)});
+    mesh = rv::geometry::make_tank_model(
+        {.subdivisions = rv::geometry::tank_subdivisions_for(1'000'000)});
     scene = std::make_unique<rv::geometry::RayScene>(mesh);
     const rv::geometry::Bounds b = scene->bounds_m();
     const rv::Vec3 centre = (b.lower_m + b.upper_m) * 0.5;
@@ -61,7 +62,8 @@ void BM_ClosestHit(benchmark::State& state) {
     benchmark::DoNotOptimize(h);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
-  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+  state.counters["hit_fraction"] =
+      static_cast<double>(hits) / static_cast<double>(state.iterations());
   state.counters["triangles"] = static_cast<double>(f.mesh.triangle_count());
 }
 
@@ -75,14 +77,15 @@ void BM_Occluded(benchmark::State& state) {
     benchmark::DoNotOptimize(o);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
-  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+  state.counters["hit_fraction"] =
+      static_cast<double>(hits) / static_cast<double>(state.iterations());
 }
 
 // Generating the ~1M-triangle tank and building its high-quality BVH (Embree uses every
 // core it is given for the build, so this one is not per core).
 void BM_BuildScene(benchmark::State& state) {
-  const rv::geometry::Mesh mesh =
-      rv::geometry::make_tank_model({.subdivisions = rv::geometry::tank_subdivisions_for(1'000'000)});
+  const rv::geometry::Mesh mesh = rv::geometry::make_tank_model(
+      {.subdivisions = rv::geometry::tank_subdivisions_for(1'000'000)});
   for (auto _ : state) {
     const rv::geometry::RayScene scene(mesh);
     benchmark::DoNotOptimize(scene.degenerate_triangle_count());

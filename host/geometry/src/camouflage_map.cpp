@@ -21,7 +21,9 @@ namespace {
 
 // Uniform in [0, 1) from the engine's bits (std::uniform_real_distribution is not
 // reproducible across standard libraries; the mt19937_64 sequence is fixed by the standard).
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 std::vector<double> blob_field(std::size_t size, std::mt19937_64& rng) {
   constexpr int kBlobs = 14;
@@ -42,7 +44,8 @@ std::vector<double> blob_field(std::size_t size, std::mt19937_64& rng) {
       gy[i] = std::exp(-0.5 * dy * dy / (sigma * sigma));
     }
     for (std::size_t r = 0; r < size; ++r)
-      for (std::size_t c = 0; c < size; ++c) field[r * size + c] += weight * gy[r] * gx[c];
+      for (std::size_t c = 0; c < size; ++c)
+        field[r * size + c] += weight * gy[r] * gx[c];
   }
   return field;
 }
@@ -57,8 +60,10 @@ double quantile(std::vector<double> values, double q) {
 
 CoatingMap make_camouflage_map(std::size_t size_px, std::uint64_t seed) {
   if (size_px < 4 || size_px > 8192)
-    throw rv::Error(rv::ErrorContext{.field = "size_px", .expected = "4 .. 8192", .got = std::to_string(size_px)},
-                    "camouflage map size out of range");
+    throw rv::Error(
+        rv::ErrorContext{
+            .field = "size_px", .expected = "4 .. 8192", .got = std::to_string(size_px)},
+        "camouflage map size out of range");
   std::mt19937_64 rng(seed);
   const std::vector<double> f = blob_field(size_px, rng);
   const std::vector<double> g = blob_field(size_px, rng);

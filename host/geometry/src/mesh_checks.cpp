@@ -23,8 +23,8 @@ rv::Vec3 position(const Mesh& mesh, std::uint32_t i) {
 [[noreturn]] void fail(const std::string& source, const std::string& field,
                        const std::string& expected, const std::string& got,
                        const std::string& what) {
-  throw rv::Error(rv::ErrorContext{.file = source, .field = field, .expected = expected, .got = got},
-                  what);
+  throw rv::Error(
+      rv::ErrorContext{.file = source, .field = field, .expected = expected, .got = got}, what);
 }
 
 }  // namespace
@@ -39,7 +39,8 @@ void validate_mesh(const Mesh& mesh, const std::string& source) {
              std::to_string(c), "non-finite vertex coordinate");
   if (!mesh.texcoords.empty() && mesh.texcoords.size() != mesh.positions_m.size())
     fail(source, "texcoords", std::to_string(mesh.positions_m.size()) + " (one per vertex) or none",
-         std::to_string(mesh.texcoords.size()), "texture coordinate count differs from vertex count");
+         std::to_string(mesh.texcoords.size()),
+         "texture coordinate count differs from vertex count");
   for (std::size_t i = 0; i < mesh.texcoords.size(); ++i)
     for (const float c : mesh.texcoords[i])
       if (!std::isfinite(c))
@@ -53,7 +54,8 @@ void validate_mesh(const Mesh& mesh, const std::string& source) {
              std::to_string(k), "vertex index out of range");
   if (mesh.triangle_material.size() != mesh.triangles.size())
     fail(source, "triangle_material", std::to_string(mesh.triangles.size()) + " (one per triangle)",
-         std::to_string(mesh.triangle_material.size()), "material list does not match the triangles");
+         std::to_string(mesh.triangle_material.size()),
+         "material list does not match the triangles");
   for (std::size_t t = 0; t < mesh.triangle_material.size(); ++t)
     if (mesh.triangle_material[t] >= mesh.materials.size())
       fail(source, "triangle " + std::to_string(t),
@@ -72,7 +74,8 @@ double signed_volume_m3(const Mesh& mesh) {
   long double sum = 0;
   for (const auto& t : mesh.triangles) {
     const rv::Vec3 p0 = position(mesh, t[0]);
-    sum += static_cast<long double>(rv::dot(p0, rv::cross(position(mesh, t[1]), position(mesh, t[2]))));
+    sum += static_cast<long double>(
+        rv::dot(p0, rv::cross(position(mesh, t[1]), position(mesh, t[2]))));
   }
   return static_cast<double>(sum / 6.0L);
 }
@@ -111,9 +114,8 @@ EdgeReport edge_report(const Mesh& mesh) {
       const std::uint32_t b = weld[t[(e + 1) % 3]];
       edges.push_back({std::min(a, b), std::max(a, b), a < b});
     }
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
-  });
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& x, const Edge& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
   EdgeReport r;
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;

@@ -1,9 +1,9 @@
 // Mesh loading through assimp (rv/geometry/mesh_io.hpp; rules in its header comment).
 #include "rv/geometry/mesh_io.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -26,17 +26,23 @@ namespace {
 enum class Format { obj, ply, gltf };
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& field,
-                       const std::string& expected, const std::string& got, const std::string& what) {
-  throw rv::Error(rv::ErrorContext{.file = path.string(), .field = field, .expected = expected, .got = got},
-                  what);
+                       const std::string& expected, const std::string& got,
+                       const std::string& what) {
+  throw rv::Error(
+      rv::ErrorContext{.file = path.string(), .field = field, .expected = expected, .got = got},
+      what);
 }
 
 Format format_of(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".obj") return Format::obj;
-  if (ext == ".ply") return Format::ply;
-  if (ext == ".gltf" || ext == ".glb") return Format::gltf;
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".obj")
+    return Format::obj;
+  if (ext == ".ply")
+    return Format::ply;
+  if (ext == ".gltf" || ext == ".glb")
+    return Format::gltf;
   fail(path, "extension", ".obj, .ply, .gltf or .glb", "'" + path.extension().string() + "'",
        "unknown mesh format");
 }
@@ -48,7 +54,8 @@ struct Affine {
     Affine r;
     const ai_real* rows[3] = {a[0], a[1], a[2]};
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 4; ++j) r.m[i][j] = static_cast<double>(rows[i][j]);
+      for (int j = 0; j < 4; ++j)
+        r.m[i][j] = static_cast<double>(rows[i][j]);
     return r;
   }
   Affine operator*(const Affine& b) const {
@@ -56,7 +63,8 @@ struct Affine {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 4; ++j) {
         double s = j == 3 ? m[i][3] : 0.0;
-        for (int k = 0; k < 3; ++k) s += m[i][k] * b.m[k][j];
+        for (int k = 0; k < 3; ++k)
+          s += m[i][k] * b.m[k][j];
         r.m[i][j] = s;
       }
     return r;
@@ -73,14 +81,17 @@ class Merger {
   Merger(const std::filesystem::path& path, const aiScene& scene, Format format)
       : path_(path), scene_(scene), format_(format) {
     for (unsigned i = 0; i < scene.mNumMeshes; ++i)
-      if ((scene.mMeshes[i]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) && scene.mMeshes[i]->HasTextureCoords(0))
+      if ((scene.mMeshes[i]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) &&
+          scene.mMeshes[i]->HasTextureCoords(0))
         any_texcoords_ = true;
   }
 
   void visit(const aiNode& node, const Affine& parent) {
     const Affine world = parent * Affine::from(node.mTransformation);
-    for (unsigned k = 0; k < node.mNumMeshes; ++k) add(*scene_.mMeshes[node.mMeshes[k]], world);
-    for (unsigned c = 0; c < node.mNumChildren; ++c) visit(*node.mChildren[c], world);
+    for (unsigned k = 0; k < node.mNumMeshes; ++k)
+      add(*scene_.mMeshes[node.mMeshes[k]], world);
+    for (unsigned c = 0; c < node.mNumChildren; ++c)
+      visit(*node.mChildren[c], world);
   }
 
   Mesh finish() {
@@ -100,8 +111,10 @@ class Merger {
       if (scene_.mMaterials[assimp_index]->Get(AI_MATKEY_NAME, s) == AI_SUCCESS && s.length > 0)
         name = s.C_Str();
     }
-    const auto [it, inserted] = material_ids_.emplace(name, static_cast<std::uint32_t>(mesh_.materials.size()));
-    if (inserted) mesh_.materials.push_back(name);
+    const auto [it, inserted] =
+        material_ids_.emplace(name, static_cast<std::uint32_t>(mesh_.materials.size()));
+    if (inserted)
+      mesh_.materials.push_back(name);
     return it->second;
   }
 
@@ -113,11 +126,14 @@ class Merger {
           std::bit_cast<std::uint32_t>(p[0] + 0.0F), std::bit_cast<std::uint32_t>(p[1] + 0.0F),
           std::bit_cast<std::uint32_t>(p[2] + 0.0F), std::bit_cast<std::uint32_t>(uv[0] + 0.0F),
           std::bit_cast<std::uint32_t>(uv[1] + 0.0F)};
-      const auto [it, inserted] = joined_.emplace(key, static_cast<std::uint32_t>(mesh_.positions_m.size()));
-      if (!inserted) return it->second;
+      const auto [it, inserted] =
+          joined_.emplace(key, static_cast<std::uint32_t>(mesh_.positions_m.size()));
+      if (!inserted)
+        return it->second;
     }
     mesh_.positions_m.push_back(p);
-    if (any_texcoords_) mesh_.texcoords.push_back(uv);
+    if (any_texcoords_)
+      mesh_.texcoords.push_back(uv);
     return static_cast<std::uint32_t>(mesh_.positions_m.size() - 1);
   }
 
@@ -127,7 +143,8 @@ class Merger {
       return;
     }
     const bool has_uv = m.HasTextureCoords(0);
-    if (any_texcoords_ && !has_uv) missing_texcoords_ = true;
+    if (any_texcoords_ && !has_uv)
+      missing_texcoords_ = true;
     const bool flip = world.determinant() < 0.0;  // a mirroring transform reverses winding
     const std::uint32_t material = material_index(m.mMaterialIndex);
     std::vector<std::uint32_t> local(m.mNumVertices);
@@ -139,15 +156,22 @@ class Merger {
                world.m[r][2] * static_cast<double>(v.z) + world.m[r][3];
       // glTF 2 (+y up, +z front, +x left; glTF 2.0 spec §3.4 "Coordinate system and units")
       // into the vehicle frame (x forward, y left, z up): a cyclic permutation, winding kept.
-      const std::array<float, 3> p = format_ == Format::gltf
-          ? std::array<float, 3>{static_cast<float>(q[2]), static_cast<float>(q[0]), static_cast<float>(q[1])}
-          : std::array<float, 3>{static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2])};
-      const std::array<float, 2> uv = has_uv
-          ? std::array<float, 2>{m.mTextureCoords[0][i].x, m.mTextureCoords[0][i].y}
-          : std::array<float, 2>{0.0F, 0.0F};
+      const std::array<float, 3> p =
+          format_ == Format::gltf
+              ? std::array<float, 3>{static_cast<float>(q[2]), static_cast<float>(q[0]),
+                                     static_cast<float>(q[1])}
+              : std::array<float, 3>{static_cast<float>(q[0]), static_cast<float>(q[1]),
+                                     static_cast<float>(q[2])};
+      const std::array<float, 2> uv =
+          has_uv ? std::array<float, 2>{m.mTextureCoords[0][i].x, m.mTextureCoords[0][i].y}
+                 : std::array<float, 2>{0.0F, 0.0F};
       if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        fail(path_, "vertex " + std::to_string(i) + (m.mName.length > 0 ? " of part '" + std::string(m.mName.C_Str()) + "'" : std::string()),
-             "finite coordinates", std::to_string(v.x) + " " + std::to_string(v.y) + " " + std::to_string(v.z),
+        fail(path_,
+             "vertex " + std::to_string(i) +
+                 (m.mName.length > 0 ? " of part '" + std::string(m.mName.C_Str()) + "'"
+                                     : std::string()),
+             "finite coordinates",
+             std::to_string(v.x) + " " + std::to_string(v.y) + " " + std::to_string(v.z),
              "non-finite vertex coordinate");
       local[i] = add_vertex(p, uv);
     }
@@ -161,11 +185,13 @@ class Merger {
       for (int c = 0; c < 3; ++c) {
         const unsigned k = face.mIndices[c];
         if (k >= m.mNumVertices)
-          fail(path_, "face " + std::to_string(f), "vertex indices below " + std::to_string(m.mNumVertices),
-               std::to_string(k), "vertex index out of range");
+          fail(path_, "face " + std::to_string(f),
+               "vertex indices below " + std::to_string(m.mNumVertices), std::to_string(k),
+               "vertex index out of range");
         tri[static_cast<std::size_t>(c)] = local[k];
       }
-      if (flip) std::swap(tri[1], tri[2]);
+      if (flip)
+        std::swap(tri[1], tri[2]);
       mesh_.triangles.push_back(tri);
       mesh_.triangle_material.push_back(material);
     }
@@ -174,7 +200,8 @@ class Merger {
   struct KeyHash {
     std::size_t operator()(const std::array<std::uint32_t, 5>& k) const noexcept {
       std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
-      for (const std::uint32_t v : k) h = (h ^ v) * 1099511628211ULL;
+      for (const std::uint32_t v : k)
+        h = (h ^ v) * 1099511628211ULL;
       return static_cast<std::size_t>(h);
     }
   };
@@ -208,7 +235,8 @@ Mesh load_mesh(const std::filesystem::path& path) {
 
   Assimp::Importer importer;
   // No vertex joining or normal generation: the file's own vertices are kept (see header).
-  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     fail(path, "", "a valid mesh file", "'" + std::string(importer.GetErrorString()) + "'",
          "assimp cannot read the mesh");
@@ -223,15 +251,18 @@ Mesh load_mesh(const std::filesystem::path& path) {
 
 std::array<float, 2> texcoord_at(const Mesh& mesh, std::uint32_t triangle, float u, float v) {
   if (mesh.texcoords.empty())
-    throw rv::Error(rv::ErrorContext{.field = "texcoords", .expected = "a mesh with texture coordinates",
-                                     .got = "none"},
-                    "texture coordinate asked of a mesh without them");
+    throw rv::Error(
+        rv::ErrorContext{
+            .field = "texcoords", .expected = "a mesh with texture coordinates", .got = "none"},
+        "texture coordinate asked of a mesh without them");
   if (triangle >= mesh.triangles.size())
-    throw rv::Error(rv::ErrorContext{.field = "triangle", .expected = "below " + std::to_string(mesh.triangles.size()),
+    throw rv::Error(rv::ErrorContext{.field = "triangle",
+                                     .expected = "below " + std::to_string(mesh.triangles.size()),
                                      .got = std::to_string(triangle)},
                     "triangle index out of range");
   if (!std::isfinite(u) || !std::isfinite(v))
-    throw rv::Error(rv::ErrorContext{.field = "barycentrics", .expected = "finite u, v",
+    throw rv::Error(rv::ErrorContext{.field = "barycentrics",
+                                     .expected = "finite u, v",
                                      .got = std::to_string(u) + ", " + std::to_string(v)},
                     "non-finite barycentric coordinates");
   const auto& tri = mesh.triangles[triangle];
@@ -241,7 +272,8 @@ std::array<float, 2> texcoord_at(const Mesh& mesh, std::uint32_t triangle, float
   const double w0 = 1.0 - static_cast<double>(u) - static_cast<double>(v);
   std::array<float, 2> r{};
   for (std::size_t c = 0; c < 2; ++c)
-    r[c] = static_cast<float>(w0 * static_cast<double>(t0[c]) + static_cast<double>(u) * static_cast<double>(t1[c]) +
+    r[c] = static_cast<float>(w0 * static_cast<double>(t0[c]) +
+                              static_cast<double>(u) * static_cast<double>(t1[c]) +
                               static_cast<double>(v) * static_cast<double>(t2[c]));
   return r;
 }

@@ -25,9 +25,11 @@ static_assert(std::endian::native == std::endian::little,
 constexpr const char* kMarker = "comment RenderView mesh";
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& field,
-                       const std::string& expected, const std::string& got, const std::string& what) {
-  throw rv::Error(rv::ErrorContext{.file = path.string(), .field = field, .expected = expected, .got = got},
-                  what);
+                       const std::string& expected, const std::string& got,
+                       const std::string& what) {
+  throw rv::Error(
+      rv::ErrorContext{.file = path.string(), .field = field, .expected = expected, .got = got},
+      what);
 }
 
 template <typename T>
@@ -54,14 +56,16 @@ void write_ply_binary(const std::filesystem::path& path, const Mesh& mesh) {
     header << "comment material " << m << ' ' << mesh.materials[m] << '\n';
   header << "element vertex " << mesh.positions_m.size() << '\n'
          << "property float x\nproperty float y\nproperty float z\n";
-  if (has_uv) header << "property float s\nproperty float t\n";
+  if (has_uv)
+    header << "property float s\nproperty float t\n";
   header << "element face " << mesh.triangles.size() << '\n'
          << "property list uchar uint vertex_indices\nproperty uint material_index\nend_header\n";
 
   AtomicFile file(path);
   {
     std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
-    if (!out) fail(path, "", "a writable file", file.temp_path().string(), "cannot open for writing");
+    if (!out)
+      fail(path, "", "a writable file", file.temp_path().string(), "cannot open for writing");
     const std::string h = header.str();
     out.write(h.data(), static_cast<std::streamsize>(h.size()));
     // Written in blocks so that a 10-million-triangle mesh needs no second full copy in memory.
@@ -75,20 +79,24 @@ void write_ply_binary(const std::filesystem::path& path, const Mesh& mesh) {
       }
     };
     for (std::size_t i = 0; i < mesh.positions_m.size(); ++i) {
-      for (const float c : mesh.positions_m[i]) append(block, c);
+      for (const float c : mesh.positions_m[i])
+        append(block, c);
       if (has_uv)
-        for (const float c : mesh.texcoords[i]) append(block, c);
+        for (const float c : mesh.texcoords[i])
+          append(block, c);
       flush(false);
     }
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       append(block, static_cast<std::uint8_t>(3));
-      for (const std::uint32_t k : mesh.triangles[t]) append(block, k);
+      for (const std::uint32_t k : mesh.triangles[t])
+        append(block, k);
       append(block, mesh.triangle_material[t]);
       flush(false);
     }
     flush(true);
     out.flush();
-    if (!out) fail(path, "", "the whole mesh written", "a write error", "cannot write the PLY file");
+    if (!out)
+      fail(path, "", "the whole mesh written", "a write error", "cannot write the PLY file");
   }
   file.commit();
 }
@@ -97,16 +105,22 @@ namespace detail {
 
 std::optional<Mesh> read_renderview_ply(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "", "a readable file", "cannot open", "cannot read the mesh file");
+  if (!in)
+    fail(path, "", "a readable file", "cannot open", "cannot read the mesh file");
   std::string line;
   auto next_line = [&]() -> bool {
-    if (!std::getline(in, line)) return false;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!std::getline(in, line))
+      return false;
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
     return true;
   };
-  if (!next_line() || line != "ply") return std::nullopt;
-  if (!next_line() || line != "format binary_little_endian 1.0") return std::nullopt;
-  if (!next_line() || line != kMarker) return std::nullopt;
+  if (!next_line() || line != "ply")
+    return std::nullopt;
+  if (!next_line() || line != "format binary_little_endian 1.0")
+    return std::nullopt;
+  if (!next_line() || line != kMarker)
+    return std::nullopt;
 
   // From here the file says it is ours: every deviation from the layout is an error, not a
   // silent hand-over to assimp (which would drop the materials).
@@ -117,8 +131,11 @@ std::optional<Mesh> read_renderview_ply(const std::filesystem::path& path) {
   bool end = false;
   int line_no = 3;
   auto bad_header = [&](const std::string& expected) {
-    throw rv::Error(rv::ErrorContext{.file = path.string(), .line = line_no, .field = "header",
-                                     .expected = expected, .got = "'" + line + "'"},
+    throw rv::Error(rv::ErrorContext{.file = path.string(),
+                                     .line = line_no,
+                                     .field = "header",
+                                     .expected = expected,
+                                     .got = "'" + line + "'"},
                     "malformed RenderView PLY header");
   };
   while (!end && next_line()) {
@@ -129,14 +146,17 @@ std::optional<Mesh> read_renderview_ply(const std::filesystem::path& path) {
     if (keyword == "comment") {
       std::string what;
       words >> what;
-      if (what != "material") continue;
+      if (what != "material")
+        continue;
       std::size_t index = 0;
       if (!(words >> index) || index != mesh.materials.size())
         bad_header("comment material " + std::to_string(mesh.materials.size()) + " NAME");
       std::string name;
       std::getline(words, name);
-      if (!name.empty() && name.front() == ' ') name.erase(0, 1);
-      if (name.empty()) bad_header("a material name");
+      if (!name.empty() && name.front() == ' ')
+        name.erase(0, 1);
+      if (name.empty())
+        bad_header("a material name");
       mesh.materials.push_back(name);
     } else if (keyword == "element") {
       std::size_t count = 0;
@@ -149,7 +169,8 @@ std::optional<Mesh> read_renderview_ply(const std::filesystem::path& path) {
       if (type == "list") {
         std::string count_type, index_type;
         words >> count_type >> index_type >> name;
-        if (element != "face" || count_type != "uchar" || index_type != "uint" || name != "vertex_indices")
+        if (element != "face" || count_type != "uchar" || index_type != "uint" ||
+            name != "vertex_indices")
           bad_header("property list uchar uint vertex_indices");
         properties.push_back("face:list");
       } else {
@@ -164,13 +185,14 @@ std::optional<Mesh> read_renderview_ply(const std::filesystem::path& path) {
       bad_header("comment, element, property or end_header");
     }
   }
-  const std::vector<std::string> with_uv{"vertex:x", "vertex:y", "vertex:z", "vertex:s", "vertex:t",
-                                         "face:list", "face:material_index"};
+  const std::vector<std::string> with_uv{"vertex:x", "vertex:y",  "vertex:z",           "vertex:s",
+                                         "vertex:t", "face:list", "face:material_index"};
   const std::vector<std::string> without_uv{"vertex:x", "vertex:y", "vertex:z", "face:list",
                                             "face:material_index"};
   const bool has_uv = properties == with_uv;
   if (!end || (!has_uv && properties != without_uv))
-    fail(path, "header", "the layout write_ply_binary writes (x y z [s t]; vertex_indices material_index)",
+    fail(path, "header",
+         "the layout write_ply_binary writes (x y z [s t]; vertex_indices material_index)",
          "another property list", "malformed RenderView PLY header");
 
   // Sizes are checked against the file before allocating, so a corrupt count cannot ask for
@@ -186,15 +208,19 @@ std::optional<Mesh> read_renderview_ply(const std::filesystem::path& path) {
   const std::size_t expected_bytes = counts_fit ? vertices * vertex_bytes + faces * 17 : 0;
   if (!counts_fit || available != expected_bytes)
     fail(path, "data",
-         std::to_string(vertices) + " vertices and " + std::to_string(faces) + " faces after the header",
-         std::to_string(available) + " bytes", "RenderView PLY file is truncated or has trailing data");
+         std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+             " faces after the header",
+         std::to_string(available) + " bytes",
+         "RenderView PLY file is truncated or has trailing data");
 
   std::vector<char> data(expected_bytes);
   in.read(data.data(), static_cast<std::streamsize>(data.size()));
-  if (!in) fail(path, "data", "readable data", "a read error", "cannot read the mesh file");
+  if (!in)
+    fail(path, "data", "readable data", "a read error", "cannot read the mesh file");
   const char* p = data.data();
   mesh.positions_m.resize(vertices);
-  if (has_uv) mesh.texcoords.resize(vertices);
+  if (has_uv)
+    mesh.texcoords.resize(vertices);
   for (std::size_t i = 0; i < vertices; ++i) {
     std::memcpy(mesh.positions_m[i].data(), p, 12);
     p += 12;

@@ -8,11 +8,11 @@
 // its allocation. The vertices and indices are therefore copied into buffers that Embree
 // allocates (rtcSetNewGeometryBuffer, padded by Embree): 12 bytes per vertex and 12 per
 // triangle, about 180 MB more for the 10-million-triangle vehicle (whose Mesh holds ~300 MB),
-// small against the high-quality BVH itself. The copy also lets degenerate triangles be left out of Embree's index: Embree's
-// float intersection test can report a hit on a triangle whose double-precision area is zero
-// (its float cross product need not vanish), and such a hit would have no normal. Those
-// triangles are counted, kept in the Mesh, and never given to Embree, so they never hit;
-// Embree's primitive IDs then map back to mesh triangles through `embree_to_mesh`.
+// small against the high-quality BVH itself. The copy also lets degenerate triangles be left out of
+// Embree's index: Embree's float intersection test can report a hit on a triangle whose
+// double-precision area is zero (its float cross product need not vanish), and such a hit would
+// have no normal. Those triangles are counted, kept in the Mesh, and never given to Embree, so they
+// never hit; Embree's primitive IDs then map back to mesh triangles through `embree_to_mesh`.
 #include "rv/geometry/ray_scene.hpp"
 
 #include <embree3/rtcore.h>
@@ -34,13 +34,20 @@ namespace {
 
 const char* embree_error_name(RTCError code) {
   switch (code) {
-    case RTC_ERROR_NONE: return "no error";
-    case RTC_ERROR_UNKNOWN: return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-    case RTC_ERROR_CANCELLED: return "cancelled";
+    case RTC_ERROR_NONE:
+      return "no error";
+    case RTC_ERROR_UNKNOWN:
+      return "unknown error";
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
   }
   return "unrecognised error";
 }
@@ -50,7 +57,9 @@ Vec3 vertex(const Mesh& mesh, std::uint32_t i) {
   return {static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2])};
 }
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace
 
@@ -73,7 +82,8 @@ struct RayScene::State {
     auto* self = static_cast<State*>(user);
     const std::lock_guard<std::mutex> lock(self->error_mutex);
     if (self->error_message.empty())
-      self->error_message = std::string(embree_error_name(code)) + (message ? std::string(": ") + message : "");
+      self->error_message =
+          std::string(embree_error_name(code)) + (message ? std::string(": ") + message : "");
   }
   void check(const char* step) {
     const RTCError code = rtcGetDeviceError(device);
@@ -87,8 +97,10 @@ struct RayScene::State {
                       (message.empty() ? std::string(embree_error_name(code)) : message));
   }
   ~State() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
+    if (scene)
+      rtcReleaseScene(scene);
+    if (device)
+      rtcReleaseDevice(device);
   }
 };
 
@@ -137,14 +149,16 @@ RayScene::RayScene(const Mesh& mesh, const RigidTransform& to_world)
   }
   const std::size_t n_kept = mesh.triangles.size() - s.degenerate;
   if (n_kept == 0)
-    throw rv::Error(rv::ErrorContext{.file = "ray scene", .field = "triangles",
+    throw rv::Error(rv::ErrorContext{.file = "ray scene",
+                                     .field = "triangles",
                                      .expected = "at least one triangle of non-zero area",
                                      .got = std::to_string(s.degenerate) + " degenerate"},
                     "every triangle of the mesh is degenerate");
   if (s.degenerate > 0) {
     s.embree_to_mesh.reserve(n_kept);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      if (!degenerate[t]) s.embree_to_mesh.push_back(static_cast<std::uint32_t>(t));
+      if (!degenerate[t])
+        s.embree_to_mesh.push_back(static_cast<std::uint32_t>(t));
   }
 
   s.device = rtcNewDevice(nullptr);
@@ -163,12 +177,16 @@ RayScene::RayScene(const Mesh& mesh, const RigidTransform& to_world)
   // Released on every path: the scene holds its own reference once attached.
   struct GeometryRef {
     RTCGeometry g;
-    ~GeometryRef() { if (g) rtcReleaseGeometry(g); }
+    ~GeometryRef() {
+      if (g)
+        rtcReleaseGeometry(g);
+    }
   } geometry_ref{geometry};
   rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
 
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions_m.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               mesh.positions_m.size()));
   s.check("rtcSetNewGeometryBuffer(vertex)");
   std::memcpy(vertices, mesh.positions_m.data(), mesh.positions_m.size() * 3 * sizeof(float));
 
@@ -179,7 +197,8 @@ RayScene::RayScene(const Mesh& mesh, const RigidTransform& to_world)
     std::memcpy(indices, mesh.triangles.data(), n_kept * 3 * sizeof(std::uint32_t));
   } else {
     for (std::size_t k = 0; k < n_kept; ++k)
-      std::memcpy(indices + 3 * k, mesh.triangles[s.embree_to_mesh[k]].data(), 3 * sizeof(std::uint32_t));
+      std::memcpy(indices + 3 * k, mesh.triangles[s.embree_to_mesh[k]].data(),
+                  3 * sizeof(std::uint32_t));
   }
 
   rtcCommitGeometry(geometry);
@@ -200,11 +219,12 @@ void check_ray(const Vec3& origin, const Vec3& direction, double t_near, double 
   const double d2 = dot(direction, direction);
   if (!finite(origin) || !finite(direction) || !(std::abs(d2 - 1.0) <= 1e-6) || !(t_near >= 0.0) ||
       !(t_far >= t_near) || std::isnan(t_far))
-    throw rv::Error(rv::ErrorContext{.field = "ray",
-                                     .expected = "finite origin, unit direction, 0 <= t_near <= t_far",
-                                     .got = "|d|^2 = " + std::to_string(d2) + ", t_near = " +
-                                            std::to_string(t_near) + ", t_far = " + std::to_string(t_far)},
-                    "invalid ray");
+    throw rv::Error(
+        rv::ErrorContext{.field = "ray",
+                         .expected = "finite origin, unit direction, 0 <= t_near <= t_far",
+                         .got = "|d|^2 = " + std::to_string(d2) + ", t_near = " +
+                                std::to_string(t_near) + ", t_far = " + std::to_string(t_far)},
+        "invalid ray");
 }
 
 void fill_ray(RTCRay& ray, const Vec3& origin, const Vec3& direction, double t_near, double t_far) {
@@ -216,8 +236,10 @@ void fill_ray(RTCRay& ray, const Vec3& origin, const Vec3& direction, double t_n
   ray.dir_z = static_cast<float>(direction.z);
   ray.tnear = static_cast<float>(t_near);
   // Infinity stays infinity; finite values that overflow float are clamped to its largest.
-  ray.tfar = std::isinf(t_far) ? std::numeric_limits<float>::infinity()
-                               : static_cast<float>(std::min(t_far, static_cast<double>(std::numeric_limits<float>::max())));
+  ray.tfar = std::isinf(t_far)
+                 ? std::numeric_limits<float>::infinity()
+                 : static_cast<float>(
+                       std::min(t_far, static_cast<double>(std::numeric_limits<float>::max())));
   ray.time = 0.0F;
   ray.mask = 0xFFFFFFFFU;
   ray.id = 0;
@@ -280,7 +302,8 @@ std::optional<LocalRay> local_ray(const RigidTransform& to_world, const Bounds& 
 }
 }  // namespace
 
-RayHit RayScene::intersect(const Vec3& origin, const Vec3& direction, double t_near, double t_far) const {
+RayHit RayScene::intersect(const Vec3& origin, const Vec3& direction, double t_near,
+                           double t_far) const {
   check_ray(origin, direction, t_near, t_far);
   RayHit hit;
   const auto ray =
@@ -295,10 +318,12 @@ RayHit RayScene::intersect(const Vec3& origin, const Vec3& direction, double t_n
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcIntersect1(state_->scene, &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    return hit;
   const Mesh& mesh = *state_->mesh;
   hit.hit = true;
-  hit.triangle = state_->embree_to_mesh.empty() ? rh.hit.primID : state_->embree_to_mesh[rh.hit.primID];
+  hit.triangle =
+      state_->embree_to_mesh.empty() ? rh.hit.primID : state_->embree_to_mesh[rh.hit.primID];
   hit.u = rh.hit.u;
   hit.v = rh.hit.v;
   const auto& tri = mesh.triangles[hit.triangle];
@@ -317,7 +342,8 @@ RayHit RayScene::intersect(const Vec3& origin, const Vec3& direction, double t_n
   return hit;
 }
 
-bool RayScene::occluded(const Vec3& origin, const Vec3& direction, double t_near, double t_far) const {
+bool RayScene::occluded(const Vec3& origin, const Vec3& direction, double t_near,
+                        double t_far) const {
   check_ray(origin, direction, t_near, t_far);
   const auto local =
       local_ray(state_->to_world, state_->local_bounds, origin, direction, t_near, t_far);
@@ -332,17 +358,23 @@ bool RayScene::occluded(const Vec3& origin, const Vec3& direction, double t_near
   return ray.tfar < 0.0F && std::isinf(ray.tfar);
 }
 
-const Mesh& RayScene::mesh() const noexcept { return *state_->mesh; }
+const Mesh& RayScene::mesh() const noexcept {
+  return *state_->mesh;
+}
 const RigidTransform& RayScene::to_world() const noexcept {
   return state_->to_world;
 }
-Bounds RayScene::bounds_m() const noexcept { return state_->bounds; }
+Bounds RayScene::bounds_m() const noexcept {
+  return state_->bounds;
+}
 Bounds RayScene::local_bounds_m() const noexcept {
   return state_->local_bounds;
 }
 double RayScene::vertex_spacing_m() const noexcept {
   return state_->vertex_spacing;
 }
-std::size_t RayScene::degenerate_triangle_count() const noexcept { return state_->degenerate; }
+std::size_t RayScene::degenerate_triangle_count() const noexcept {
+  return state_->degenerate;
+}
 
 }  // namespace rv::geometry

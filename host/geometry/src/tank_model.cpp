@@ -41,7 +41,8 @@ using Ring = std::vector<Vec3>;
 void add_solid(std::vector<Quad>& quads, const Ring& a, const Ring& b, std::uint32_t material) {
   const std::size_t m = a.size();
   Vec3 centroid{};
-  for (std::size_t i = 0; i < m; ++i) centroid += a[i] + b[i];
+  for (std::size_t i = 0; i < m; ++i)
+    centroid += a[i] + b[i];
   centroid = centroid / static_cast<double>(2 * m);
   std::vector<std::array<Vec3, 4>> faces;
   for (std::size_t i = 0; i < m; ++i) {
@@ -49,11 +50,13 @@ void add_solid(std::vector<Quad>& quads, const Ring& a, const Ring& b, std::uint
     faces.push_back({a[i], a[j], b[j], b[i]});
   }
   for (const Ring* ring : {&a, &b})
-    for (std::size_t k = 1; k + 2 < m; k += 2) faces.push_back({(*ring)[0], (*ring)[k], (*ring)[k + 1], (*ring)[k + 2]});
+    for (std::size_t k = 1; k + 2 < m; k += 2)
+      faces.push_back({(*ring)[0], (*ring)[k], (*ring)[k + 1], (*ring)[k + 2]});
   for (auto& f : faces) {
     const Vec3 normal = cross(f[2] - f[0], f[3] - f[1]);
     const Vec3 middle = (f[0] + f[1] + f[2] + f[3]) / 4.0;
-    if (dot(normal, middle - centroid) < 0.0) std::swap(f[1], f[3]);
+    if (dot(normal, middle - centroid) < 0.0)
+      std::swap(f[1], f[3]);
     quads.push_back({f, material});
   }
 }
@@ -63,9 +66,12 @@ void add_solid(std::vector<Quad>& quads, const Ring& a, const Ring& b, std::uint
 Ring profile_ring(const std::vector<std::array<double, 2>>& profile, int axis, double at) {
   Ring r;
   for (const auto& p : profile) {
-    if (axis == 1) r.push_back({p[0], at, p[1]});       // profile in (x, z)
-    else if (axis == 0) r.push_back({at, p[0], p[1]});  // profile in (y, z)
-    else r.push_back({p[0], p[1], at});                 // profile in (x, y)
+    if (axis == 1)
+      r.push_back({p[0], at, p[1]});  // profile in (x, z)
+    else if (axis == 0)
+      r.push_back({at, p[0], p[1]});  // profile in (y, z)
+    else
+      r.push_back({p[0], p[1], at});  // profile in (x, y)
   }
   return r;
 }
@@ -73,7 +79,8 @@ Ring profile_ring(const std::vector<std::array<double, 2>>& profile, int axis, d
 std::vector<std::array<double, 2>> octagon(double centre_a, double centre_b, double radius) {
   std::vector<std::array<double, 2>> p;
   for (int k = 0; k < 8; ++k) {
-    const double phi = (static_cast<double>(k) + 0.5) * std::numbers::pi / 4.0;  // a flat at the bottom
+    const double phi =
+        (static_cast<double>(k) + 0.5) * std::numbers::pi / 4.0;  // a flat at the bottom
     p.push_back({centre_a + radius * std::cos(phi), centre_b + radius * std::sin(phi)});
   }
   return p;
@@ -82,11 +89,11 @@ std::vector<std::array<double, 2>> octagon(double centre_a, double centre_b, dou
 std::vector<Quad> coarse_quads() {
   std::vector<Quad> q;
   // Hull: hexagonal side profile (x, z) — rear plate, belly, lower front plate, glacis, deck.
-  const std::vector<std::array<double, 2>> hull{{-3.30, 0.45}, {3.05, 0.45}, {3.75, 0.95},
+  const std::vector<std::array<double, 2>> hull{{-3.30, 0.45}, {3.05, 0.45},  {3.75, 0.95},
                                                 {2.35, 1.55},  {-3.55, 1.55}, {-3.70, 1.05}};
   add_solid(q, profile_ring(hull, 1, -1.15), profile_ring(hull, 1, 1.15), kHull);
   // Track runs (with their skirts) on each side: sloped front and rear.
-  const std::vector<std::array<double, 2>> track{{-3.05, 0.00}, {3.05, 0.00}, {3.60, 0.55},
+  const std::vector<std::array<double, 2>> track{{-3.05, 0.00}, {3.05, 0.00},  {3.60, 0.55},
                                                  {3.35, 0.95},  {-3.45, 0.95}, {-3.65, 0.55}};
   for (const double side : {1.0, -1.0})
     add_solid(q, profile_ring(track, 1, side * 1.15), profile_ring(track, 1, side * 1.75), kTrack);
@@ -94,13 +101,15 @@ std::vector<Quad> coarse_quads() {
   for (const double side : {1.0, -1.0})
     for (int w = 0; w < 6; ++w) {
       const auto wheel = octagon(-2.45 + 0.98 * static_cast<double>(w), 0.40, 0.34);
-      add_solid(q, profile_ring(wheel, 1, side * 1.72), profile_ring(wheel, 1, side * 1.80), kTrack);
+      add_solid(q, profile_ring(wheel, 1, side * 1.72), profile_ring(wheel, 1, side * 1.80),
+                kTrack);
     }
   // Turret: an octagonal frustum (chamfered rectangle 3.10 m × 2.40 m, chamfers 0.45 m) from
   // the deck (z 1.55 m) to z 2.40 m, its top the base scaled by 0.75 about the centre.
   const double xc = -0.35, a = 1.55, b = 1.20, c = 0.45, s = 0.75;
-  const std::vector<std::array<double, 2>> base{{a, -b + c}, {a, b - c},   {a - c, b},   {-a + c, b},
-                                                {-a, b - c}, {-a, -b + c}, {-a + c, -b}, {a - c, -b}};
+  const std::vector<std::array<double, 2>> base{{a, -b + c},  {a, b - c},  {a - c, b},
+                                                {-a + c, b},  {-a, b - c}, {-a, -b + c},
+                                                {-a + c, -b}, {a - c, -b}};
   Ring bottom, top;
   for (const auto& p : base) {
     bottom.push_back({xc + p[0], p[1], 1.55});
@@ -121,7 +130,8 @@ bool less(const Vec3& p, const Vec3& q) {
 // Point k of n along edge (p, q), computed from the edge's end points in one fixed order so
 // that both quads sharing the edge get the same bits.
 Vec3 edge_point(const Vec3& p, const Vec3& q, std::size_t k, std::size_t n) {
-  if (less(q, p)) return edge_point(q, p, n - k, n);
+  if (less(q, p))
+    return edge_point(q, p, n - k, n);
   const double s = static_cast<double>(k) / static_cast<double>(n);
   return p * (1.0 - s) + q * s;
 }
@@ -139,19 +149,25 @@ void emit(Mesh& mesh, const Quad& quad, std::size_t n) {
   for (std::size_t j = 0; j <= n; ++j)
     for (std::size_t i = 0; i <= n; ++i) {
       Vec3 p;
-      if (j == 0) p = edge_point(c[0], c[1], i, n);
-      else if (j == n) p = edge_point(c[3], c[2], i, n);
-      else if (i == 0) p = edge_point(c[0], c[3], j, n);
-      else if (i == n) p = edge_point(c[1], c[2], j, n);
+      if (j == 0)
+        p = edge_point(c[0], c[1], i, n);
+      else if (j == n)
+        p = edge_point(c[3], c[2], i, n);
+      else if (i == 0)
+        p = edge_point(c[0], c[3], j, n);
+      else if (i == n)
+        p = edge_point(c[1], c[2], j, n);
       else {
         const double s = static_cast<double>(i) / static_cast<double>(n);
         const double t = static_cast<double>(j) / static_cast<double>(n);
-        p = c[0] * ((1 - s) * (1 - t)) + c[1] * (s * (1 - t)) + c[2] * (s * t) + c[3] * ((1 - s) * t);
+        p = c[0] * ((1 - s) * (1 - t)) + c[1] * (s * (1 - t)) + c[2] * (s * t) +
+            c[3] * ((1 - s) * t);
       }
       mesh.positions_m.push_back(to_float(p));
       const double u = dominant == 0 ? p.y : p.x;
       const double v = dominant == 2 ? p.y : p.z;
-      mesh.texcoords.push_back({static_cast<float>(u / kTextureTile_m + 0.5), static_cast<float>(v / kTextureTile_m + 0.5)});
+      mesh.texcoords.push_back({static_cast<float>(u / kTextureTile_m + 0.5),
+                                static_cast<float>(v / kTextureTile_m + 0.5)});
     }
   const auto row = static_cast<std::uint32_t>(n + 1);
   for (std::uint32_t j = 0; j < n; ++j)
@@ -175,12 +191,14 @@ Mesh make_tank_model(const TankModelOptions& options) {
   const std::size_t n = options.subdivisions;
   // 2^32 vertices is Embree's (and Mesh's uint32 indices') limit: (n + 1)² Q vertices.
   if (n < 1 || n > 4000)
-    throw rv::Error(rv::ErrorContext{.field = "subdivisions", .expected = "1 .. 4000",
-                                     .got = std::to_string(n)},
-                    "tank model subdivisions out of range");
+    throw rv::Error(
+        rv::ErrorContext{
+            .field = "subdivisions", .expected = "1 .. 4000", .got = std::to_string(n)},
+        "tank model subdivisions out of range");
   const std::vector<Quad> quads = coarse_quads();
   if (static_cast<double>(quads.size()) * static_cast<double>((n + 1) * (n + 1)) > 4.0e9)
-    throw rv::Error(rv::ErrorContext{.field = "subdivisions", .expected = "fewer than 2^32 vertices",
+    throw rv::Error(rv::ErrorContext{.field = "subdivisions",
+                                     .expected = "fewer than 2^32 vertices",
                                      .got = std::to_string(n)},
                     "tank model too large for 32-bit indices");
   Mesh mesh;
@@ -190,16 +208,20 @@ Mesh make_tank_model(const TankModelOptions& options) {
   mesh.texcoords.reserve(vertices);
   mesh.triangles.reserve(tank_triangle_count(n));
   mesh.triangle_material.reserve(tank_triangle_count(n));
-  for (const Quad& q : quads) emit(mesh, q, n);
+  for (const Quad& q : quads)
+    emit(mesh, q, n);
   return mesh;
 }
 
 std::size_t tank_subdivisions_for(std::size_t triangles) {
-  std::size_t n = static_cast<std::size_t>(std::sqrt(static_cast<double>(triangles) /
-                                                     static_cast<double>(tank_triangle_count(1))));
-  if (n < 1) n = 1;
-  while (n > 1 && tank_triangle_count(n - 1) >= triangles) --n;
-  while (tank_triangle_count(n) < triangles) ++n;
+  std::size_t n = static_cast<std::size_t>(
+      std::sqrt(static_cast<double>(triangles) / static_cast<double>(tank_triangle_count(1))));
+  if (n < 1)
+    n = 1;
+  while (n > 1 && tank_triangle_count(n - 1) >= triangles)
+    --n;
+  while (tank_triangle_count(n) < triangles)
+    ++n;
   return n;
 }
 

@@ -35,7 +35,8 @@ struct ParsedHeader {
 
 // Re-throws an error raised without a file (e.g. by RadianceImage) with `file` attached.
 [[noreturn]] void rethrow_with_file(const Error& error, const fs::path& file) {
-  if (!error.context().file.empty()) throw error;
+  if (!error.context().file.empty())
+    throw error;
   ErrorContext context = error.context();
   context.file = file.string();
   throw Error(std::move(context), error.description());
@@ -55,10 +56,14 @@ auto guarded(const fs::path& file, const char* what, Action&& action) {
 
 std::string pixel_type_name(Imf::PixelType type) {
   switch (type) {
-    case Imf::UINT: return "UINT";
-    case Imf::HALF: return "HALF";
-    case Imf::FLOAT: return "FLOAT";
-    default: return "unknown type";
+    case Imf::UINT:
+      return "UINT";
+    case Imf::HALF:
+      return "HALF";
+    case Imf::FLOAT:
+      return "FLOAT";
+    default:
+      return "unknown type";
   }
 }
 
@@ -66,13 +71,15 @@ void require_channel(const Imf::ChannelList& channels, const std::string& file,
                      const std::string& name, Imf::PixelType type, const std::string& why) {
   const Imf::Channel* channel = channels.findChannel(name);
   if (channel == nullptr) {
-    throw Error({.file = file, .field = name,
+    throw Error({.file = file,
+                 .field = name,
                  .expected = "a " + pixel_type_name(type) + " channel (" + why + ")"},
                 "missing channel");
   }
   if (channel->type != type) {
-    throw Error({.file = file, .field = name, .expected = "a " + pixel_type_name(type) +
-                                                          " channel (" + why + ")",
+    throw Error({.file = file,
+                 .field = name,
+                 .expected = "a " + pixel_type_name(type) + " channel (" + why + ")",
                  .got = pixel_type_name(channel->type)},
                 "channel has the wrong pixel type");
   }
@@ -85,9 +92,9 @@ const std::string* string_attribute(const Imf::Header& header, const std::string
     return &attribute->value();
   }
   if (header.find(key) != header.end() || required) {
-    throw Error({.file = file, .field = key, .expected = "a string attribute holding JSON"},
-                header.find(key) != header.end() ? "attribute has the wrong type"
-                                                 : "missing attribute");
+    throw Error(
+        {.file = file, .field = key, .expected = "a string attribute holding JSON"},
+        header.find(key) != header.end() ? "attribute has the wrong type" : "missing attribute");
   }
   return nullptr;
 }
@@ -106,7 +113,8 @@ nlohmann::json parse_attribute_json(const std::string& text, const std::string& 
 void describe_renderview(const Imf::Header& header, const std::string& file, int version,
                          ExrHeaderInfo& info) {
   if (version != kExrFormatVersion) {
-    throw Error({.file = file, .field = std::string(kFormatVersionAttribute),
+    throw Error({.file = file,
+                 .field = std::string(kFormatVersionAttribute),
                  .expected = "format version " + std::to_string(kExrFormatVersion),
                  .got = std::to_string(version)},
                 "unsupported RenderView EXR format version");
@@ -115,8 +123,10 @@ void describe_renderview(const Imf::Header& header, const std::string& file, int
   const auto bands_json = parse_attribute_json(
       *string_attribute(header, file, kBandsAttribute, true), file, kBandsAttribute);
   if (!bands_json.is_array() || bands_json.empty()) {
-    throw Error({.file = file, .field = std::string(kBandsAttribute),
-                 .expected = "a non-empty JSON list of bands", .got = bands_json.dump()},
+    throw Error({.file = file,
+                 .field = std::string(kBandsAttribute),
+                 .expected = "a non-empty JSON list of bands",
+                 .got = bands_json.dump()},
                 "bad band list");
   }
   for (std::size_t i = 0; i < bands_json.size(); ++i) {
@@ -124,8 +134,8 @@ void describe_renderview(const Imf::Header& header, const std::string& file, int
                              .field = std::string(kBandsAttribute) + "[" + std::to_string(i) + "]"};
     info.bands.push_back(band_from_json(bands_json[i], where));
   }
-  info.metadata = parse_attribute_json(
-      *string_attribute(header, file, kMetadataAttribute, true), file, kMetadataAttribute);
+  info.metadata = parse_attribute_json(*string_attribute(header, file, kMetadataAttribute, true),
+                                       file, kMetadataAttribute);
 
   const auto& channels = header.channels();
   for (const auto& band : info.bands) {
@@ -138,7 +148,8 @@ void describe_renderview(const Imf::Header& header, const std::string& file, int
   for (auto it = channels.begin(); it != channels.end(); ++it) {
     const std::string name = it.name();
     bool is_band = false;
-    for (const auto& band : info.bands) is_band = is_band || band.name == name;
+    for (const auto& band : info.bands)
+      is_band = is_band || band.name == name;
     if (!is_band && name != kSaturatedMaskChannel && name != kInvalidMaskChannel) {
       info.extra_planes.push_back(name);
     }
@@ -157,7 +168,8 @@ void describe_plain(const Imf::Header& header, ExrHeaderInfo& info) {
   info.has_masks = saturated || invalid;
   for (auto it = channels.begin(); it != channels.end(); ++it) {
     const std::string name = it.name();
-    if (name == kSaturatedMaskChannel || name == kInvalidMaskChannel) continue;
+    if (name == kSaturatedMaskChannel || name == kInvalidMaskChannel)
+      continue;
     info.bands.push_back({.name = name, .unit = std::string(kUnknownUnit), .centre_nm = {}});
   }
 }
@@ -181,7 +193,8 @@ ParsedHeader parse_header(const Imf::Header& header, const std::string& file) {
     throw Error({.file = file, .field = version_key, .expected = "an int attribute"},
                 "attribute has the wrong type");
   } else if (string_attribute(header, file, kBandsAttribute, false) != nullptr) {
-    throw Error({.file = file, .field = version_key,
+    throw Error({.file = file,
+                 .field = version_key,
                  .expected = "format version " + std::to_string(kExrFormatVersion)},
                 "missing attribute (the file has renderview.bands but no version)");
   } else {
@@ -197,23 +210,26 @@ ParsedHeader parse_header(const Imf::Header& header, const std::string& file) {
 void check_exr_file(const fs::path& path) {
   const std::string file = path.string();
   std::error_code ignored;
-  if (!fs::exists(path, ignored)) throw Error({.file = file}, "file does not exist");
-  if (fs::is_directory(path, ignored)) throw Error({.file = file}, "is a directory, not a file");
+  if (!fs::exists(path, ignored))
+    throw Error({.file = file}, "file does not exist");
+  if (fs::is_directory(path, ignored))
+    throw Error({.file = file}, "is a directory, not a file");
   bool tiled = false;
   bool deep = false;
   bool multi_part = false;
   if (!Imf::isOpenExrFile(file.c_str(), tiled, deep, multi_part)) {
     throw Error({.file = file, .expected = "an OpenEXR image"}, "not an OpenEXR file");
   }
-  if (deep) throw Error({.file = file}, "deep OpenEXR images are not supported");
-  if (multi_part) throw Error({.file = file}, "multi-part OpenEXR files are not supported");
+  if (deep)
+    throw Error({.file = file}, "deep OpenEXR images are not supported");
+  if (multi_part)
+    throw Error({.file = file}, "multi-part OpenEXR files are not supported");
 }
 
 std::uint8_t mask_value(std::uint32_t value, std::string_view channel, std::size_t pixel,
                         std::size_t width) {
   if (value > 1) {
-    throw Error({.field = std::string(channel), .expected = "0 or 1",
-                 .got = std::to_string(value)},
+    throw Error({.field = std::string(channel), .expected = "0 or 1", .got = std::to_string(value)},
                 "bad mask value at (" + std::to_string(pixel % width) + ", " +
                     std::to_string(pixel / width) + ")");
   }
@@ -232,7 +248,9 @@ void use_exr_threads() {
 
 }  // namespace
 
-void write_exr(const fs::path& path, const RadianceImage& image) { write_exr(path, image, ExrLayout::renderview); }
+void write_exr(const fs::path& path, const RadianceImage& image) {
+  write_exr(path, image, ExrLayout::renderview);
+}
 
 void write_exr(const fs::path& path, const RadianceImage& image, ExrLayout layout) {
   const bool plain = layout == ExrLayout::plain;
@@ -251,7 +269,8 @@ void write_exr(const fs::path& path, const RadianceImage& image, ExrLayout layou
     header.zipCompressionLevel() = 1;
     use_exr_threads();
     nlohmann::json bands = nlohmann::json::array();
-    for (const auto& band : image.bands()) bands.push_back(band_to_json(band));
+    for (const auto& band : image.bands())
+      bands.push_back(band_to_json(band));
     if (!plain) {
       header.insert(std::string(kFormatVersionAttribute), Imf::IntAttribute(kExrFormatVersion));
       header.insert(std::string(kBandsAttribute), Imf::StringAttribute(bands.dump()));
@@ -268,15 +287,17 @@ void write_exr(const fs::path& path, const RadianceImage& image, ExrLayout layou
       add_float(image.bands()[i].name, image.plane(i));
     }
     if (!plain)
-      for (const auto& [name, data] : image.extra_planes()) add_float(name, data);
+      for (const auto& [name, data] : image.extra_planes())
+        add_float(name, data);
     // EXR has no 8-bit pixel type: masks are stored as UINT (32-bit) channels.
     const std::vector<std::uint32_t> saturated(image.saturated_mask().begin(),
                                                image.saturated_mask().end());
     const std::vector<std::uint32_t> invalid(image.invalid_mask().begin(),
                                              image.invalid_mask().end());
-    for (const auto& [name, data] : {std::pair{kSaturatedMaskChannel, &saturated},
-                                     std::pair{kInvalidMaskChannel, &invalid}}) {
-      if (plain) break;
+    for (const auto& [name, data] :
+         {std::pair{kSaturatedMaskChannel, &saturated}, std::pair{kInvalidMaskChannel, &invalid}}) {
+      if (plain)
+        break;
       header.channels().insert(std::string(name), Imf::Channel(Imf::UINT));
       frame.insert(std::string(name), Imf::Slice::Make(Imf::UINT, data->data(), window));
     }
@@ -317,8 +338,8 @@ RadianceImage read_exr(const fs::path& path) {
     const auto& channels = file.header().channels();
     std::vector<std::uint32_t> saturated(pixels, 0);
     std::vector<std::uint32_t> invalid(pixels, 0);
-    for (const auto& [name, data] : {std::pair{kSaturatedMaskChannel, &saturated},
-                                     std::pair{kInvalidMaskChannel, &invalid}}) {
+    for (const auto& [name, data] :
+         {std::pair{kSaturatedMaskChannel, &saturated}, std::pair{kInvalidMaskChannel, &invalid}}) {
       if (channels.findChannel(std::string(name)) != nullptr) {
         frame.insert(std::string(name), Imf::Slice::Make(Imf::UINT, data->data(), window));
       }

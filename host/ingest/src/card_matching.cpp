@@ -13,16 +13,20 @@ namespace {
 // The offset that the most pairs agree on: the window of width 2·tol over the sorted
 // pairwise differences holding the most of them, and the median inside it.
 std::pair<std::optional<double>, std::size_t> clock_offset(const std::vector<CaptureTime>& captures,
-                                                           const std::vector<CardFile>& files, double tol) {
+                                                           const std::vector<CardFile>& files,
+                                                           double tol) {
   std::vector<double> d;
   for (const auto& c : captures)
-    for (const auto& f : files) d.push_back(f.camera_clock_s - c.utc_s);
-  if (d.empty()) return {std::nullopt, 0};
+    for (const auto& f : files)
+      d.push_back(f.camera_clock_s - c.utc_s);
+  if (d.empty())
+    return {std::nullopt, 0};
   std::sort(d.begin(), d.end());
   std::size_t best_begin = 0, best_count = 0, end = 0;
   for (std::size_t begin = 0; begin < d.size(); ++begin) {
     end = std::max(end, begin);
-    while (end < d.size() && d[end] - d[begin] <= 2.0 * tol) ++end;
+    while (end < d.size() && d[end] - d[begin] <= 2.0 * tol)
+      ++end;
     if (end - begin > best_count) {
       best_count = end - begin;
       best_begin = begin;
@@ -38,20 +42,26 @@ std::pair<std::optional<double>, std::size_t> clock_offset(const std::vector<Cap
 CardMatching match_card_files(std::vector<CaptureTime> captures, const std::vector<CardFile>& files,
                               double tolerance_s) {
   if (!std::isfinite(tolerance_s) || tolerance_s <= 0.0)
-    throw Error({.field = "tolerance_s", .expected = "a finite number of seconds > 0", .got = std::to_string(tolerance_s)},
+    throw Error({.field = "tolerance_s",
+                 .expected = "a finite number of seconds > 0",
+                 .got = std::to_string(tolerance_s)},
                 "bad matching tolerance");
   for (const auto& f : files)
     if (!std::isfinite(f.camera_clock_s))
-      throw Error({.file = f.path, .field = "DateTimeOriginal", .expected = "a camera time"}, "card file without a time");
-  std::sort(captures.begin(), captures.end(),
-            [](const CaptureTime& a, const CaptureTime& b) { return a.utc_s < b.utc_s || (a.utc_s == b.utc_s && a.capture_id < b.capture_id); });
+      throw Error({.file = f.path, .field = "DateTimeOriginal", .expected = "a camera time"},
+                  "card file without a time");
+  std::sort(captures.begin(), captures.end(), [](const CaptureTime& a, const CaptureTime& b) {
+    return a.utc_s < b.utc_s || (a.utc_s == b.utc_s && a.capture_id < b.capture_id);
+  });
   std::vector<std::size_t> order(files.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const CardFile& x = files[a];
     const CardFile& y = files[b];
-    if (x.camera_clock_s != y.camera_clock_s) return x.camera_clock_s < y.camera_clock_s;
-    if (x.image_number && y.image_number && *x.image_number != *y.image_number) return *x.image_number < *y.image_number;
+    if (x.camera_clock_s != y.camera_clock_s)
+      return x.camera_clock_s < y.camera_clock_s;
+    if (x.image_number && y.image_number && *x.image_number != *y.image_number)
+      return *x.image_number < *y.image_number;
     return x.path < y.path;
   });
 
@@ -75,17 +85,20 @@ CardMatching match_card_files(std::vector<CaptureTime> captures, const std::vect
     };
     for (std::size_t i = 0; i <= n; ++i)
       for (std::size_t j = 0; j <= m; ++j) {
-        if (i == 0 && j == 0) continue;
+        if (i == 0 && j == 0)
+          continue;
         Cell cell{.count = 0, .residual = std::numeric_limits<double>::infinity(), .move = 0};
         if (i > 0) {
           Cell c = at(i - 1, j);
           c.move = 'c';
-          if (better(c, cell)) cell = c;
+          if (better(c, cell))
+            cell = c;
         }
         if (j > 0) {
           Cell c = at(i, j - 1);
           c.move = 'f';
-          if (better(c, cell)) cell = c;
+          if (better(c, cell))
+            cell = c;
         }
         if (i > 0 && j > 0) {
           const double r = files[order[j - 1]].camera_clock_s - (captures[i - 1].utc_s + *offset);
@@ -94,7 +107,8 @@ CardMatching match_card_files(std::vector<CaptureTime> captures, const std::vect
             c.count += 1;
             c.residual += std::abs(r);
             c.move = 'm';
-            if (better(c, cell)) cell = c;
+            if (better(c, cell))
+              cell = c;
           }
         }
         at(i, j) = cell;
@@ -104,7 +118,8 @@ CardMatching match_card_files(std::vector<CaptureTime> captures, const std::vect
       const char move = at(i, j).move;
       if (move == 'm') {
         const CardFile& f = files[order[j - 1]];
-        out.matches.push_back({.capture_id = captures[i - 1].capture_id, .file = order[j - 1],
+        out.matches.push_back({.capture_id = captures[i - 1].capture_id,
+                               .file = order[j - 1],
                                .residual_s = f.camera_clock_s - (captures[i - 1].utc_s + *offset)});
         capture_used[i - 1] = true;
         file_used[j - 1] = true;
@@ -118,18 +133,23 @@ CardMatching match_card_files(std::vector<CaptureTime> captures, const std::vect
     }
     std::reverse(out.matches.begin(), out.matches.end());
     for (std::size_t i = 0; i < n; ++i)
-      if (!capture_used[i]) out.unmatched_captures.push_back(captures[i].capture_id);
+      if (!capture_used[i])
+        out.unmatched_captures.push_back(captures[i].capture_id);
     for (std::size_t j = 0; j < m; ++j)
-      if (!file_used[j]) out.unmatched_files.push_back(order[j]);
+      if (!file_used[j])
+        out.unmatched_files.push_back(order[j]);
   } else {
-    for (const auto& c : captures) out.unmatched_captures.push_back(c.capture_id);
-    for (std::size_t j = 0; j < m; ++j) out.unmatched_files.push_back(order[j]);
+    for (const auto& c : captures)
+      out.unmatched_captures.push_back(c.capture_id);
+    for (std::size_t j = 0; j < m; ++j)
+      out.unmatched_files.push_back(order[j]);
   }
   // Same second, no frame counter to order them: the order rests on the file names.
   for (CardMatch& match : out.matches) {
     const CardFile& f = files[match.file];
     for (std::size_t k = 0; k < files.size(); ++k)
-      if (k != match.file && files[k].camera_clock_s == f.camera_clock_s && !(f.image_number && files[k].image_number))
+      if (k != match.file && files[k].camera_clock_s == f.camera_clock_s &&
+          !(f.image_number && files[k].image_number))
         match.order_by_name = true;
   }
   // A frame counter that goes backwards along the matching: a different body, or a reset.
@@ -137,8 +157,9 @@ CardMatching match_card_files(std::vector<CaptureTime> captures, const std::vect
     const auto& a = files[out.matches[k - 1].file].image_number;
     const auto& b = files[out.matches[k].file].image_number;
     if (a && b && *b <= *a)
-      out.warnings.push_back("frame counter goes from " + std::to_string(*a) + " to " + std::to_string(*b) +
-                             " at capture " + std::to_string(out.matches[k].capture_id) +
+      out.warnings.push_back("frame counter goes from " + std::to_string(*a) + " to " +
+                             std::to_string(*b) + " at capture " +
+                             std::to_string(out.matches[k].capture_id) +
                              " (counter reset, or a different camera body)");
   }
   if (out.matches.size() == 1 && support == 1)

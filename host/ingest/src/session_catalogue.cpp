@@ -12,7 +12,8 @@ namespace fs = std::filesystem;
 
 SessionCatalogue read_session_catalogue(const fs::path& session_dir) {
   if (!fs::is_directory(session_dir))
-    throw Error({.file = session_dir.string(), .expected = "a session directory (ROOT/NAME)"}, "no such session");
+    throw Error({.file = session_dir.string(), .expected = "a session directory (ROOT/NAME)"},
+                "no such session");
   const firmware::SessionReader session = firmware::SessionReader::open(session_dir);
   SessionCatalogue out;
   out.dir = session_dir;
@@ -37,7 +38,8 @@ SessionCatalogue read_session_catalogue(const fs::path& session_dir) {
   }
   const fs::path rig = session_dir / "rig.toml";
   if (!fs::is_regular_file(rig))
-    throw Error({.file = rig.string(), .expected = "the session's copy of its rig file"}, "session without rig.toml");
+    throw Error({.file = rig.string(), .expected = "the session's copy of its rig file"},
+                "session without rig.toml");
   for (const auto& c : firmware::load_rig_config(rig).cameras)
     out.cameras.push_back({.id = c.id, .model = c.model, .serial = c.serial});
   return out;

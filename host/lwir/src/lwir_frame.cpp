@@ -9,7 +9,9 @@
 namespace rv::lwir {
 namespace {
 
-double dot(const sphere::Direction& a, const sphere::Direction& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const sphere::Direction& a, const sphere::Direction& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 }  // namespace
 
@@ -18,14 +20,18 @@ FrameProjection::FrameProjection(const LwirFrame& f) {
   const auto bad = [&](const char* field, const std::string& expected) {
     throw Error({.file = f.name, .field = field, .expected = expected}, "unusable LWIR frame");
   };
-  if (g.width_px == 0 || g.height_px == 0) bad("width_px x height_px", "> 0 each");
-  if (!(g.horizontal_fov_deg > 0.0 && g.horizontal_fov_deg <= 170.0)) bad("horizontal_fov_deg", "in (0, 170]");
-  if (f.radiance.size() != g.width_px * g.height_px) bad("radiance", "width_px x height_px values");
+  if (g.width_px == 0 || g.height_px == 0)
+    bad("width_px x height_px", "> 0 each");
+  if (!(g.horizontal_fov_deg > 0.0 && g.horizontal_fov_deg <= 170.0))
+    bad("horizontal_fov_deg", "in (0, 170]");
+  if (f.radiance.size() != g.width_px * g.height_px)
+    bad("radiance", "width_px x height_px values");
   const Pointing& p = f.pointing;
-  if (!std::isfinite(p.azimuth_deg) || !std::isfinite(p.elevation_deg) || !std::isfinite(p.roll_deg) ||
-      std::abs(p.elevation_deg) > 90.0)
+  if (!std::isfinite(p.azimuth_deg) || !std::isfinite(p.elevation_deg) ||
+      !std::isfinite(p.roll_deg) || std::abs(p.elevation_deg) > 90.0)
     bad("pointing", "finite azimuth and roll, elevation in [-90, 90] deg");
-  if (!std::isfinite(f.noise_sigma) || f.noise_sigma < 0.0) bad("noise_sigma", "finite, >= 0");
+  if (!std::isfinite(f.noise_sigma) || f.noise_sigma < 0.0)
+    bad("noise_sigma", "finite, >= 0");
   width_ = static_cast<double>(g.width_px);
   height_ = static_cast<double>(g.height_px);
   cx_ = g.cx_px.value_or(0.5 * width_);
@@ -50,10 +56,12 @@ FrameProjection::FrameProjection(const LwirFrame& f) {
 
 std::optional<FramePixel> FrameProjection::project(const sphere::Direction& d) const noexcept {
   const double z = dot(d, forward_);
-  if (!(z > 1e-9)) return std::nullopt;
+  if (!(z > 1e-9))
+    return std::nullopt;
   const double u = cx_ + focal_px_ * dot(d, right_) / z;
   const double v = cy_ - focal_px_ * dot(d, up_) / z;
-  if (!(u >= 0.0 && u < width_ && v >= 0.0 && v < height_)) return std::nullopt;
+  if (!(u >= 0.0 && u < width_ && v >= 0.0 && v < height_))
+    return std::nullopt;
   return FramePixel{u, v};
 }
 

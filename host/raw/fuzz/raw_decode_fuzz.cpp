@@ -15,8 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const rv::raw::DecodeLimits limits{.max_file_bytes = 4U << 20, .max_pixels = 4'000'000};
   std::optional<rv::raw::DecodedRaw> raw;
   try {
-    raw = rv::raw::decode_raw_buffer(std::span<const std::uint8_t>(data, size), "fuzz-input",
-                                     limits);
+    raw =
+        rv::raw::decode_raw_buffer(std::span<const std::uint8_t>(data, size), "fuzz-input", limits);
   } catch (const rv::Error&) {
     return 0;  // a refusal is the expected outcome for almost every input
   }
@@ -28,7 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::abort();
   }
   for (const auto black : raw->metadata.black_level_dn)
-    if (black >= raw->metadata.white_level_dn) std::abort();
+    if (black >= raw->metadata.white_level_dn)
+      std::abort();
   (void)rv::raw::cfa_channel_statistics(*raw);
   return 0;
 }

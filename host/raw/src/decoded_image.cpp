@@ -22,8 +22,10 @@ std::array<Position, 4> positions(const DecodedRaw& raw) {
   std::size_t red = 0;
   std::size_t blue = 0;
   for (std::size_t i = 0; i < 4; ++i) {
-    if (colors[i] == kCfaRed) red = i;
-    if (colors[i] == kCfaBlue) blue = i;
+    if (colors[i] == kCfaRed)
+      red = i;
+    if (colors[i] == kCfaBlue)
+      blue = i;
   }
   // The green on the red row is the other photosite of that row: index red ^ 1.
   const std::array<std::size_t, 4> order = {red, red ^ 1U, blue ^ 1U, blue};
@@ -41,11 +43,12 @@ image::BandInfo dn_band(std::string name) {
 }
 
 nlohmann::json base_metadata(const DecodedRaw& raw, DecodeLayout layout,
-                             const std::string& source_file,
-                             const std::array<Position, 4>& pos) {
+                             const std::string& source_file, const std::array<Position, 4>& pos) {
   nlohmann::json channels = nlohmann::json::array();
   for (const auto& p : pos) {
-    channels.push_back({{"name", p.name}, {"cfa_x", p.x}, {"cfa_y", p.y},
+    channels.push_back({{"name", p.name},
+                        {"cfa_x", p.x},
+                        {"cfa_y", p.y},
                         {"black_level_dn", static_cast<double>(p.black)}});
   }
   return {{"source_file", source_file},
@@ -63,7 +66,8 @@ image::RadianceImage binned(const DecodedRaw& raw, const std::array<Position, 4>
   const std::size_t w = m.width / 2;
   const std::size_t h = m.height / 2;
   std::vector<image::BandInfo> bands;
-  for (const auto& name : names) bands.push_back(dn_band(name));
+  for (const auto& name : names)
+    bands.push_back(dn_band(name));
   image::RadianceImage img(w, h, bands);
   img.saturated_mask().assign(w * h, 0);
   img.invalid_mask().assign(w * h, 0);
@@ -92,9 +96,11 @@ image::RadianceImage binned(const DecodedRaw& raw, const std::array<Position, 4>
     for (std::size_t x = 0; x < w; ++x) {
       std::uint8_t any = 0;
       for (std::size_t k = 0; k < 4; ++k) {
-        const auto s = static_cast<std::uint8_t>(raw.saturated(m.index(2 * x + pos[k].x, 2 * y + pos[k].y)));
+        const auto s =
+            static_cast<std::uint8_t>(raw.saturated(m.index(2 * x + pos[k].x, 2 * y + pos[k].y)));
         any = static_cast<std::uint8_t>(any | s);
-        if (masks[k] != nullptr) (*masks[k])[y * w + x] = static_cast<float>(s);
+        if (masks[k] != nullptr)
+          (*masks[k])[y * w + x] = static_cast<float>(s);
       }
       img.saturated_mask()[y * w + x] = any;
     }
@@ -114,7 +120,8 @@ image::RadianceImage demosaiced(const DecodedRaw& raw) {
   img.saturated_mask().assign(w * h, 0);
   img.invalid_mask().assign(w * h, 0);
   std::array<float, 4> black{};
-  for (std::size_t i = 0; i < 4; ++i) black[i] = static_cast<float>(raw.metadata.black_level_dn[i]);
+  for (std::size_t i = 0; i < 4; ++i)
+    black[i] = static_cast<float>(raw.metadata.black_level_dn[i]);
   std::array<std::vector<float>*, 3> planes = {&img.plane(0), &img.plane(1), &img.plane(2)};
   for (std::size_t y = 0; y < h; ++y) {
     for (std::size_t x = 0; x < w; ++x) {
@@ -126,12 +133,14 @@ image::RadianceImage demosaiced(const DecodedRaw& raw) {
         for (std::size_t xx = (x == 0 ? 0 : x - 1); xx <= std::min(w - 1, x + 1); ++xx) {
           const int colour = cfa_color_at(m.cfa, xx, yy);
           // The photosite's own colour comes from the photosite alone.
-          if (colour == colour_here && (xx != x || yy != y)) continue;
+          if (colour == colour_here && (xx != x || yy != y))
+            continue;
           const std::size_t i = m.index(xx, yy);
           const auto c = static_cast<std::size_t>(colour);
           sum[c] += static_cast<float>(m.dn[i]) - black[(yy % 2) * 2 + xx % 2];
           ++count[c];
-          saturated = static_cast<std::uint8_t>(saturated | static_cast<std::uint8_t>(raw.saturated(i)));
+          saturated =
+              static_cast<std::uint8_t>(saturated | static_cast<std::uint8_t>(raw.saturated(i)));
         }
       }
       const std::size_t out = y * w + x;
@@ -147,19 +156,26 @@ image::RadianceImage demosaiced(const DecodedRaw& raw) {
 }  // namespace
 
 DecodeLayout parse_decode_layout(std::string_view name) {
-  if (name == "planes") return DecodeLayout::planes;
-  if (name == "superpixel") return DecodeLayout::superpixel;
-  if (name == "demosaic") return DecodeLayout::demosaic;
-  throw Error({.field = "layout", .expected = "one of planes, superpixel, demosaic",
+  if (name == "planes")
+    return DecodeLayout::planes;
+  if (name == "superpixel")
+    return DecodeLayout::superpixel;
+  if (name == "demosaic")
+    return DecodeLayout::demosaic;
+  throw Error({.field = "layout",
+               .expected = "one of planes, superpixel, demosaic",
                .got = "'" + std::string(name) + "'"},
               "unknown layout");
 }
 
 std::string_view decode_layout_name(DecodeLayout layout) noexcept {
   switch (layout) {
-    case DecodeLayout::planes: return "planes";
-    case DecodeLayout::superpixel: return "superpixel";
-    case DecodeLayout::demosaic: return "demosaic";
+    case DecodeLayout::planes:
+      return "planes";
+    case DecodeLayout::superpixel:
+      return "superpixel";
+    case DecodeLayout::demosaic:
+      return "demosaic";
   }
   return "planes";  // unreachable
 }
@@ -175,7 +191,9 @@ image::RadianceImage decoded_raw_to_image(const DecodedRaw& raw, DecodeLayout la
     case DecodeLayout::superpixel:
       img = binned(raw, pos, {{0}, {1, 2}, {3}}, {"R", "G", "B"}, false);
       break;
-    case DecodeLayout::demosaic: img = demosaiced(raw); break;
+    case DecodeLayout::demosaic:
+      img = demosaiced(raw);
+      break;
   }
   img.metadata() = base_metadata(raw, layout, source_file, pos);
   return img;

@@ -31,7 +31,8 @@ constexpr std::uint16_t kOrientationTopLeft = 1;
 }
 
 void require_ascii(const std::string& field, const std::string& value, bool required) {
-  if (required && value.empty()) fail_field(field, "a non-empty name", "''", "missing value");
+  if (required && value.empty())
+    fail_field(field, "a non-empty name", "''", "missing value");
   for (const char c : value) {
     if (c < 0x20 || c > 0x7e) {
       fail_field(field, "printable ASCII (TIFF ASCII tags)", "'" + value + "'",
@@ -49,14 +50,17 @@ void require_positive(const std::string& field, double value) {
 // "YYYY:MM:DD HH:MM:SS" with a real calendar date (EXIF 2.3, DateTimeOriginal).
 bool is_exif_datetime(std::string_view text) {
   constexpr std::string_view kShape = "dddd:dd:dd dd:dd:dd";
-  if (text.size() != kShape.size()) return false;
+  if (text.size() != kShape.size())
+    return false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const bool digit = text[i] >= '0' && text[i] <= '9';
-    if (kShape[i] == 'd' ? !digit : text[i] != kShape[i]) return false;
+    if (kShape[i] == 'd' ? !digit : text[i] != kShape[i])
+      return false;
   }
   auto number = [&](std::size_t at, std::size_t digits) {
     int value = 0;
-    for (std::size_t i = at; i < at + digits; ++i) value = value * 10 + (text[i] - '0');
+    for (std::size_t i = at; i < at + digits; ++i)
+      value = value * 10 + (text[i] - '0');
     return value;
   };
   const int year = number(0, 4), month = number(5, 2), day = number(8, 2);
@@ -85,9 +89,10 @@ void set_tag(TIFF* tif, const TiffMessages& messages, std::uint32_t tag, const c
   }
 }
 
-void set_text_tag(TIFF* tif, const TiffMessages& messages, std::uint32_t tag,
-                  const char* name, const std::string& text) {
-  if (!text.empty()) set_tag(tif, messages, tag, name, text.c_str());
+void set_text_tag(TIFF* tif, const TiffMessages& messages, std::uint32_t tag, const char* name,
+                  const std::string& text) {
+  if (!text.empty())
+    set_tag(tif, messages, tag, name, text.c_str());
 }
 
 constexpr ttag_t kImageNumberTag = 0x9211;
@@ -96,7 +101,8 @@ constexpr ttag_t kImageNumberTag = 0x9211;
 // then points to (TIFFTAG_EXIFIFD); writing it first keeps IFD0 written exactly once.
 std::uint64_t write_exif_directory(TIFF* tif, const TiffMessages& messages,
                                    const DngMetadata& metadata) {
-  if (TIFFCreateEXIFDirectory(tif) != 0) messages.fail("cannot create the EXIF directory");
+  if (TIFFCreateEXIFDirectory(tif) != 0)
+    messages.fail("cannot create the EXIF directory");
   set_tag(tif, messages, EXIFTAG_EXIFVERSION, "ExifVersion", kExifVersion.data());
   set_tag(tif, messages, EXIFTAG_EXPOSURETIME, "ExposureTime", metadata.exposure_time_s);
   set_tag(tif, messages, EXIFTAG_FNUMBER, "FNumber", metadata.f_number);
@@ -109,9 +115,10 @@ std::uint64_t write_exif_directory(TIFF* tif, const TiffMessages& messages,
   if (metadata.image_number) {
     // ImageNumber (TIFF/EP 0x9211, also read from the EXIF IFD by LibRaw's EXIF parser): the
     // camera's frame counter. libtiff's EXIF field set lacks it, so it is declared here.
-    static const TIFFFieldInfo kImageNumber[] = {
-        {kImageNumberTag, 1, 1, TIFF_LONG, FIELD_CUSTOM, 1, 0, const_cast<char*>("ImageNumber")}};  // NOLINT
-    if (TIFFMergeFieldInfo(tif, kImageNumber, 1) != 0) messages.fail("cannot declare the ImageNumber tag");
+    static const TIFFFieldInfo kImageNumber[] = {{kImageNumberTag, 1, 1, TIFF_LONG, FIELD_CUSTOM, 1,
+                                                  0, const_cast<char*>("ImageNumber")}};  // NOLINT
+    if (TIFFMergeFieldInfo(tif, kImageNumber, 1) != 0)
+      messages.fail("cannot declare the ImageNumber tag");
     set_tag(tif, messages, kImageNumberTag, "ImageNumber", *metadata.image_number);
   }
   std::uint64_t offset = 0;
@@ -144,7 +151,8 @@ void set_image_tags(TIFF* tif, const TiffMessages& messages, const RawMosaic& mo
   set_tag(tif, messages, TIFFTAG_CFAREPEATPATTERNDIM, "CFARepeatPatternDim", cfa_repeat.data());
   std::array<std::uint8_t, 4> cfa{};
   const auto colors = cfa_block_colors(mosaic.cfa);
-  for (std::size_t i = 0; i < cfa.size(); ++i) cfa[i] = static_cast<std::uint8_t>(colors[i]);
+  for (std::size_t i = 0; i < cfa.size(); ++i)
+    cfa[i] = static_cast<std::uint8_t>(colors[i]);
   set_tag(tif, messages, TIFFTAG_CFAPATTERN, "CFAPattern", 4, cfa.data());
   const std::array<std::uint8_t, 3> plane_colors = {kCfaRed, kCfaGreen, kCfaBlue};
   set_tag(tif, messages, TIFFTAG_CFAPLANECOLOR, "CFAPlaneColor", 3, plane_colors.data());
@@ -171,8 +179,7 @@ void set_camera_tags(TIFF* tif, const TiffMessages& messages, const DngMetadata&
                                  ? metadata.make + " " + metadata.model
                                  : metadata.unique_camera_model;
   set_text_tag(tif, messages, TIFFTAG_UNIQUECAMERAMODEL, "UniqueCameraModel", unique);
-  set_text_tag(tif, messages, TIFFTAG_CAMERASERIALNUMBER, "CameraSerialNumber",
-               metadata.serial);
+  set_text_tag(tif, messages, TIFFTAG_CAMERASERIALNUMBER, "CameraSerialNumber", metadata.serial);
   set_text_tag(tif, messages, TIFFTAG_SOFTWARE, "Software", metadata.software);
   set_text_tag(tif, messages, TIFFTAG_DATETIME, "DateTime", metadata.datetime_original);
 
@@ -197,7 +204,8 @@ void write_dng_file(const std::filesystem::path& temp_path,
   TiffMessages messages(destination);
   // "w": classic TIFF (the files are far below 4 GiB), "l": little-endian, as most cameras.
   TiffHandle tif(TIFFOpenExt(temp_path.c_str(), "wl", messages.open_options()));
-  if (!tif) messages.fail("cannot create the DNG file");
+  if (!tif)
+    messages.fail("cannot create the DNG file");
 
   const std::uint64_t exif_offset = write_exif_directory(tif.get(), messages, metadata);
   set_image_tags(tif.get(), messages, mosaic);
@@ -209,8 +217,10 @@ void write_dng_file(const std::filesystem::path& temp_path,
   if (TIFFWriteEncodedStrip(tif.get(), 0, strip.data(), bytes) != bytes) {
     messages.fail("cannot write the raw image data");
   }
-  if (TIFFWriteDirectory(tif.get()) != 1) messages.fail("cannot write the DNG directory");
-  if (TIFFFlush(tif.get()) != 1) messages.fail("cannot flush the DNG file");
+  if (TIFFWriteDirectory(tif.get()) != 1)
+    messages.fail("cannot write the DNG directory");
+  if (TIFFFlush(tif.get()) != 1)
+    messages.fail("cannot flush the DNG file");
   tif.reset();  // TIFFClose
   messages.check("libtiff reported a problem while writing the DNG file");
 }
@@ -258,7 +268,8 @@ void write_dng(const std::filesystem::path& path, const RawMosaic& mosaic,
     rethrow_with_file(error, path);
   }
   if (mosaic.width < kMinDngSidePx || mosaic.height < kMinDngSidePx) {
-    throw Error({.file = path.string(), .field = "width x height",
+    throw Error({.file = path.string(),
+                 .field = "width x height",
                  .expected = "at least " + std::to_string(kMinDngSidePx) +
                              " px each way (LibRaw decodes nothing smaller)",
                  .got = std::to_string(mosaic.width) + " x " + std::to_string(mosaic.height)},

@@ -1,9 +1,9 @@
 #include "rv/raw/isolated_decode.hpp"
 
 #include <poll.h>
+#include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,7 +28,9 @@ constexpr char kResultError = 'E';
 void put_bytes(std::string& out, const void* data, std::size_t size) {
   out.append(static_cast<const char*>(data), size);
 }
-void put_size(std::string& out, std::uint64_t value) { put_bytes(out, &value, sizeof value); }
+void put_size(std::string& out, std::uint64_t value) {
+  put_bytes(out, &value, sizeof value);
+}
 void put_string(std::string& out, const std::string& text) {
   put_size(out, text.size());
   out += text;
@@ -40,8 +42,9 @@ class Reader {
   // The next `size` bytes, in place.
   const char* take(std::size_t size) {
     if (data_.size() - pos_ < size) {
-      throw Error({.file = std::string(file_)}, "decode failed: the decoding process sent an "
-                                                "incomplete result");
+      throw Error({.file = std::string(file_)},
+                  "decode failed: the decoding process sent an "
+                  "incomplete result");
     }
     const char* at = data_.data() + pos_;
     pos_ += size;
@@ -129,8 +132,9 @@ DecodedRaw deserialize(std::string_view data, std::string_view file) {
     throw Error(context, in.string());
   }
   if (tag != kResultOk) {
-    throw Error({.file = std::string(file)}, "decode failed: unreadable result from the "
-                                             "decoding process");
+    throw Error({.file = std::string(file)},
+                "decode failed: unreadable result from the "
+                "decoding process");
   }
   DecodedRaw raw;
   raw.metadata = metadata_from_json(nlohmann::json::parse(in.string()));
@@ -143,12 +147,14 @@ DecodedRaw deserialize(std::string_view data, std::string_view file) {
   raw.data_error_count = in.size();
   const auto dn_count = in.size();
   if (dn_count != raw.mosaic.width * raw.mosaic.height || dn_count > data.size()) {
-    throw Error({.file = std::string(file)}, "decode failed: inconsistent result from the "
-                                             "decoding process");
+    throw Error({.file = std::string(file)},
+                "decode failed: inconsistent result from the "
+                "decoding process");
   }
   in.align(8);  // serialize_header pads to 8 bytes
   // One pass from the shared result into the mosaic (no zero fill first).
-  const auto* dn = reinterpret_cast<const std::uint16_t*>(in.take(dn_count * sizeof(std::uint16_t)));  // NOLINT
+  const auto* dn =
+      reinterpret_cast<const std::uint16_t*>(in.take(dn_count * sizeof(std::uint16_t)));  // NOLINT
   raw.mosaic.dn.reserve(dn_count);
   detail::advise_huge_pages(raw.mosaic.dn.data(), dn_count * sizeof(std::uint16_t));
   raw.mosaic.dn.insert(raw.mosaic.dn.end(), dn, dn + dn_count);
@@ -160,8 +166,10 @@ void write_all(int fd, const void* data, std::size_t size) {
   std::size_t done = 0;
   while (done < size) {
     const ssize_t n = ::write(fd, bytes + done, size - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) ::_exit(3);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      ::_exit(3);
     done += static_cast<std::size_t>(n);
   }
 }
@@ -172,7 +180,8 @@ void write_all(int fd, const void* data, std::size_t size) {
 [[noreturn]] void child_main(int result_fd, int done_fd, const std::function<DecodedRaw()>& work) {
   // A crash must kill the child, whatever handlers the parent installed (a test framework's,
   // a sanitizer's): the parent reports the signal.
-  for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
+  for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
+    ::signal(signal, SIG_DFL);
   std::string message;
   try {
     const DecodedRaw raw = work();
@@ -190,7 +199,8 @@ void write_all(int fd, const void* data, std::size_t size) {
     put_string(message, error.description());
   } catch (const std::exception& error) {
     message.assign(1, kResultError);
-    for (int i = 0; i < 3; ++i) put_string(message, "");
+    for (int i = 0; i < 3; ++i)
+      put_string(message, "");
     put_string(message, std::string("decode failed: ") + error.what());
   }
   write_all(result_fd, message.data(), message.size());
@@ -219,7 +229,8 @@ struct Child {
 
 void check_timeout(double timeout_s) {
   if (!std::isfinite(timeout_s) || timeout_s <= 0.0) {
-    throw Error({.field = "timeout_s", .expected = "a finite number of seconds > 0",
+    throw Error({.field = "timeout_s",
+                 .expected = "a finite number of seconds > 0",
                  .got = std::to_string(timeout_s)},
                 "bad decode time limit");
   }
@@ -227,7 +238,8 @@ void check_timeout(double timeout_s) {
 
 Child start_child(std::string name, const std::function<DecodedRaw()>& work, double timeout_s) {
   const int result_fd = ::memfd_create("rv-decode", MFD_CLOEXEC);
-  if (result_fd < 0) throw_system_error(errno, "cannot create the result buffer for decoding " + name);
+  if (result_fd < 0)
+    throw_system_error(errno, "cannot create the result buffer for decoding " + name);
   int fds[2];
   if (::pipe(fds) != 0) {
     const int saved = errno;
@@ -247,7 +259,10 @@ Child start_child(std::string name, const std::function<DecodedRaw()>& work, dou
     child_main(result_fd, fds[1], work);
   }
   ::close(fds[1]);
-  return {.name = std::move(name), .pid = pid, .fd = fds[0], .result_fd = result_fd,
+  return {.name = std::move(name),
+          .pid = pid,
+          .fd = fds[0],
+          .result_fd = result_fd,
           .deadline = std::chrono::steady_clock::now() +
                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                           std::chrono::duration<double>(timeout_s)),
@@ -272,12 +287,16 @@ std::size_t wait_for_one(std::vector<Child>& children, std::vector<char>& chunk)
       fds.push_back({.fd = children[i].fd, .events = POLLIN, .revents = 0});
     }
     const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(wait_ms));
-    if (ready <= 0) continue;  // EINTR or a deadline to check
+    if (ready <= 0)
+      continue;  // EINTR or a deadline to check
     for (std::size_t i = 0; i < fds.size(); ++i) {
-      if (fds[i].revents == 0) continue;
+      if (fds[i].revents == 0)
+        continue;
       const ssize_t n = ::read(fds[i].fd, chunk.data(), chunk.size());
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) return i;  // end of file: the child closed its end or died
+      if (n < 0 && errno == EINTR)
+        continue;
+      if (n <= 0)
+        return i;  // end of file: the child closed its end or died
       // The child writes nothing here; anything read is ignored until end of file.
     }
   }
@@ -290,7 +309,8 @@ DecodedRaw finish_child(Child& child) {
     int fd;
     ~CloseResult() { ::close(fd); }
   } close_result{child.result_fd};
-  if (child.timed_out) ::kill(child.pid, SIGKILL);
+  if (child.timed_out)
+    ::kill(child.pid, SIGKILL);
   int status = 0;
   while (::waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -308,12 +328,15 @@ DecodedRaw finish_child(Child& child) {
                                     std::to_string(WEXITSTATUS(status)));
   }
   struct stat info {};
-  if (::fstat(child.result_fd, &info) != 0) throw_system_error(errno, "cannot read the decoded result of " + name);
+  if (::fstat(child.result_fd, &info) != 0)
+    throw_system_error(errno, "cannot read the decoded result of " + name);
   const auto size = static_cast<std::size_t>(info.st_size);
-  if (size == 0) throw Error({.file = name}, "decode failed: the decoding process sent no result");
+  if (size == 0)
+    throw Error({.file = name}, "decode failed: the decoding process sent no result");
   // MAP_POPULATE: the pages are mapped in one call, not faulted in one by one.
   void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, child.result_fd, 0);
-  if (mapped == MAP_FAILED) throw_system_error(errno, "cannot map the decoded result of " + name);
+  if (mapped == MAP_FAILED)
+    throw_system_error(errno, "cannot map the decoded result of " + name);
   struct Unmap {
     void* at;
     std::size_t size;
@@ -338,7 +361,8 @@ std::vector<DecodedRaw> decode_raw_files_isolated(const std::vector<std::filesys
                                                   unsigned processes, const DecodeLimits& limits,
                                                   double timeout_s) {
   check_timeout(timeout_s);
-  if (processes == 0) throw Error({.field = "processes", .expected = ">= 1"}, "bad number of decoding processes");
+  if (processes == 0)
+    throw Error({.field = "processes", .expected = ">= 1"}, "bad number of decoding processes");
   std::vector<DecodedRaw> results(paths.size());
   std::vector<std::exception_ptr> errors(paths.size());
   std::vector<Child> running;
@@ -352,7 +376,8 @@ std::vector<DecodedRaw> decode_raw_files_isolated(const std::vector<std::filesys
     while (!failed && next < paths.size() && running.size() < processes) {
       const std::filesystem::path& path = paths[next];
       try {
-        running.push_back(start_child(path.string(), [&] { return decode_raw_file(path, limits); }, timeout_s));
+        running.push_back(start_child(
+            path.string(), [&] { return decode_raw_file(path, limits); }, timeout_s));
         running_index.push_back(next);
       } catch (...) {
         errors[next] = std::current_exception();
@@ -360,7 +385,8 @@ std::vector<DecodedRaw> decode_raw_files_isolated(const std::vector<std::filesys
       }
       ++next;
     }
-    if (running.empty()) break;
+    if (running.empty())
+      break;
     const std::size_t done = wait_for_one(running, chunk);
     const std::size_t index = running_index[done];
     try {
@@ -373,14 +399,15 @@ std::vector<DecodedRaw> decode_raw_files_isolated(const std::vector<std::filesys
     running_index.erase(running_index.begin() + static_cast<std::ptrdiff_t>(done));
   }
   for (const std::exception_ptr& error : errors)
-    if (error) std::rethrow_exception(error);
+    if (error)
+      std::rethrow_exception(error);
   return results;
 }
 
 DecodedRaw decode_raw_file_isolated(const std::filesystem::path& path, const DecodeLimits& limits,
                                     double timeout_s) {
-  return run_decode_isolated(path.string(), [&] { return decode_raw_file(path, limits); },
-                             timeout_s);
+  return run_decode_isolated(
+      path.string(), [&] { return decode_raw_file(path, limits); }, timeout_s);
 }
 
 }  // namespace rv::raw

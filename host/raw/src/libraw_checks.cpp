@@ -27,7 +27,9 @@ constexpr double kMinBitsPerPhotosite = 1.0 / 64.0;
 // exact zeros, let alone two.
 constexpr std::size_t kZeroTailRows = 2;
 
-std::string bytes_text(std::uintmax_t bytes) { return std::to_string(bytes) + " bytes"; }
+std::string bytes_text(std::uintmax_t bytes) {
+  return std::to_string(bytes) + " bytes";
+}
 
 }  // namespace
 
@@ -37,12 +39,14 @@ void refuse(std::string_view file, std::string what) {
 
 std::string printable(const char* text) {
   std::string out;
-  if (text == nullptr) return out;
+  if (text == nullptr)
+    return out;
   for (const char* c = text; *c != '\0'; ++c) {
     const auto byte = static_cast<unsigned char>(*c);
     out.push_back(byte >= 0x20 && byte < 0x7F ? *c : '?');
   }
-  while (!out.empty() && out.back() == ' ') out.pop_back();
+  while (!out.empty() && out.back() == ' ')
+    out.pop_back();
   return out;
 }
 
@@ -56,10 +60,10 @@ void check_file_size(std::uintmax_t bytes, std::string_view file, const DecodeLi
 bool starts_like_jpeg(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   char head[3] = {};
-  if (!in.read(head, 3)) return false;
+  if (!in.read(head, 3))
+    return false;
   return static_cast<unsigned char>(head[0]) == 0xFF &&
-         static_cast<unsigned char>(head[1]) == 0xD8 &&
-         static_cast<unsigned char>(head[2]) == 0xFF;
+         static_cast<unsigned char>(head[1]) == 0xD8 && static_cast<unsigned char>(head[2]) == 0xFF;
 }
 
 void check_opened_layout(LibRaw& processor, std::string_view file, const DecodeLimits& limits) {
@@ -76,21 +80,22 @@ void check_opened_layout(LibRaw& processor, std::string_view file, const DecodeL
   if (d.sizes.width < 2 || d.sizes.height < 2 ||
       std::size_t{d.sizes.left_margin} + d.sizes.width > d.sizes.raw_width ||
       std::size_t{d.sizes.top_margin} + d.sizes.height > d.sizes.raw_height) {
-    refuse(file, "damaged metadata: visible area " + std::to_string(d.sizes.width) + " x " +
-                     std::to_string(d.sizes.height) + " at (" +
-                     std::to_string(d.sizes.left_margin) + ", " +
-                     std::to_string(d.sizes.top_margin) + ") does not fit the raw frame " +
-                     std::to_string(d.sizes.raw_width) + " x " +
-                     std::to_string(d.sizes.raw_height));
+    refuse(file,
+           "damaged metadata: visible area " + std::to_string(d.sizes.width) + " x " +
+               std::to_string(d.sizes.height) + " at (" + std::to_string(d.sizes.left_margin) +
+               ", " + std::to_string(d.sizes.top_margin) + ") does not fit the raw frame " +
+               std::to_string(d.sizes.raw_width) + " x " + std::to_string(d.sizes.raw_height));
   }
   const std::string unsupported = "unsupported sensor layout: ";
   const std::string only = "; RenderView decodes 2x2 Bayer RGB mosaics only";
-  if (d.idata.is_foveon != 0) refuse(file, unsupported + "Foveon (three layers per photosite)" + only);
+  if (d.idata.is_foveon != 0)
+    refuse(file, unsupported + "Foveon (three layers per photosite)" + only);
   if (d.idata.filters == 0) {
     refuse(file, unsupported + "no colour filter array (" + std::to_string(d.idata.colors) +
                      " samples per pixel: a linear or monochrome image)" + only);
   }
-  if (d.idata.filters == 9) refuse(file, unsupported + "Fujifilm X-Trans 6x6 CFA" + only);
+  if (d.idata.filters == 9)
+    refuse(file, unsupported + "Fujifilm X-Trans 6x6 CFA" + only);
   if (d.idata.filters < 1000) {
     refuse(file, unsupported + "a CFA that repeats over more than 2x2 photosites" + only);
   }
@@ -111,8 +116,8 @@ void check_opened_layout(LibRaw& processor, std::string_view file, const DecodeL
   }
 }
 
-void check_unpacked_data(LibRaw& processor, const DataErrorCounter& errors,
-                         std::string_view file, std::uintmax_t file_bytes) {
+void check_unpacked_data(LibRaw& processor, const DataErrorCounter& errors, std::string_view file,
+                         std::uintmax_t file_bytes) {
   const auto& d = processor.imgdata;
   if (errors.count > 0 || processor.error_count() > 0) {
     const std::size_t count = std::max<std::size_t>(
@@ -186,9 +191,10 @@ CfaPattern visible_cfa(LibRaw& processor, std::string_view file) {
     const int color = processor.COLOR(i / 2, i % 2);
     colors[static_cast<std::size_t>(i)] = color == 3 ? kCfaGreen : color;  // LibRaw: G2 = 3
   }
-  for (const CfaPattern p : {CfaPattern::rggb, CfaPattern::bggr, CfaPattern::grbg,
-                             CfaPattern::gbrg}) {
-    if (cfa_block_colors(p) == colors) return p;
+  for (const CfaPattern p :
+       {CfaPattern::rggb, CfaPattern::bggr, CfaPattern::grbg, CfaPattern::gbrg}) {
+    if (cfa_block_colors(p) == colors)
+      return p;
   }
   refuse(file, "unsupported sensor layout: 2x2 block colours " + std::to_string(colors[0]) +
                    std::to_string(colors[1]) + std::to_string(colors[2]) +
@@ -201,11 +207,12 @@ std::array<std::uint16_t, 4> block_black_levels(LibRaw& processor, std::string_v
   const unsigned pattern_cols = c.cblack[5];
   const bool has_pattern = pattern_rows > 0 && pattern_cols > 0;
   if (has_pattern && pattern_rows * pattern_cols > LIBRAW_CBLACK_SIZE - 6) {
-    refuse(file, "damaged metadata: black level pattern " + std::to_string(pattern_rows) +
-                     " x " + std::to_string(pattern_cols) + " too large");
+    refuse(file, "damaged metadata: black level pattern " + std::to_string(pattern_rows) + " x " +
+                     std::to_string(pattern_cols) + " too large");
   }
   auto pattern_at = [&](unsigned row, unsigned col) -> unsigned {
-    if (!has_pattern) return 0;
+    if (!has_pattern)
+      return 0;
     return c.cblack[6 + row % pattern_rows * pattern_cols + col % pattern_cols];
   };
   std::array<std::uint16_t, 4> out{};
@@ -221,16 +228,15 @@ std::array<std::uint16_t, 4> block_black_levels(LibRaw& processor, std::string_v
       for (unsigned r = row; r < 2 * pattern_rows; r += 2) {
         for (unsigned k = col; k < 2 * pattern_cols; k += 2) {
           if (pattern_at(r, k) != pattern_at(row, col)) {
-            refuse(file, "unsupported black level pattern " + std::to_string(pattern_rows) +
-                             " x " + std::to_string(pattern_cols) +
+            refuse(file, "unsupported black level pattern " + std::to_string(pattern_rows) + " x " +
+                             std::to_string(pattern_cols) +
                              " that does not repeat every 2x2 photosites");
           }
         }
       }
     }
     if (black > 65535) {
-      refuse(file, "damaged metadata: black level " + std::to_string(black) +
-                       " beyond 16 bits");
+      refuse(file, "damaged metadata: black level " + std::to_string(black) + " beyond 16 bits");
     }
     out[i] = static_cast<std::uint16_t>(black);
   }
@@ -265,13 +271,23 @@ std::string libraw_failure(const char* step, int code, bool looks_like_jpeg) {
                    : "not a raw file LibRaw can decode (unsupported format, or no raw sensor "
                      "data in it)";
       break;
-    case LIBRAW_IO_ERROR: reason = "read error: the file is cut short or unreadable"; break;
-    case LIBRAW_DATA_ERROR: reason = "damaged raw data"; break;
+    case LIBRAW_IO_ERROR:
+      reason = "read error: the file is cut short or unreadable";
+      break;
+    case LIBRAW_DATA_ERROR:
+      reason = "damaged raw data";
+      break;
     case LIBRAW_UNSUFFICIENT_MEMORY:
     case LIBRAW_TOO_BIG:
-    case LIBRAW_MEMPOOL_OVERFLOW: reason = "raw image too large for LibRaw's memory limit"; break;
-    case LIBRAW_REQUEST_FOR_NONEXISTENT_IMAGE: reason = "holds no raw image"; break;
-    default: reason = "LibRaw cannot decode it"; break;
+    case LIBRAW_MEMPOOL_OVERFLOW:
+      reason = "raw image too large for LibRaw's memory limit";
+      break;
+    case LIBRAW_REQUEST_FOR_NONEXISTENT_IMAGE:
+      reason = "holds no raw image";
+      break;
+    default:
+      reason = "LibRaw cannot decode it";
+      break;
   }
   return reason + " (LibRaw " + step + ": " + libraw_strerror(code) + ", code " +
          std::to_string(code) + ")";
@@ -280,11 +296,14 @@ std::string libraw_failure(const char* step, int code, bool looks_like_jpeg) {
 // The camera clock as "YYYY-MM-DDTHH:MM:SS". LibRaw turns the recorded local time into a
 // time_t with mktime (docs/formats/dng.md); localtime_r turns it back.
 std::optional<std::string> camera_clock(std::time_t timestamp) {
-  if (timestamp <= 0) return std::nullopt;
+  if (timestamp <= 0)
+    return std::nullopt;
   std::tm local{};
-  if (localtime_r(&timestamp, &local) == nullptr) return std::nullopt;
+  if (localtime_r(&timestamp, &local) == nullptr)
+    return std::nullopt;
   char text[32];
-  if (std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &local) == 0) return std::nullopt;
+  if (std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &local) == 0)
+    return std::nullopt;
   return std::string(text);
 }
 

@@ -51,8 +51,8 @@ void check_opened_layout(LibRaw& processor, std::string_view file, const DecodeL
 
 // After unpack: no data errors, a Bayer raw buffer, enough stored data for the photosites,
 // and no long run of zero rows at the end where the black level is above zero.
-void check_unpacked_data(LibRaw& processor, const DataErrorCounter& errors,
-                         std::string_view file, std::uintmax_t file_bytes);
+void check_unpacked_data(LibRaw& processor, const DataErrorCounter& errors, std::string_view file,
+                         std::uintmax_t file_bytes);
 
 // The CFA pattern of the visible area's top-left 2x2 block.
 CfaPattern visible_cfa(LibRaw& processor, std::string_view file);

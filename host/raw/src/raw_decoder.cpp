@@ -11,9 +11,9 @@
 #include <memory>
 #include <system_error>
 
-#include "rv/core/error.hpp"
 #include "huge_pages.hpp"
 #include "libraw_checks.hpp"
+#include "rv/core/error.hpp"
 
 namespace rv::raw {
 namespace {
@@ -24,22 +24,25 @@ using detail::refuse;
 
 void on_data_error(void* data, const char* /*file*/, const int offset) {
   auto* counter = static_cast<detail::DataErrorCounter*>(data);
-  if (counter->count == 0) counter->first_offset = offset;
+  if (counter->count == 0)
+    counter->first_offset = offset;
   ++counter->count;
 }
 
 double setting(float value, std::string_view name, std::string_view field) {
   if (!std::isfinite(value) || value < 0.0F) {
-    throw Error({.file = std::string(name), .field = std::string(field),
-                 .expected = "a finite number >= 0", .got = std::to_string(value)},
+    throw Error({.file = std::string(name),
+                 .field = std::string(field),
+                 .expected = "a finite number >= 0",
+                 .got = std::to_string(value)},
                 "damaged metadata");
   }
   return static_cast<double>(value);
 }
 
 DecodedRaw unpack_and_check(LibRaw& processor, detail::DataErrorCounter& errors,
-                            std::string_view name, std::uintmax_t file_bytes,
-                            bool looks_like_jpeg, const DecodeLimits& limits) {
+                            std::string_view name, std::uintmax_t file_bytes, bool looks_like_jpeg,
+                            const DecodeLimits& limits) {
   detail::check_opened_layout(processor, name, limits);
   const int unpacked = processor.unpack();
   if (unpacked != LIBRAW_SUCCESS) {
@@ -56,7 +59,9 @@ DecodedRaw unpack_and_check(LibRaw& processor, detail::DataErrorCounter& errors,
   m.exposure_s = setting(d.other.shutter, name, "exposure_s");
   m.iso = setting(d.other.iso_speed, name, "iso");
   m.aperture_f = setting(d.other.aperture, name, "aperture_f");
-  m.focal_length_mm = std::isfinite(d.other.focal_len) && d.other.focal_len > 0.0F ? static_cast<double>(d.other.focal_len) : 0.0;
+  m.focal_length_mm = std::isfinite(d.other.focal_len) && d.other.focal_len > 0.0F
+                          ? static_cast<double>(d.other.focal_len)
+                          : 0.0;
   m.timestamp_camera_clock = camera_clock(d.other.timestamp);
   m.width = d.sizes.width;
   m.height = d.sizes.height;
@@ -96,11 +101,13 @@ DecodedRaw unpack_and_check(LibRaw& processor, detail::DataErrorCounter& errors,
     const std::uint16_t* row = d.rawdata.raw_image + (y + m.top_margin) * stride + m.left_margin;
     mosaic.dn.insert(mosaic.dn.end(), row, row + mosaic.width);
     // The row is still in cache: its maximum in one vectorisable pass.
-    for (std::size_t x = 0; x < mosaic.width; ++x) largest = std::max(largest, row[x]);
+    for (std::size_t x = 0; x < mosaic.width; ++x)
+      largest = std::max(largest, row[x]);
   }
   const std::uint32_t needed = std::max<std::uint32_t>(largest, white);
   int bits = 1;
-  while (bits < 16 && ((std::uint32_t{1} << static_cast<unsigned>(bits)) - 1) < needed) ++bits;
+  while (bits < 16 && ((std::uint32_t{1} << static_cast<unsigned>(bits)) - 1) < needed)
+    ++bits;
   m.bits_per_sample = bits;
   mosaic.bits_per_sample = bits;
   mosaic.white_level_dn = white;
@@ -127,11 +134,14 @@ DecodedRaw decode_raw_file(const std::filesystem::path& path, const DecodeLimits
     refuse(name, "cannot open raw file: " +
                      (error ? error.message() : std::string("No such file or directory")));
   }
-  if (!std::filesystem::is_regular_file(status)) refuse(name, "not a regular file");
+  if (!std::filesystem::is_regular_file(status))
+    refuse(name, "not a regular file");
   const std::uintmax_t bytes = std::filesystem::file_size(path, error);
-  if (error) refuse(name, "cannot read the file size: " + error.message());
+  if (error)
+    refuse(name, "cannot read the file size: " + error.message());
   detail::check_file_size(bytes, name, limits);
-  if (bytes == 0) refuse(name, "empty file");
+  if (bytes == 0)
+    refuse(name, "empty file");
   const bool jpeg = detail::starts_like_jpeg(path);
 
   detail::DataErrorCounter errors;
@@ -146,11 +156,13 @@ DecodedRaw decode_raw_buffer(std::span<const std::uint8_t> bytes, std::string_vi
                              const DecodeLimits& limits) {
   detail::check_file_size(bytes.size(), name, limits);
   const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
-  if (bytes.empty()) refuse(name, "empty file");
+  if (bytes.empty())
+    refuse(name, "empty file");
   detail::DataErrorCounter errors;
   auto processor = make_processor(errors);
   // LibRaw's buffer stream only reads the buffer; its API takes a non-const pointer.
-  void* data = const_cast<std::uint8_t*>(bytes.data());  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  void* data =
+      const_cast<std::uint8_t*>(bytes.data());  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   const int opened = processor->open_buffer(data, bytes.size());
   if (opened != LIBRAW_SUCCESS)
     refuse(name, detail::open_failure(opened, jpeg, bytes));
@@ -159,7 +171,8 @@ DecodedRaw decode_raw_buffer(std::span<const std::uint8_t> bytes, std::string_vi
 
 nlohmann::json raw_metadata_to_json(const RawMetadata& m) {
   nlohmann::json blacks = nlohmann::json::array();
-  for (const auto b : m.black_level_dn) blacks.push_back(b);
+  for (const auto b : m.black_level_dn)
+    blacks.push_back(b);
   return {{"make", m.make},
           {"model", m.model},
           {"serial", m.serial},
@@ -167,9 +180,9 @@ nlohmann::json raw_metadata_to_json(const RawMetadata& m) {
           {"iso", m.iso},
           {"aperture_f", m.aperture_f},
           {"focal_length_mm", m.focal_length_mm},
-          {"timestamp_camera_clock",
-           m.timestamp_camera_clock ? nlohmann::json(*m.timestamp_camera_clock)
-                                    : nlohmann::json(nullptr)},
+          {"timestamp_camera_clock", m.timestamp_camera_clock
+                                         ? nlohmann::json(*m.timestamp_camera_clock)
+                                         : nlohmann::json(nullptr)},
           {"white_level_dn", m.white_level_dn},
           {"black_level_dn", blacks},
           {"cfa", std::string(cfa_pattern_name(m.cfa))},

@@ -21,11 +21,13 @@ struct ExifFields {
 void on_exif_tag(void* context, int tag, int type, int len, unsigned int order, void* stream,
                  INT64 /*base*/) {
   constexpr int kImageNumber = 0x9211;
-  if (tag != kImageNumber || len != 1 || (type != 3 && type != 4)) return;
+  if (tag != kImageNumber || len != 1 || (type != 3 && type != 4))
+    return;
   auto* in = static_cast<LibRaw_abstract_datastream*>(stream);
   unsigned char b[4] = {0, 0, 0, 0};
   const int size = type == 4 ? 4 : 2;
-  if (in->read(b, 1, static_cast<std::size_t>(size)) != size) return;
+  if (in->read(b, 1, static_cast<std::size_t>(size)) != size)
+    return;
   std::uint32_t value = 0;
   for (int i = 0; i < size; ++i) {
     const int shift = order == 0x4949 ? 8 * i : 8 * (size - 1 - i);
@@ -57,7 +59,9 @@ RawIdentity read_raw_identity(const std::filesystem::path& path) {
   id.serial = detail::printable(d.shootinginfo.BodySerial);
   id.timestamp_camera_clock = detail::camera_clock(d.other.timestamp);
   id.image_number = exif.image_number;
-  id.exposure_s = std::isfinite(d.other.shutter) && d.other.shutter > 0.0F ? static_cast<double>(d.other.shutter) : 0.0;
+  id.exposure_s = std::isfinite(d.other.shutter) && d.other.shutter > 0.0F
+                      ? static_cast<double>(d.other.shutter)
+                      : 0.0;
   return id;
 }
 

@@ -15,22 +15,32 @@ constexpr std::string_view kAcceptedPatterns = "one of RGGB, BGGR, GRBG, GBRG";
 
 CfaPattern parse_cfa_pattern(std::string_view name) {
   std::string upper(name);
-  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (upper == "RGGB") return CfaPattern::rggb;
-  if (upper == "BGGR") return CfaPattern::bggr;
-  if (upper == "GRBG") return CfaPattern::grbg;
-  if (upper == "GBRG") return CfaPattern::gbrg;
-  throw Error({.field = "cfa", .expected = std::string(kAcceptedPatterns),
+  for (char& c : upper)
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (upper == "RGGB")
+    return CfaPattern::rggb;
+  if (upper == "BGGR")
+    return CfaPattern::bggr;
+  if (upper == "GRBG")
+    return CfaPattern::grbg;
+  if (upper == "GBRG")
+    return CfaPattern::gbrg;
+  throw Error({.field = "cfa",
+               .expected = std::string(kAcceptedPatterns),
                .got = "'" + std::string(name) + "'"},
               "unknown CFA pattern");
 }
 
 std::string_view cfa_pattern_name(CfaPattern pattern) noexcept {
   switch (pattern) {
-    case CfaPattern::rggb: return "RGGB";
-    case CfaPattern::bggr: return "BGGR";
-    case CfaPattern::grbg: return "GRBG";
-    case CfaPattern::gbrg: return "GBRG";
+    case CfaPattern::rggb:
+      return "RGGB";
+    case CfaPattern::bggr:
+      return "BGGR";
+    case CfaPattern::grbg:
+      return "GRBG";
+    case CfaPattern::gbrg:
+      return "GBRG";
   }
   return "RGGB";  // unreachable: every enumerator is handled above
 }
@@ -40,10 +50,14 @@ std::array<int, 4> cfa_block_colors(CfaPattern pattern) noexcept {
   constexpr int g = kCfaGreen;
   constexpr int b = kCfaBlue;
   switch (pattern) {
-    case CfaPattern::rggb: return {r, g, g, b};
-    case CfaPattern::bggr: return {b, g, g, r};
-    case CfaPattern::grbg: return {g, r, b, g};
-    case CfaPattern::gbrg: return {g, b, r, g};
+    case CfaPattern::rggb:
+      return {r, g, g, b};
+    case CfaPattern::bggr:
+      return {b, g, g, r};
+    case CfaPattern::grbg:
+      return {g, r, b, g};
+    case CfaPattern::gbrg:
+      return {g, b, r, g};
   }
   return {r, g, g, b};  // unreachable
 }
@@ -53,15 +67,14 @@ int cfa_color_at(CfaPattern pattern, std::size_t x, std::size_t y) noexcept {
 }
 
 std::uint32_t RawMosaic::max_dn() const noexcept {
-  if (bits_per_sample < 1 || bits_per_sample > 16) return 0;
+  if (bits_per_sample < 1 || bits_per_sample > 16)
+    return 0;
   return (std::uint32_t{1} << static_cast<unsigned>(bits_per_sample)) - 1;
 }
 
 void RawMosaic::validate() const {
-  auto fail = [](std::string field, std::string expected, std::string got,
-                 std::string what) {
-    throw Error({.field = std::move(field), .expected = std::move(expected),
-                 .got = std::move(got)},
+  auto fail = [](std::string field, std::string expected, std::string got, std::string what) {
+    throw Error({.field = std::move(field), .expected = std::move(expected), .got = std::move(got)},
                 std::move(what));
   };
   if (width == 0 || width % 2 != 0) {
@@ -69,20 +82,19 @@ void RawMosaic::validate() const {
          std::to_string(width), "invalid raw mosaic size");
   }
   if (height == 0 || height % 2 != 0) {
-    fail("height", "a positive even number of rows (whole 2x2 CFA blocks)",
-         std::to_string(height), "invalid raw mosaic size");
+    fail("height", "a positive even number of rows (whole 2x2 CFA blocks)", std::to_string(height),
+         "invalid raw mosaic size");
   }
   if (width > std::numeric_limits<std::uint32_t>::max() / height) {
-    fail("width", "width * height below 2^32", std::to_string(width) + " x " +
-         std::to_string(height), "raw mosaic too large");
+    fail("width", "width * height below 2^32",
+         std::to_string(width) + " x " + std::to_string(height), "raw mosaic too large");
   }
   if (dn.size() != width * height) {
     fail("dn", std::to_string(width * height) + " values (width * height)",
          std::to_string(dn.size()), "raw mosaic data does not match its size");
   }
   if (bits_per_sample < 1 || bits_per_sample > 16) {
-    fail("bits_per_sample", "1 to 16", std::to_string(bits_per_sample),
-         "invalid ADC resolution");
+    fail("bits_per_sample", "1 to 16", std::to_string(bits_per_sample), "invalid ADC resolution");
   }
   const std::uint32_t max = max_dn();
   if (white_level_dn > max) {

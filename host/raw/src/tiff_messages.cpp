@@ -15,7 +15,8 @@ std::string format_message(const char* module, const char* format, va_list args)
   const int n = std::vsnprintf(buffer, sizeof buffer, format, copy);
   va_end(copy);
   std::string text = n < 0 ? std::string("(unformattable libtiff message)") : std::string(buffer);
-  if (module != nullptr && *module != '\0') text = std::string(module) + ": " + text;
+  if (module != nullptr && *module != '\0')
+    text = std::string(module) + ": " + text;
   return text;
 }
 
@@ -23,15 +24,18 @@ std::string format_message(const char* module, const char* format, va_list args)
 
 TiffMessages::TiffMessages(std::filesystem::path file) : file_(std::move(file)) {
   options_ = TIFFOpenOptionsAlloc();
-  if (options_ == nullptr) throw std::bad_alloc();
+  if (options_ == nullptr)
+    throw std::bad_alloc();
   TIFFOpenOptionsSetErrorHandlerExtR(options_, &TiffMessages::on_error, this);
   TIFFOpenOptionsSetWarningHandlerExtR(options_, &TiffMessages::on_warning, this);
 }
 
-TiffMessages::~TiffMessages() { TIFFOpenOptionsFree(options_); }
+TiffMessages::~TiffMessages() {
+  TIFFOpenOptionsFree(options_);
+}
 
-int TiffMessages::on_error(TIFF* /*tif*/, void* user_data, const char* module,
-                           const char* format, va_list args) {
+int TiffMessages::on_error(TIFF* /*tif*/, void* user_data, const char* module, const char* format,
+                           va_list args) {
   auto* self = static_cast<TiffMessages*>(user_data);
   try {
     self->errors_.push_back(format_message(module, format, args));
@@ -40,8 +44,8 @@ int TiffMessages::on_error(TIFF* /*tif*/, void* user_data, const char* module,
   return 1;  // handled: libtiff's global handler (stderr) is not called
 }
 
-int TiffMessages::on_warning(TIFF* /*tif*/, void* user_data, const char* module,
-                             const char* format, va_list args) {
+int TiffMessages::on_warning(TIFF* /*tif*/, void* user_data, const char* module, const char* format,
+                             va_list args) {
   auto* self = static_cast<TiffMessages*>(user_data);
   try {
     self->warnings_.push_back(format_message(module, format, args));
@@ -53,14 +57,18 @@ int TiffMessages::on_warning(TIFF* /*tif*/, void* user_data, const char* module,
 void TiffMessages::fail(const std::string& what) const {
   std::string text = what;
   std::string said;
-  for (const auto& message : errors_) said += (said.empty() ? "" : "; ") + message;
-  for (const auto& message : warnings_) said += (said.empty() ? "warning: " : "; warning: ") + message;
-  if (!said.empty()) text += ": libtiff: " + said;
+  for (const auto& message : errors_)
+    said += (said.empty() ? "" : "; ") + message;
+  for (const auto& message : warnings_)
+    said += (said.empty() ? "warning: " : "; warning: ") + message;
+  if (!said.empty())
+    text += ": libtiff: " + said;
   throw Error({.file = file_.string()}, text);
 }
 
 void TiffMessages::check(const std::string& what) const {
-  if (!errors_.empty() || !warnings_.empty()) fail(what);
+  if (!errors_.empty() || !warnings_.empty())
+    fail(what);
 }
 
 }  // namespace rv::raw::detail

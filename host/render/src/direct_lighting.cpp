@@ -15,7 +15,9 @@ bool any_positive(std::span<const double> f, const std::vector<std::size_t>& ban
   return std::any_of(bands.begin(), bands.end(), [&](std::size_t b) { return f[b] > 0.0; });
 }
 
-double sun_pdf_sr(const BandGroup& group) { return group.sun ? 1.0 / group.sun->solid_angle_sr() : 0.0; }
+double sun_pdf_sr(const BandGroup& group) {
+  return group.sun ? 1.0 / group.sun->solid_angle_sr() : 0.0;
+}
 }  // namespace
 
 LightUniforms stratified_light_uniforms(const StratifiedIndex& index) {
@@ -23,7 +25,8 @@ LightUniforms stratified_light_uniforms(const StratifiedIndex& index) {
   for (std::uint64_t pair = 0; pair < 3; ++pair) {
     // One sequence per pixel, half and pair, independent of the jitter's (integrator.cpp).
     RandomStream seeds(index.pixel, index.seed, 0xC0FFEE00ull + pair + 16ull * index.half);
-    const Point2 p = stratified_point(index.sample, static_cast<std::uint64_t>(seeds.uniform() * 0x1.0p53));
+    const Point2 p =
+        stratified_point(index.sample, static_cast<std::uint64_t>(seeds.uniform() * 0x1.0p53));
     out.u[2 * pair] = p.x;
     out.u[2 * pair + 1] = p.y;
   }
@@ -31,12 +34,14 @@ LightUniforms stratified_light_uniforms(const StratifiedIndex& index) {
 }
 
 void add_direct_light(const RenderScene& scene, std::size_t group_index, const ShadingPoint& point,
-                      RandomStream& random, Scratch& scratch, std::span<double> out, std::size_t& rays,
-                      bool allow_bounce, const LambertianControlVariate* cv, const LightUniforms* uniforms) {
+                      RandomStream& random, Scratch& scratch, std::span<double> out,
+                      std::size_t& rays, bool allow_bounce, const LambertianControlVariate* cv,
+                      const LightUniforms* uniforms) {
   const BandGroup& group = scene.groups[group_index];
   LightUniforms drawn{};
   if (uniforms == nullptr) {
-    for (double& u : drawn.u) u = random.uniform();
+    for (double& u : drawn.u)
+      u = random.uniform();
     uniforms = &drawn;
   }
   const brdf::Brdf& coating = *point.coating;
@@ -57,12 +62,15 @@ void add_direct_light(const RenderScene& scene, std::size_t group_index, const S
   // caller): added when unoccluded, or — with the control variate — subtracted when blocked.
   // `cos_weight` is only evaluated for a direction that contributes (its MIS weight needs
   // the other strategy's density, which is not free).
-  const auto add_field = [&](const Vec3& d, bool occluded, const std::vector<double>& f, auto&& cos_weight) {
-    if (occluded == (exact == nullptr)) return;
+  const auto add_field = [&](const Vec3& d, bool occluded, const std::vector<double>& f,
+                             auto&& cos_weight) {
+    if (occluded == (exact == nullptr))
+      return;
     const double sign = occluded ? -1.0 : 1.0;
     const double w = cos_weight();
     environment->radiance(d, scratch.field);
-    for (std::size_t k = 0; k < bands.size(); ++k) out[bands[k]] += sign * f[bands[k]] * scratch.field[k] * w;
+    for (std::size_t k = 0; k < bands.size(); ++k)
+      out[bands[k]] += sign * f[bands[k]] * scratch.field[k] * w;
   };
 
   // Strategy 1: the map's importance distribution.
@@ -74,10 +82,11 @@ void add_direct_light(const RenderScene& scene, std::size_t group_index, const S
       coating.evaluate(wi, point.wo_local, scratch.f);
       if (any_positive(scratch.f, bands)) {
         ++rays;
-        const bool occluded =
-            scene.rays->occluded(point.offset_origin(light.direction, scene.ray_offset_m), light.direction, 0.0, kFar);
+        const bool occluded = scene.rays->occluded(
+            point.offset_origin(light.direction, scene.ray_offset_m), light.direction, 0.0, kFar);
         add_field(light.direction, occluded, scratch.f, [&] {
-          return wi.z * balance_heuristic(light.pdf_sr, coating.pdf_sr(wi, point.wo_local)) / light.pdf_sr;
+          return wi.z * balance_heuristic(light.pdf_sr, coating.pdf_sr(wi, point.wo_local)) /
+                 light.pdf_sr;
         });
       }
     }
@@ -94,7 +103,8 @@ void add_direct_light(const RenderScene& scene, std::size_t group_index, const S
       if (any_positive(scratch.f, bands)) {
         ++rays;
         if (!scene.rays->occluded(point.offset_origin(d, scene.ray_offset_m), d, 0.0, kFar)) {
-          const double weight = balance_heuristic(p_sun_sr, coating.pdf_sr(wi, point.wo_local)) / p_sun_sr;
+          const double weight =
+              balance_heuristic(p_sun_sr, coating.pdf_sr(wi, point.wo_local)) / p_sun_sr;
           for (std::size_t k = 0; k < bands.size(); ++k)
             out[bands[k]] += scratch.f[bands[k]] * sun.radiance[k] * wi.z * weight;
         }
@@ -105,9 +115,11 @@ void add_direct_light(const RenderScene& scene, std::size_t group_index, const S
   // Strategy 3: the BRDF's own distribution.
   const double u5 = uniforms->u[4], u6 = uniforms->u[5];
   const brdf::BrdfSample sample = coating.sample(point.wo_local, u5, u6);
-  if (!(sample.pdf_sr > 0.0) || !(sample.wi.z > 0.0)) return;
+  if (!(sample.pdf_sr > 0.0) || !(sample.wi.z > 0.0))
+    return;
   coating.evaluate(sample.wi, point.wo_local, scratch.f_bounce);
-  if (!any_positive(scratch.f_bounce, bands)) return;
+  if (!any_positive(scratch.f_bounce, bands))
+    return;
   const Vec3 d = point.frame.to_world(sample.wi);
   const Vec3 origin = point.offset_origin(d, scene.ray_offset_m);
   ++rays;
@@ -117,24 +129,29 @@ void add_direct_light(const RenderScene& scene, std::size_t group_index, const S
   if (scene.interreflection && allow_bounce) {
     const geometry::RayHit hit = scene.rays->intersect(origin, d, 0.0, kFar);
     if (hit.hit) {
-      if (environment != nullptr) add_field(d, true, scratch.f_bounce, field_weight);
+      if (environment != nullptr)
+        add_field(d, true, scratch.f_bounce, field_weight);
       const auto secondary = shade_hit(scene, origin, d, hit);
-      if (!secondary) return;
+      if (!secondary)
+        return;
       std::fill(scratch.secondary.begin(), scratch.secondary.end(), 0.0);
       add_emission(scene, group, *secondary, scratch.secondary);
       // The secondary estimate reuses f and f_bounce: keep this point's BRDF values apart.
       std::copy(scratch.f_bounce.begin(), scratch.f_bounce.end(), scratch.saved_f.begin());
-      add_direct_light(scene, group_index, *secondary, random, scratch, scratch.secondary, rays, false, cv);
+      add_direct_light(scene, group_index, *secondary, random, scratch, scratch.secondary, rays,
+                       false, cv);
       for (const std::size_t b : bands)
         out[b] += scratch.saved_f[b] * scratch.secondary[b] * sample.wi.z / sample.pdf_sr;
       return;
     }
   } else if (scene.rays->occluded(origin, d, 0.0, kFar)) {
-    if (environment != nullptr) add_field(d, true, scratch.f_bounce, field_weight);
+    if (environment != nullptr)
+      add_field(d, true, scratch.f_bounce, field_weight);
     return;
   }
   // Unoccluded: the field (map, and the sun where the direction falls in its disk).
-  if (environment != nullptr) add_field(d, false, scratch.f_bounce, field_weight);
+  if (environment != nullptr)
+    add_field(d, false, scratch.f_bounce, field_weight);
   if (group.sun && group.sun->contains(d)) {
     const double weight = balance_heuristic(sample.pdf_sr, p_sun_sr) / sample.pdf_sr;
     for (std::size_t k = 0; k < bands.size(); ++k)
@@ -142,14 +159,16 @@ void add_direct_light(const RenderScene& scene, std::size_t group_index, const S
   }
 }
 
-bool estimate_camera_ray(const RenderScene& scene, const Vec3& origin, const Vec3& direction, RandomStream& random,
-                         Scratch& scratch, std::span<double> out, std::size_t& rays,
-                         const LambertianControlVariate* cv, const StratifiedIndex* strata) {
+bool estimate_camera_ray(const RenderScene& scene, const Vec3& origin, const Vec3& direction,
+                         RandomStream& random, Scratch& scratch, std::span<double> out,
+                         std::size_t& rays, const LambertianControlVariate* cv,
+                         const StratifiedIndex* strata) {
   std::fill(out.begin(), out.end(), 0.0);
   ++rays;
   const geometry::RayHit hit = scene.rays->intersect(origin, direction, 0.0, kFar);
   const auto point = shade_hit(scene, origin, direction, hit);
-  if (!point) return false;
+  if (!point)
+    return false;
   // Computed only for a hit: most samples of a frame miss the vehicle.
   LightUniforms stratified{};
   const LightUniforms* uniforms = nullptr;
@@ -160,7 +179,8 @@ bool estimate_camera_ray(const RenderScene& scene, const Vec3& origin, const Vec
   for (std::size_t g = 0; g < scene.groups.size(); ++g) {
     add_emission(scene, scene.groups[g], *point, out);
     // The stratified uniforms serve the first group; further groups (LWIR) draw their own.
-    add_direct_light(scene, g, *point, random, scratch, out, rays, true, cv, g == 0 ? uniforms : nullptr);
+    add_direct_light(scene, g, *point, random, scratch, out, rays, true, cv,
+                     g == 0 ? uniforms : nullptr);
   }
   return true;
 }

@@ -10,10 +10,10 @@
 #include <span>
 #include <vector>
 
+#include "lambertian_control_variate.hpp"
 #include "rv/render/render_scene.hpp"
 #include "rv/render/sampling.hpp"
 #include "rv/render/shading_point.hpp"
-#include "lambertian_control_variate.hpp"
 
 namespace rv::render::detail {
 
@@ -47,14 +47,15 @@ LightUniforms stratified_light_uniforms(const StratifiedIndex& index);
 // Lambertian coating the map's light is (ρ/π) E(n) minus the estimated light the vehicle
 // blocks (lambertian_control_variate.hpp).
 void add_direct_light(const RenderScene& scene, std::size_t group_index, const ShadingPoint& point,
-                      RandomStream& random, Scratch& scratch, std::span<double> out, std::size_t& rays,
-                      bool allow_bounce, const LambertianControlVariate* cv,
+                      RandomStream& random, Scratch& scratch, std::span<double> out,
+                      std::size_t& rays, bool allow_bounce, const LambertianControlVariate* cv,
                       const LightUniforms* uniforms = nullptr);
 
 // Everything one camera ray sees: emission + direct light (+ bounce) for every group; false
 // on a miss. out has the scene's band count and is overwritten.
-bool estimate_camera_ray(const RenderScene& scene, const Vec3& origin, const Vec3& direction, RandomStream& random,
-                         Scratch& scratch, std::span<double> out, std::size_t& rays,
-                         const LambertianControlVariate* cv, const StratifiedIndex* strata = nullptr);
+bool estimate_camera_ray(const RenderScene& scene, const Vec3& origin, const Vec3& direction,
+                         RandomStream& random, Scratch& scratch, std::span<double> out,
+                         std::size_t& rays, const LambertianControlVariate* cv,
+                         const StratifiedIndex* strata = nullptr);
 
 }  // namespace rv::render::detail

@@ -8,7 +8,8 @@ namespace {
 // grid then coincide with the map's pixel edges).
 std::size_t block_size(std::size_t height) {
   for (std::size_t k = 16; k > 1; --k)
-    if (height % k == 0 && height / k >= 2) return k;
+    if (height % k == 0 && height / k >= 2)
+      return k;
   return 1;
 }
 }  // namespace
@@ -18,7 +19,8 @@ ExactIrradiance::ExactIrradiance(const EnvironmentLight& field)
       bands_(field.band_count()),
       block_(block_size(field.grid().height())),
       fine_(field.grid()),
-      blocks_(sphere::LatLongGrid::with_height(field.grid().height() / block_size(field.grid().height()))) {
+      blocks_(sphere::LatLongGrid::with_height(field.grid().height() /
+                                               block_size(field.grid().height()))) {
   const std::size_t w = field.grid().width(), h = field.grid().height();
   const std::size_t bw = blocks_.grid().width();
   moments_.assign(blocks_.grid().pixel_count() * bands_, Vec3{});
@@ -27,7 +29,8 @@ ExactIrradiance::ExactIrradiance(const EnvironmentLight& field)
       const Vec3 terms = fine_.linear_terms(x, y);
       const float* value = field.pixel_radiance(y * w + x);
       const std::size_t b = (y / block_) * bw + x / block_;
-      for (std::size_t k = 0; k < bands_; ++k) moments_[b * bands_ + k] += terms * static_cast<double>(value[k]);
+      for (std::size_t k = 0; k < bands_; ++k)
+        moments_[b * bands_ + k] += terms * static_cast<double>(value[k]);
     }
 }
 
@@ -39,19 +42,24 @@ void ExactIrradiance::irradiance(const Vec3& n, std::span<double> out) const {
     for (std::size_t bx = 0; bx < bw; ++bx) {
       const std::size_t b = by * bw + bx;
       if (!blocks_.straddles(b, n)) {
-        if (dot(n, blocks_.centre(b)) <= 0.0) continue;  // wholly below the facet's horizon
-        for (std::size_t k = 0; k < bands_; ++k) out[k] += dot(n, moments_[b * bands_ + k]);
+        if (dot(n, blocks_.centre(b)) <= 0.0)
+          continue;  // wholly below the facet's horizon
+        for (std::size_t k = 0; k < bands_; ++k)
+          out[k] += dot(n, moments_[b * bands_ + k]);
         continue;
       }
       for (std::size_t y = by * block_; y < (by + 1) * block_; ++y)
         for (std::size_t x = bx * block_; x < (bx + 1) * block_; ++x) {
           const double weight = fine_.of_pixel_fixed_rule(x, y, n);
-          if (!(weight > 0.0)) continue;
+          if (!(weight > 0.0))
+            continue;
           const float* value = field_->pixel_radiance(y * w + x);
-          for (std::size_t k = 0; k < bands_; ++k) out[k] += weight * static_cast<double>(value[k]);
+          for (std::size_t k = 0; k < bands_; ++k)
+            out[k] += weight * static_cast<double>(value[k]);
         }
     }
-  for (std::size_t k = 0; k < bands_; ++k) out[k] = std::max(0.0, out[k]);
+  for (std::size_t k = 0; k < bands_; ++k)
+    out[k] = std::max(0.0, out[k]);
 }
 
 }  // namespace rv::render

@@ -41,14 +41,17 @@ std::uint64_t mix_seed(std::uint64_t pixel, std::uint64_t seed, std::uint64_t st
 void check_scene(const RenderScene& scene) {
   if (scene.mesh == nullptr || scene.rays == nullptr || !scene.coating_at)
     throw Error("render: the scene has no geometry or no coatings");
-  if (scene.band_names.empty()) throw Error("render: no band to render");
+  if (scene.band_names.empty())
+    throw Error("render: no band to render");
   for (const BandGroup& group : scene.groups) {
     if (group.sun && group.sun->radiance.size() != group.bands.size())
       throw Error("render: band group '" + group.name + "' has a sun without a radiance per band");
     if (group.environment != nullptr && group.environment->band_count() != group.bands.size())
-      throw Error("render: band group '" + group.name + "' has a field with another number of bands");
+      throw Error("render: band group '" + group.name +
+                  "' has a field with another number of bands");
     for (const std::size_t b : group.bands)
-      if (b >= scene.band_names.size()) throw Error("render: band group '" + group.name + "' names no band");
+      if (b >= scene.band_names.size())
+        throw Error("render: band group '" + group.name + "' names no band");
   }
 }
 
@@ -67,7 +70,8 @@ void parallel_rows(std::size_t rows, unsigned threads, ProgressReporter* progres
     if (progress != nullptr && threads == 1)
       progress->update(progress_base + finished);
   });
-  if (progress != nullptr) progress->update(progress_base + rows);
+  if (progress != nullptr)
+    progress->update(progress_base + rows);
 }
 
 // Per-pixel running sums of the sample values (0 for samples that miss the vehicle), for the
@@ -90,7 +94,8 @@ struct Accumulator {
     ++samples[pixel];
     if (first_half)
       ++samples_a[pixel];
-    if (!hit) return;
+    if (!hit)
+      return;
     ++hits[pixel];
     if (first_half)
       ++hits_a[pixel];
@@ -102,7 +107,8 @@ struct Accumulator {
     }
   }
   double mean(std::size_t pixel, std::size_t band) const {
-    return samples[pixel] > 0 ? sum[pixel * bands + band] / static_cast<double>(samples[pixel]) : 0.0;
+    return samples[pixel] > 0 ? sum[pixel * bands + band] / static_cast<double>(samples[pixel])
+                              : 0.0;
   }
   double coverage(std::size_t pixel) const {
     return samples[pixel] > 0
@@ -115,7 +121,8 @@ struct Accumulator {
   // the hit indicator h (a miss's value is 0), and their covariance (Σ v h = Σ v).
   double independent_variance_of_mean(std::size_t pixel, std::size_t band) const {
     const double n = static_cast<double>(samples[pixel]);
-    if (n < 2) return 0.0;
+    if (n < 2)
+      return 0.0;
     const double m = sum[pixel * bands + band] / n;
     const double s2 = std::max(0.0, (sum_squares[pixel * bands + band] - n * m * m) / (n - 1.0));
     return s2 / n;
@@ -181,7 +188,8 @@ ErrorEstimate estimate_errors(const Accumulator& acc) {
     double signal = 0;
     GainSum all, interior, edge;
     for (std::size_t p = 0; p < acc.samples.size(); ++p) {
-      if (acc.hits[p] == 0) continue;
+      if (acc.hits[p] == 0)
+        continue;
       const double m = acc.mean(p, b);
       signal += m * m;
       const double independent = acc.independent_variance_of_mean(p, b);
@@ -238,8 +246,9 @@ image::RadianceImage make_image(const RenderScene& scene, const PinholeCamera& c
   std::vector<image::BandInfo> bands;
   for (std::size_t b = 0; b < scene.band_names.size(); ++b)
     bands.push_back({.name = scene.band_names[b],
-                     .unit = b < scene.band_units.size() ? scene.band_units[b]
-                                                         : std::string(image::kSpectralRadianceUnit)});
+                     .unit = b < scene.band_units.size()
+                                 ? scene.band_units[b]
+                                 : std::string(image::kSpectralRadianceUnit)});
   image::RadianceImage image(camera.width(), camera.height(), bands);
   std::vector<float> coverage(image.pixel_count()), coverage_sigma(image.pixel_count());
   for (std::size_t p = 0; p < image.pixel_count(); ++p) {
@@ -281,23 +290,29 @@ image::RadianceImage make_image(const RenderScene& scene, const PinholeCamera& c
 bool meets_box(const Vec3& origin, const Vec3& d, const geometry::Bounds& box) noexcept {
   double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
   const double o[3] = {origin.x, origin.y, origin.z}, v[3] = {d.x, d.y, d.z};
-  const double lo[3] = {box.lower_m.x, box.lower_m.y, box.lower_m.z}, hi[3] = {box.upper_m.x, box.upper_m.y, box.upper_m.z};
+  const double lo[3] = {box.lower_m.x, box.lower_m.y, box.lower_m.z},
+               hi[3] = {box.upper_m.x, box.upper_m.y, box.upper_m.z};
   for (int a = 0; a < 3; ++a) {
     if (v[a] == 0.0) {
-      if (o[a] < lo[a] || o[a] > hi[a]) return false;
+      if (o[a] < lo[a] || o[a] > hi[a])
+        return false;
       continue;
     }
     double ta = (lo[a] - o[a]) / v[a], tb = (hi[a] - o[a]) / v[a];
-    if (ta > tb) std::swap(ta, tb);
+    if (ta > tb)
+      std::swap(ta, tb);
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
+    if (t0 > t1)
+      return false;
   }
   return true;
 }
 
-RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camera, const RenderSettings& settings) {
-  const std::size_t width = camera.width(), height = camera.height(), bands = scene.band_names.size();
+RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camera,
+                            const RenderSettings& settings) {
+  const std::size_t width = camera.width(), height = camera.height(),
+                    bands = scene.band_names.size();
   Accumulator acc(width * height, bands);
   const unsigned threads = thread_count(settings);
   const auto start = Clock::now();
@@ -326,7 +341,8 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
   result.setup_s = std::chrono::duration<double>(Clock::now() - start).count();
   const auto sampling_start = Clock::now();
   std::optional<ProgressReporter> progress;
-  if (settings.progress) progress.emplace("render", settings.max_spp * height);
+  if (settings.progress)
+    progress.emplace("render", settings.max_spp * height);
   ErrorEstimate estimate;
   while (done_spp < settings.max_spp) {
     // Passes of 2, 4, 8, … samples (even: both halves of a pixel always hold as many). With a
@@ -339,38 +355,43 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
       const double worst = *std::max_element(e.begin(), e.end());
       if (std::isfinite(worst) && worst > *settings.target_error) {
         const double ratio = worst / *settings.target_error;
-        const auto needed = static_cast<std::size_t>(std::ceil(1.05 * static_cast<double>(done_spp) * ratio * ratio));
+        const auto needed = static_cast<std::size_t>(
+            std::ceil(1.05 * static_cast<double>(done_spp) * ratio * ratio));
         target = std::min(target, std::max(done_spp + 2, needed + (needed % 2)));
       }
     }
-    parallel_rows(height, threads, progress ? &*progress : nullptr, done_spp * height, [&](std::size_t y) {
-      detail::Scratch scratch(bands);
-      std::vector<double> value(bands);
-      std::size_t local_rays = 0;
-      for (std::size_t x = 0; x < width; ++x) {
-        const std::size_t pixel = y * width + x;
-        // Each half's own scrambled sequence for the jitter (fixed across passes).
-        const std::uint64_t jitter_seed[2] = {mix_seed(pixel, settings.seed, 0),
-                                              mix_seed(pixel, settings.seed, 1)};
-        for (std::size_t s = done_spp; s < target; ++s) {
-          const std::uint32_t half = static_cast<std::uint32_t>(s & 1u);
-          const auto index = static_cast<std::uint32_t>(s >> 1u);
-          RandomStream random(pixel, s, settings.seed);
-          const Point2 jitter = stratified_point(index, jitter_seed[half]);
-          const Vec3 d = camera.ray_direction(static_cast<double>(x) + jitter.x, static_cast<double>(y) + jitter.y);
-          if (!meets_box(camera.position_m(), d, box)) {
-            acc.add(pixel, value, false, half == 0);
-            continue;
+    parallel_rows(
+        height, threads, progress ? &*progress : nullptr, done_spp * height, [&](std::size_t y) {
+          detail::Scratch scratch(bands);
+          std::vector<double> value(bands);
+          std::size_t local_rays = 0;
+          for (std::size_t x = 0; x < width; ++x) {
+            const std::size_t pixel = y * width + x;
+            // Each half's own scrambled sequence for the jitter (fixed across passes).
+            const std::uint64_t jitter_seed[2] = {mix_seed(pixel, settings.seed, 0),
+                                                  mix_seed(pixel, settings.seed, 1)};
+            for (std::size_t s = done_spp; s < target; ++s) {
+              const std::uint32_t half = static_cast<std::uint32_t>(s & 1u);
+              const auto index = static_cast<std::uint32_t>(s >> 1u);
+              RandomStream random(pixel, s, settings.seed);
+              const Point2 jitter = stratified_point(index, jitter_seed[half]);
+              const Vec3 d = camera.ray_direction(static_cast<double>(x) + jitter.x,
+                                                  static_cast<double>(y) + jitter.y);
+              if (!meets_box(camera.position_m(), d, box)) {
+                acc.add(pixel, value, false, half == 0);
+                continue;
+              }
+              const detail::StratifiedIndex strata{pixel, settings.seed, index, half};
+              const bool hit =
+                  detail::estimate_camera_ray(scene, camera.position_m(), d, random, scratch, value,
+                                              local_rays, cv_ptr, &strata);
+              acc.add(pixel, value, hit, half == 0);
+            }
           }
-          const detail::StratifiedIndex strata{pixel, settings.seed, index, half};
-          const bool hit = detail::estimate_camera_ray(scene, camera.position_m(), d, random, scratch, value,
-                                                       local_rays, cv_ptr, &strata);
-          acc.add(pixel, value, hit, half == 0);
-        }
-      }
-      rays += local_rays;
-    });
-    if (progress) progress->update(target * height);
+          rays += local_rays;
+        });
+    if (progress)
+      progress->update(target * height);
     done_spp = target;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     estimate = estimate_errors(acc);
@@ -378,7 +399,8 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
         {done_spp, elapsed, estimate.relative_error, estimate.independent_relative_error});
     const auto& errors = estimate.relative_error;
     if (settings.target_error && done_spp >= 4 &&
-        std::all_of(errors.begin(), errors.end(), [&](double e) { return e <= *settings.target_error; })) {
+        std::all_of(errors.begin(), errors.end(),
+                    [&](double e) { return e <= *settings.target_error; })) {
       result.stop_reason = "target error reached";
       break;
     }
@@ -387,8 +409,10 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
       break;
     }
   }
-  if (result.stop_reason.empty()) result.stop_reason = "sample count reached";
-  if (progress) progress->finish();
+  if (result.stop_reason.empty())
+    result.stop_reason = "sample count reached";
+  if (progress)
+    progress->finish();
   result.spp = done_spp;
   result.sampling_s = std::chrono::duration<double>(Clock::now() - sampling_start).count();
   result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -398,31 +422,39 @@ RenderResult render_sampled(const RenderScene& scene, const PinholeCamera& camer
   return result;
 }
 
-RenderResult render_reference(const RenderScene& scene, const PinholeCamera& camera, const RenderSettings& settings) {
-  const std::size_t width = camera.width(), height = camera.height(), bands = scene.band_names.size();
+RenderResult render_reference(const RenderScene& scene, const PinholeCamera& camera,
+                              const RenderSettings& settings) {
+  const std::size_t width = camera.width(), height = camera.height(),
+                    bands = scene.band_names.size();
   const std::size_t g = std::max<std::size_t>(1, settings.reference_pixel_grid);
   const ReferenceQuadrature quadrature(scene, settings);
   Accumulator acc(width * height, bands);
   const auto start = Clock::now();
   std::atomic<std::size_t> rays{0};
   std::optional<ProgressReporter> progress;
-  if (settings.progress) progress.emplace("reference", height);
-  parallel_rows(height, thread_count(settings), progress ? &*progress : nullptr, 0, [&](std::size_t y) {
-    std::size_t local_rays = 0;
-    const std::vector<double> zero(bands, 0.0);
-    for (std::size_t x = 0; x < width; ++x)
-      for (std::size_t i = 0; i < g; ++i)
-        for (std::size_t j = 0; j < g; ++j) {
-          const double sx = static_cast<double>(x) + (static_cast<double>(i) + 0.5) / static_cast<double>(g);
-          const double sy = static_cast<double>(y) + (static_cast<double>(j) + 0.5) / static_cast<double>(g);
-          const auto value = quadrature.radiance(camera.position_m(), camera.ray_direction(sx, sy), local_rays);
-          acc.add(y * width + x,
-                  value ? std::span<const double>(*value) : std::span<const double>(zero),
-                  value.has_value(), false);
-        }
-    rays += local_rays;
-  });
-  if (progress) progress->finish();
+  if (settings.progress)
+    progress.emplace("reference", height);
+  parallel_rows(
+      height, thread_count(settings), progress ? &*progress : nullptr, 0, [&](std::size_t y) {
+        std::size_t local_rays = 0;
+        const std::vector<double> zero(bands, 0.0);
+        for (std::size_t x = 0; x < width; ++x)
+          for (std::size_t i = 0; i < g; ++i)
+            for (std::size_t j = 0; j < g; ++j) {
+              const double sx =
+                  static_cast<double>(x) + (static_cast<double>(i) + 0.5) / static_cast<double>(g);
+              const double sy =
+                  static_cast<double>(y) + (static_cast<double>(j) + 0.5) / static_cast<double>(g);
+              const auto value = quadrature.radiance(camera.position_m(),
+                                                     camera.ray_direction(sx, sy), local_rays);
+              acc.add(y * width + x,
+                      value ? std::span<const double>(*value) : std::span<const double>(zero),
+                      value.has_value(), false);
+            }
+        rays += local_rays;
+      });
+  if (progress)
+    progress->finish();
   RenderResult result;
   result.spp = g * g;
   result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -436,15 +468,18 @@ RenderResult render_reference(const RenderScene& scene, const PinholeCamera& cam
 }
 }  // namespace
 
-RenderResult render(const RenderScene& scene, const PinholeCamera& camera, const RenderSettings& settings) {
+RenderResult render(const RenderScene& scene, const PinholeCamera& camera,
+                    const RenderSettings& settings) {
   check_scene(scene);
-  if (settings.max_spp == 0) throw Error(ErrorContext{.field = "spp", .expected = ">= 1", .got = "0"}, "bad sample count");
+  if (settings.max_spp == 0)
+    throw Error(ErrorContext{.field = "spp", .expected = ">= 1", .got = "0"}, "bad sample count");
   return settings.mode == RenderMode::reference ? render_reference(scene, camera, settings)
                                                 : render_sampled(scene, camera, settings);
 }
 
-std::optional<RayEstimate> sampled_radiance(const RenderScene& scene, const Vec3& origin, const Vec3& direction,
-                                            std::size_t samples, std::uint64_t seed, bool control_variate) {
+std::optional<RayEstimate> sampled_radiance(const RenderScene& scene, const Vec3& origin,
+                                            const Vec3& direction, std::size_t samples,
+                                            std::uint64_t seed, bool control_variate) {
   check_scene(scene);
   const std::size_t bands = scene.band_names.size();
   detail::Scratch scratch(bands);
@@ -456,7 +491,8 @@ std::optional<RayEstimate> sampled_radiance(const RenderScene& scene, const Vec3
           : std::nullopt;
   for (std::size_t s = 0; s < samples; ++s) {
     RandomStream random(seed, s, 1);
-    if (!detail::estimate_camera_ray(scene, origin, direction, random, scratch, value, rays, cv ? &*cv : nullptr))
+    if (!detail::estimate_camera_ray(scene, origin, direction, random, scratch, value, rays,
+                                     cv ? &*cv : nullptr))
       return std::nullopt;
     for (std::size_t b = 0; b < bands; ++b) {
       sum[b] += value[b];

@@ -27,7 +27,8 @@ struct KeyHash {
   }
 };
 Key key_of(const Vec3& n) noexcept {
-  return {static_cast<std::int32_t>(std::lround(n.x * kQuantum)), static_cast<std::int32_t>(std::lround(n.y * kQuantum)),
+  return {static_cast<std::int32_t>(std::lround(n.x * kQuantum)),
+          static_cast<std::int32_t>(std::lround(n.y * kQuantum)),
           static_cast<std::int32_t>(std::lround(n.z * kQuantum))};
 }
 Vec3 vertex(const geometry::Mesh& mesh, std::uint32_t i) {
@@ -71,7 +72,8 @@ LambertianControlVariate::LambertianControlVariate(const RenderScene& scene,
     const Vec3 p[3] = {vertex(mesh, tri[0]), vertex(mesh, tri[1]), vertex(mesh, tri[2])};
     const Vec3 c = cross(p[1] - p[0], p[2] - p[0]);
     const double length = norm(c);
-    if (!(length > 0.0)) continue;
+    if (!(length > 0.0))
+      continue;
     const Vec3 n_local = c / length;
     const auto [it, added] =
         index_of.try_emplace(key_of(n_local), static_cast<std::uint32_t>(normals_.size()));

@@ -42,9 +42,9 @@ struct ControlVariateOptions {
 
 struct ControlVariateStats {
   std::size_t triangles = 0;
-  std::size_t distinct_normals = 0;  // after merging, one per side seen
-  std::size_t table_entries = 0;     // normals × sides with an exact E
-  double covered_weight = 0;         // share of the camera's facet solid angle the table holds
+  std::size_t distinct_normals = 0;       // after merging, one per side seen
+  std::size_t table_entries = 0;          // normals × sides with an exact E
+  double covered_weight = 0;              // share of the camera's facet solid angle the table holds
   std::size_t below_pixel_threshold = 0;  // sides left out for covering too few pixels
   double setup_s = 0;
 };

@@ -17,7 +17,9 @@ Vec3 direction(double elevation_rad, double azimuth_rad) {
 }
 
 // Antiderivative of P sin a + Q cos a + C.
-double antiderivative(double p, double q, double c, double a) { return -p * std::cos(a) + q * std::sin(a) + c * a; }
+double antiderivative(double p, double q, double c, double a) {
+  return -p * std::cos(a) + q * std::sin(a) + c * a;
+}
 }  // namespace
 
 double positive_sinusoid_integral(double p, double q, double c, double a0, double a1) noexcept {
@@ -25,8 +27,10 @@ double positive_sinusoid_integral(double p, double q, double c, double a0, doubl
   const auto whole = [&](double lo, double hi) {
     return antiderivative(p, q, c, hi) - antiderivative(p, q, c, lo);
   };
-  if (r <= 1e-300 || c >= r) return c >= 0.0 ? whole(a0, a1) : 0.0;
-  if (c <= -r) return 0.0;
+  if (r <= 1e-300 || c >= r)
+    return c >= 0.0 ? whole(a0, a1) : 0.0;
+  if (c <= -r)
+    return 0.0;
   // P sin a + Q cos a = r sin(a + ψ); positive part where sin(a + ψ) > −c / r, i.e.
   // a + ψ in (s, π − s) (mod 2π) with s = asin(−c / r).
   const double psi = std::atan2(q, p);
@@ -39,7 +43,8 @@ double positive_sinusoid_integral(double p, double q, double c, double a0, doubl
   for (double k = k0; k <= k0 + 3.0; k += 1.0) {
     const double lo = std::max(a0, start + 2.0 * kPi * k);
     const double hi = std::min(a1, start + 2.0 * kPi * k + length);
-    if (hi > lo) total += whole(lo, hi);
+    if (hi > lo)
+      total += whole(lo, hi);
   }
   return std::max(0.0, total);
 }
@@ -56,7 +61,8 @@ ProjectedSolidAngles::ProjectedSolidAngles(const sphere::LatLongGrid& grid) : gr
     const double mid = std::asin(0.5 * (std::sin(top) + std::sin(bottom)));
     // ∫ cos² e de = e/2 + sin(2e)/4.
     cos2_integral_[y] = (top - bottom) / 2.0 + (std::sin(2.0 * top) - std::sin(2.0 * bottom)) / 4.0;
-    half_sin2_step_[y] = 0.5 * (std::sin(top) * std::sin(top) - std::sin(bottom) * std::sin(bottom));
+    half_sin2_step_[y] =
+        0.5 * (std::sin(top) * std::sin(top) - std::sin(bottom) * std::sin(bottom));
     const Vec3 c = direction(mid, 0.5 * pixel_azimuth);
     double radius = 0.0;
     for (const double e : {top, bottom})
@@ -76,25 +82,30 @@ bool ProjectedSolidAngles::straddles(std::size_t pixel, const Vec3& n) const noe
   return std::abs(dot(n, centres_[pixel])) <= sin_circumradius_[pixel / grid_.width()];
 }
 
-double ProjectedSolidAngles::closed_form(std::size_t x, std::size_t y, const Vec3& n) const noexcept {
+double ProjectedSolidAngles::closed_form(std::size_t x, std::size_t y,
+                                         const Vec3& n) const noexcept {
   // ∫∫ (n·d) cos e de da with d = (cos e sin a, cos e cos a, sin e):
   //   n_x ∫cos²e de (cos a0 − cos a1) + n_y ∫cos²e de (sin a1 − sin a0) + n_z (Δ sin²e / 2) Δa.
   const double w = static_cast<double>(grid_.width());
-  const double a0 = 2.0 * kPi * static_cast<double>(x) / w, a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
+  const double a0 = 2.0 * kPi * static_cast<double>(x) / w,
+               a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
   return n.x * cos2_integral_[y] * (std::cos(a0) - std::cos(a1)) +
-         n.y * cos2_integral_[y] * (std::sin(a1) - std::sin(a0)) + n.z * half_sin2_step_[y] * (a1 - a0);
+         n.y * cos2_integral_[y] * (std::sin(a1) - std::sin(a0)) +
+         n.z * half_sin2_step_[y] * (a1 - a0);
 }
 
 Vec3 ProjectedSolidAngles::linear_terms(std::size_t x, std::size_t y) const noexcept {
   const double w = static_cast<double>(grid_.width());
-  const double a0 = 2.0 * kPi * static_cast<double>(x) / w, a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
-  return {cos2_integral_[y] * (std::cos(a0) - std::cos(a1)), cos2_integral_[y] * (std::sin(a1) - std::sin(a0)),
-          half_sin2_step_[y] * (a1 - a0)};
+  const double a0 = 2.0 * kPi * static_cast<double>(x) / w,
+               a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
+  return {cos2_integral_[y] * (std::cos(a0) - std::cos(a1)),
+          cos2_integral_[y] * (std::sin(a1) - std::sin(a0)), half_sin2_step_[y] * (a1 - a0)};
 }
 
 double ProjectedSolidAngles::clipped(std::size_t x, std::size_t y, const Vec3& n) const {
   const double w = static_cast<double>(grid_.width());
-  const double a0 = 2.0 * kPi * static_cast<double>(x) / w, a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
+  const double a0 = 2.0 * kPi * static_cast<double>(x) / w,
+               a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
   const auto row = [&](double e) {
     const double c = std::cos(e);
     return c * positive_sinusoid_integral(n.x * c, n.y * c, n.z * std::sin(e), a0, a1);
@@ -102,18 +113,23 @@ double ProjectedSolidAngles::clipped(std::size_t x, std::size_t y, const Vec3& n
   brdf::AdaptiveOptions options;
   options.absolute_tolerance = 1e-15;
   options.relative_tolerance = 1e-12;
-  return brdf::integrate_adaptive(row, grid_.elevation_bottom_rad(y), grid_.elevation_top_rad(y), options);
+  return brdf::integrate_adaptive(row, grid_.elevation_bottom_rad(y), grid_.elevation_top_rad(y),
+                                  options);
 }
 
-double ProjectedSolidAngles::of_pixel_fixed_rule(std::size_t x, std::size_t y, const Vec3& n) const {
+double ProjectedSolidAngles::of_pixel_fixed_rule(std::size_t x, std::size_t y,
+                                                 const Vec3& n) const {
   const std::size_t pixel = y * grid_.width() + x;
-  if (!straddles(pixel, n)) return dot(n, centres_[pixel]) > 0.0 ? std::max(0.0, closed_form(x, y, n)) : 0.0;
+  if (!straddles(pixel, n))
+    return dot(n, centres_[pixel]) > 0.0 ? std::max(0.0, closed_form(x, y, n)) : 0.0;
   // 8-point Gauss–Legendre nodes and weights on [−1, 1] (Abramowitz & Stegun, Table 25.4).
-  static constexpr double kNodes[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  static constexpr double kNodes[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                       0.9602898564975363};
   static constexpr double kWeights[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                          0.1012285362903763};
   const double w = static_cast<double>(grid_.width());
-  const double a0 = 2.0 * kPi * static_cast<double>(x) / w, a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
+  const double a0 = 2.0 * kPi * static_cast<double>(x) / w,
+               a1 = 2.0 * kPi * static_cast<double>(x + 1) / w;
   const double lo = grid_.elevation_bottom_rad(y), hi = grid_.elevation_top_rad(y);
   const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
   double total = 0.0;
@@ -121,14 +137,16 @@ double ProjectedSolidAngles::of_pixel_fixed_rule(std::size_t x, std::size_t y, c
     for (const double sign : {-1.0, 1.0}) {
       const double e = mid + sign * half * kNodes[i];
       const double c = std::cos(e);
-      total += kWeights[i] * c * positive_sinusoid_integral(n.x * c, n.y * c, n.z * std::sin(e), a0, a1);
+      total +=
+          kWeights[i] * c * positive_sinusoid_integral(n.x * c, n.y * c, n.z * std::sin(e), a0, a1);
     }
   return std::max(0.0, total * half);
 }
 
 double ProjectedSolidAngles::of_pixel(std::size_t x, std::size_t y, const Vec3& n) const {
   const std::size_t pixel = y * grid_.width() + x;
-  if (straddles(pixel, n)) return clipped(x, y, n);
+  if (straddles(pixel, n))
+    return clipped(x, y, n);
   return dot(n, centres_[pixel]) > 0.0 ? std::max(0.0, closed_form(x, y, n)) : 0.0;
 }
 

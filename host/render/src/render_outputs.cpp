@@ -23,8 +23,10 @@ namespace fs = std::filesystem;
 // Linear sRGB through the colour calibration: XYZ = M · (R, G, B) / input_scale, with Y = 1
 // for a white patch under the chart's light (docs/formats/colour-calibration.md), then the
 // sRGB matrix (IEC 61966-2-1); no chromatic adaptation (the chart's white stays its white).
-image::RadianceImage calibrated_srgb(const image::RadianceImage& render, const calib::ColourModel& model) {
-  image::RadianceImage out(render.width(), render.height(), {{.name = "R"}, {.name = "G"}, {.name = "B"}});
+image::RadianceImage calibrated_srgb(const image::RadianceImage& render,
+                                     const calib::ColourModel& model) {
+  image::RadianceImage out(render.width(), render.height(),
+                           {{.name = "R"}, {.name = "G"}, {.name = "B"}});
   const auto& r = render.plane("R");
   const auto& g = render.plane("G");
   const auto& b = render.plane("B");
@@ -77,10 +79,12 @@ nlohmann::json band_statistics(const RenderResult& result) {
   nlohmann::json bands = nlohmann::json::object();
   const auto& coverage = result.image.extra_plane("coverage");
   double covered = 0;
-  for (const float c : coverage) covered += static_cast<double>(c);
+  for (const float c : coverage)
+    covered += static_cast<double>(c);
   for (std::size_t b = 0; b < result.image.band_count(); ++b) {
     double sum = 0;
-    for (const float v : result.image.plane(b)) sum += static_cast<double>(v);
+    for (const float v : result.image.plane(b))
+      sum += static_cast<double>(v);
     bands[result.image.bands()[b].name] = {
         {"unit", result.image.bands()[b].unit},
         {"mean_radiance_on_vehicle", covered > 0 ? sum / covered : 0.0},
@@ -105,24 +109,27 @@ void check_output_dir(const fs::path& dir) {
                 "the output directory holds files (a previous render is never overwritten)");
 }
 
-OutputFiles write_render_outputs_staged(const fs::path& given, const LoadedScene& scene, const RenderResult& result,
-                                        const ExtraOutputs& extra) {
+OutputFiles write_render_outputs_staged(const fs::path& given, const LoadedScene& scene,
+                                        const RenderResult& result, const ExtraOutputs& extra) {
   // "out/" and "out" are one folder: the staging folder goes beside it, never inside it.
   fs::path dir = given.lexically_normal();
-  if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();
+  if (!dir.has_filename() && dir.has_parent_path())
+    dir = dir.parent_path();
   check_output_dir(dir);
   const fs::path stage = dir.string() + ".partial-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(stage, ec);
   fs::create_directories(stage, ec);
-  if (ec) throw Error({.file = stage.string()}, "cannot create the staging folder: " + ec.message());
+  if (ec)
+    throw Error({.file = stage.string()}, "cannot create the staging folder: " + ec.message());
   try {
     OutputFiles files = write_render_outputs(stage, scene, result);
     if (extra) {
       extra(stage, files.summary);
       write_file_atomically(stage / "render.json", files.summary.dump(2) + "\n");
     }
-    if (fs::exists(dir)) fs::remove(dir);  // empty (checked above)
+    if (fs::exists(dir))
+      fs::remove(dir);  // empty (checked above)
     fs::rename(stage, dir);
     files.dir = dir;
     return files;
@@ -136,14 +143,16 @@ void prepare_output_dir(const fs::path& dir) {
   check_output_dir(dir);
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw Error({.file = dir.string()}, "cannot create the output directory: " + ec.message());
+  if (ec)
+    throw Error({.file = dir.string()}, "cannot create the output directory: " + ec.message());
 }
 
 image::RadianceImage apparent_temperature_image(const RenderResult& result, const std::string& band,
                                                 const thermal::WavelengthBand& wavelengths) {
   const auto& radiance = result.image.plane(band);
   const auto& coverage = result.image.extra_plane("coverage");
-  image::RadianceImage out(result.image.width(), result.image.height(), {{.name = "temperature", .unit = "K"}});
+  image::RadianceImage out(result.image.width(), result.image.height(),
+                           {{.name = "temperature", .unit = "K"}});
   auto& t = out.plane(std::size_t{0});
   for (std::size_t p = 0; p < out.pixel_count(); ++p) {
     if (!(coverage[p] > 0.0f)) {
@@ -152,12 +161,14 @@ image::RadianceImage apparent_temperature_image(const RenderResult& result, cons
     }
     const double l = static_cast<double>(radiance[p]) / static_cast<double>(coverage[p]);
     t[p] = l > 0 ? static_cast<float>(thermal::brightness_temperature_k(wavelengths, l)) : 0.0f;
-    if (!(l > 0)) out.invalid_mask()[p] = 1;
+    if (!(l > 0))
+      out.invalid_mask()[p] = 1;
   }
   return out;
 }
 
-OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, const RenderResult& result) {
+OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene,
+                                 const RenderResult& result) {
   OutputFiles files;
   files.dir = dir;
   nlohmann::json& j = files.summary;
@@ -176,8 +187,10 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
       {"width_px", d.camera.width_px},
       {"height_px", d.camera.height_px}};
   if (d.camera.intrinsics)
-    j["camera"]["intrinsics_px"] = {{"fx", d.camera.intrinsics->fx_px}, {"fy", d.camera.intrinsics->fy_px},
-                                    {"cx", d.camera.intrinsics->cx_px}, {"cy", d.camera.intrinsics->cy_px}};
+    j["camera"]["intrinsics_px"] = {{"fx", d.camera.intrinsics->fx_px},
+                                    {"fy", d.camera.intrinsics->fy_px},
+                                    {"cx", d.camera.intrinsics->cx_px},
+                                    {"cy", d.camera.intrinsics->cy_px}};
   j["run"] = {
       {"mode", d.settings.mode == RenderMode::reference ? "reference" : "sampled"},
       {"spp", result.spp},
@@ -218,9 +231,11 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
   if (rgb) {
     if (!d.colour_calibration.empty()) {
       const calib::ColourModel model = calib::read_colour_model(d.colour_calibration);
-      image::write_preview(dir / "render.png", calibrated_srgb(result.image, model),
-                           {.bands = {"R", "G", "B"}, .exposure = 1.0, .encoding = image::PreviewEncoding::srgb});
-      written["srgb"] = {{"file", "render.png"}, {"colour_calibration", d.colour_calibration.string()}};
+      image::write_preview(
+          dir / "render.png", calibrated_srgb(result.image, model),
+          {.bands = {"R", "G", "B"}, .exposure = 1.0, .encoding = image::PreviewEncoding::srgb});
+      written["srgb"] = {{"file", "render.png"},
+                         {"colour_calibration", d.colour_calibration.string()}};
     } else {
       // A fixed, stated scale rather than an automatic exposure (which made paints of
       // 3–11 % reflectance look near-white): each band divided by a white Lambertian facet's
@@ -260,24 +275,30 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
     // with a few samples do not set the scale).
     std::vector<float> values;
     for (std::size_t p = 0; p < temperature.pixel_count(); ++p)
-      if (!temperature.is_invalid(p)) values.push_back(temperature.plane(std::size_t{0})[p]);
+      if (!temperature.is_invalid(p))
+        values.push_back(temperature.plane(std::size_t{0})[p]);
     float lo = 0, hi = 0;
     if (!values.empty()) {
       std::sort(values.begin(), values.end());
       lo = values[values.size() / 20];
       hi = values[values.size() - 1 - values.size() / 200];
     }
-    image::RadianceImage grey(temperature.width(), temperature.height(), {{.name = "T", .unit = "1"}});
+    image::RadianceImage grey(temperature.width(), temperature.height(),
+                              {{.name = "T", .unit = "1"}});
     const float span = hi > lo ? hi - lo : 1.0f;
     for (std::size_t p = 0; p < grey.pixel_count(); ++p)
       grey.plane(std::size_t{0})[p] =
-          temperature.is_invalid(p) ? 0.0f : std::clamp((temperature.plane(std::size_t{0})[p] - lo) / span, 0.0f, 1.0f);
-    image::write_preview(dir / "apparent-temperature.png", grey,
-                         {.bands = {"T"}, .exposure = 1.0, .encoding = image::PreviewEncoding::linear});
-    written["apparent_temperature"] = {{"exr", "apparent-temperature.exr"},
-                                       {"png", "apparent-temperature.png"},
-                                       {"png_range_k", {lo, hi}},
-                                       {"png_range", "5th to 99.5th percentile of the vehicle's pixels"}};
+          temperature.is_invalid(p)
+              ? 0.0f
+              : std::clamp((temperature.plane(std::size_t{0})[p] - lo) / span, 0.0f, 1.0f);
+    image::write_preview(
+        dir / "apparent-temperature.png", grey,
+        {.bands = {"T"}, .exposure = 1.0, .encoding = image::PreviewEncoding::linear});
+    written["apparent_temperature"] = {
+        {"exr", "apparent-temperature.exr"},
+        {"png", "apparent-temperature.png"},
+        {"png_range_k", {lo, hi}},
+        {"png_range", "5th to 99.5th percentile of the vehicle's pixels"}};
     double sum = 0, weight = 0;
     const auto& coverage = result.image.extra_plane("coverage");
     for (std::size_t p = 0; p < temperature.pixel_count(); ++p)
@@ -291,12 +312,14 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
   // Error against time: the report's error is the largest band's; every band is a curve.
   const bool sampled = d.settings.mode == RenderMode::sampled;
   if (sampled) {
-    report::ConvergenceReport report{.tool = "rview render",
-                                     .error_measure = "relative RMS error of the image (largest band)",
-                                     .parameter_name = "samples per pixel"};
+    report::ConvergenceReport report{
+        .tool = "rview render",
+        .error_measure = "relative RMS error of the image (largest band)",
+        .parameter_name = "samples per pixel"};
     std::vector<report::Series> curves(names.size());
     nlohmann::json per_band = nlohmann::json::object();
-    for (std::size_t b = 0; b < names.size(); ++b) curves[b].name = names[b];
+    for (std::size_t b = 0; b < names.size(); ++b)
+      curves[b].name = names[b];
     for (const auto& c : result.convergence) {
       // A pass with one sample per pixel has no error estimate (two halves are needed).
       if (!std::all_of(c.relative_error.begin(), c.relative_error.end(),
@@ -311,8 +334,9 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
       }
     }
     report.extra = {{"relative_error_per_band", per_band}, {"stop_reason", result.stop_reason}};
-    const bool drawable = std::any_of(report.points.begin(), report.points.end(),
-                                      [](const auto& p) { return p.error > 0 && p.run_time_s > 0; });
+    const bool drawable =
+        std::any_of(report.points.begin(), report.points.end(),
+                    [](const auto& p) { return p.error > 0 && p.run_time_s > 0; });
     if (drawable) {
       report::write_convergence_report(report, dir / "convergence");
       report::write_line_plot_png(dir / "convergence-bands.png",
@@ -322,14 +346,16 @@ OutputFiles write_render_outputs(const fs::path& dir, const LoadedScene& scene, 
                                    .log_x = true,
                                    .log_y = true},
                                   curves);
-      written["convergence"] = {"convergence.json", "convergence.csv", "convergence.png", "convergence-bands.png"};
+      written["convergence"] = {"convergence.json", "convergence.csv", "convergence.png",
+                                "convergence-bands.png"};
     } else {
       written["convergence"] = nullptr;
       j["convergence_note"] = "no point with a non-zero error and run time: nothing to plot";
     }
   } else {
     written["convergence"] = nullptr;
-    j["convergence_note"] = "reference mode: a deterministic quadrature has no sampling error to report";
+    j["convergence_note"] =
+        "reference mode: a deterministic quadrature has no sampling error to report";
   }
   j["files"] = written;
   write_file_atomically(dir / "render.json", j.dump(2) + "\n");

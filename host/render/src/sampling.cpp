@@ -52,12 +52,14 @@ struct SobolSecondTable {
   constexpr SobolSecondTable() : byte{} {
     std::uint32_t column[32] = {};
     column[0] = 1u << 31;
-    for (int k = 1; k < 32; ++k) column[k] = column[k - 1] ^ (column[k - 1] >> 1);
+    for (int k = 1; k < 32; ++k)
+      column[k] = column[k - 1] ^ (column[k - 1] >> 1);
     for (int b = 0; b < 4; ++b)
       for (int v = 0; v < 256; ++v) {
         std::uint32_t y = 0;
         for (int bit = 0; bit < 8; ++bit)
-          if (v & (1 << bit)) y ^= column[8 * b + bit];
+          if (v & (1 << bit))
+            y ^= column[8 * b + bit];
         byte[b][v] = y;
       }
   }
@@ -91,7 +93,8 @@ double one_minus_cos(double angle_rad) noexcept {
   return 2.0 * s * s;
 }
 
-Vec3 sample_uniform_cone(const Vec3& axis, double one_minus_cos_max, double u1, double u2) noexcept {
+Vec3 sample_uniform_cone(const Vec3& axis, double one_minus_cos_max, double u1,
+                         double u2) noexcept {
   // cos θ uniform in [cos θmax, 1], i.e. 1 − cos θ uniform in [0, 1 − cos θmax].
   const double one_minus = u1 * one_minus_cos_max;
   const double cos_theta = 1.0 - one_minus;

@@ -33,17 +33,20 @@ constexpr std::size_t kUniformFieldHeight = 32;
 // value per line.
 std::vector<double> read_temperature_file(const fs::path& path) {
   std::ifstream in(path);
-  if (!in) throw Error({.file = path.string()}, "cannot open the temperature file");
+  if (!in)
+    throw Error({.file = path.string()}, "cannot open the temperature file");
   std::string line;
   std::getline(in, line);
   if (line.rfind("temperature_k", 0) != 0)
-    throw Error({.file = path.string(), .line = 1, .expected = "the header 'temperature_k'", .got = line},
-                "bad temperature file");
+    throw Error(
+        {.file = path.string(), .line = 1, .expected = "the header 'temperature_k'", .got = line},
+        "bad temperature file");
   std::vector<double> values;
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
-    if (line.empty()) continue;
+    if (line.empty())
+      continue;
     std::size_t used = 0;
     double t = 0;
     try {
@@ -52,7 +55,10 @@ std::vector<double> read_temperature_file(const fs::path& path) {
       used = 0;
     }
     if (used == 0 || !(t > 0 && t <= 6000))
-      throw Error({.file = path.string(), .line = number, .expected = "a temperature in (0, 6000] K", .got = line},
+      throw Error({.file = path.string(),
+                   .line = number,
+                   .expected = "a temperature in (0, 6000] K",
+                   .got = line},
                   "bad temperature");
     values.push_back(t);
   }
@@ -142,14 +148,16 @@ std::string kelvin(double t) {
   return out.str();
 }
 
-image::RadianceImage uniform_lwir_map(double sky_k, double ground_k, const thermal::WavelengthBand& band) {
+image::RadianceImage uniform_lwir_map(double sky_k, double ground_k,
+                                      const thermal::WavelengthBand& band) {
   const auto grid = sphere::LatLongGrid::with_height(kUniformFieldHeight);
   image::RadianceImage map(grid.width(), grid.height(), {{.name = kLwirBand, .unit = kLwirUnit}});
   const auto sky = static_cast<float>(thermal::band_radiance_w_m2_sr(band, sky_k));
   const auto ground = static_cast<float>(thermal::band_radiance_w_m2_sr(band, ground_k));
   auto& plane = map.plane(std::string_view(kLwirBand));
   for (std::size_t y = 0; y < grid.height(); ++y)
-    for (std::size_t x = 0; x < grid.width(); ++x) plane[y * grid.width() + x] = y < grid.height() / 2 ? sky : ground;
+    for (std::size_t x = 0; x < grid.width(); ++x)
+      plane[y * grid.width() + x] = y < grid.height() / 2 ? sky : ground;
   return map;
 }
 }  // namespace
@@ -165,15 +173,18 @@ std::string ScenePlan::to_text() const {
   std::ostringstream out;
   if (!bands.empty()) {
     out << "bands: ";
-    for (std::size_t i = 0; i < bands.size(); ++i) out << (i ? ", " : "") << bands[i];
+    for (std::size_t i = 0; i < bands.size(); ++i)
+      out << (i ? ", " : "") << bands[i];
     out << '\n';
   }
   out << "computed:\n";
   for (const auto& e : entries)
-    if (e.computed) out << "  " << e.stage << ": " << e.reason << '\n';
+    if (e.computed)
+      out << "  " << e.stage << ": " << e.reason << '\n';
   out << "left out:\n";
   for (const auto& e : entries)
-    if (!e.computed) out << "  " << e.stage << ": " << e.reason << '\n';
+    if (!e.computed)
+      out << "  " << e.stage << ": " << e.reason << '\n';
   return out.str();
 }
 
@@ -197,18 +208,26 @@ struct LoadedScene::State {
 
 LoadedScene::LoadedScene() : state_(std::make_unique<State>()) {}
 LoadedScene::~LoadedScene() = default;
-const ScenePlan& LoadedScene::plan() const noexcept { return state_->plan; }
-const SceneDescription& LoadedScene::description() const noexcept { return state_->description; }
-const nlohmann::json& LoadedScene::facts() const noexcept { return state_->facts; }
+const ScenePlan& LoadedScene::plan() const noexcept {
+  return state_->plan;
+}
+const SceneDescription& LoadedScene::description() const noexcept {
+  return state_->description;
+}
+const nlohmann::json& LoadedScene::facts() const noexcept {
+  return state_->facts;
+}
 const EnvironmentLight* LoadedScene::visible_field() const noexcept {
   return state_->visible_field ? &*state_->visible_field : nullptr;
 }
 const RenderScene& LoadedScene::scene() const {
-  if (!state_->loaded) throw Error("render: the scene was only planned, not loaded");
+  if (!state_->loaded)
+    throw Error("render: the scene was only planned, not loaded");
   return state_->scene;
 }
 const PinholeCamera& LoadedScene::camera() const {
-  if (!state_->loaded) throw Error("render: the scene was only planned, not loaded");
+  if (!state_->loaded)
+    throw Error("render: the scene was only planned, not loaded");
   return *state_->camera;
 }
 
@@ -227,12 +246,16 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
     for (const auto& name : *d.visible_bands) {
       const auto it = std::find(bundle.bands.begin(), bundle.bands.end(), name);
       if (it == bundle.bands.end())
-        throw Error({.file = scene_file, .field = "bands.visible", .expected = "bands of the bundle", .got = name},
+        throw Error({.file = scene_file,
+                     .field = "bands.visible",
+                     .expected = "bands of the bundle",
+                     .got = name},
                     "the bundle has no such band");
       visible.push_back(static_cast<std::size_t>(it - bundle.bands.begin()));
     }
   } else {
-    for (std::size_t i = 0; i < bundle.bands.size(); ++i) visible.push_back(i);
+    for (std::size_t i = 0; i < bundle.bands.size(); ++i)
+      visible.push_back(i);
   }
   std::vector<brdf::BandSpec> specs;
   for (const std::size_t i : visible) {
@@ -243,17 +266,21 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
     if (std::find(plan.bands.begin(), plan.bands.end(), name) == plan.bands.end())
       plan.entries.push_back({"band " + name, false, "not requested in [bands] visible"});
   if (!visible.empty())
-    plan.entries.push_back({"visible bands", true, "lit by the bundle's sky map " + bundle.sky.filename().string()});
+    plan.entries.push_back(
+        {"visible bands", true, "lit by the bundle's sky map " + bundle.sky.filename().string()});
   std::optional<thermal::WavelengthBand> lwir_band;
   if (d.lwir) {
     lwir_band = thermal::WavelengthBand{d.lwir->lower_um * 1000.0, d.lwir->upper_um * 1000.0};
     plan.bands.push_back(kLwirBand);
-    specs.push_back({.name = kLwirBand, .lower_nm = lwir_band->lower_nm, .upper_nm = lwir_band->upper_nm});
-    plan.entries.push_back({"LWIR band", true,
-                            d.lwir->sky_map.empty()
-                                ? "reflected field: a uniform sky of " + kelvin(*d.lwir->sky_temperature_k) + " and ground of " +
-                                      kelvin(d.lwir->ground_temperature_k.value_or(*d.lwir->sky_temperature_k))
-                                : "reflected field: the LWIR map " + d.lwir->sky_map.filename().string()});
+    specs.push_back(
+        {.name = kLwirBand, .lower_nm = lwir_band->lower_nm, .upper_nm = lwir_band->upper_nm});
+    plan.entries.push_back(
+        {"LWIR band", true,
+         d.lwir->sky_map.empty()
+             ? "reflected field: a uniform sky of " + kelvin(*d.lwir->sky_temperature_k) +
+                   " and ground of " +
+                   kelvin(d.lwir->ground_temperature_k.value_or(*d.lwir->sky_temperature_k))
+             : "reflected field: the LWIR map " + d.lwir->sky_map.filename().string()});
   } else {
     plan.entries.push_back({"LWIR band", false, "no [bands.lwir] in the scene file"});
   }
@@ -267,9 +294,12 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
     plan.entries.push_back({"sun disk", false, "the sun is below the horizon"});
   else if (!analytic_sun)
     plan.entries.push_back({"sun disk", false,
-                            "the bundle did not fill the sun (nothing saturated): the measured pixels stay in the map"});
+                            "the bundle did not fill the sun (nothing saturated): the measured "
+                            "pixels stay in the map"});
   else
-    plan.entries.push_back({"sun disk", true, "analytic disk of the bundle's radius and radiance, taken out of the map"});
+    plan.entries.push_back(
+        {"sun disk", true,
+         "analytic disk of the bundle's radius and radiance, taken out of the map"});
   // In 8–12 µm the sun's disk (a 5778 K blackbody over 6.8e-5 sr) gives ~1 W m⁻², against
   // ~70 W m⁻² of a 240 K sky; reflected by a paint of ρ ≤ 0.1 it is ~0.1 % of the paint's own
   // emission at 300 K (under 0.1 K).
@@ -300,7 +330,8 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
     const Vec3 n = s.to_world.direction_to_world(cross(p(1) - p(0), p(2) - p(0)));
     const double length = norm(n);
     // A facet's hemisphere reaches below the horizon unless it faces straight up.
-    if (length > 0 && n.z / length < 1.0 - 1e-9) ++facing_ground;
+    if (length > 0 && n.z / length < 1.0 - 1e-9)
+      ++facing_ground;
   }
   {
     Vec3 lower{1e300, 1e300, 1e300}, upper{-1e300, -1e300, -1e300};
@@ -309,47 +340,62 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
       lower = {std::min(lower.x, w.x), std::min(lower.y, w.y), std::min(lower.z, w.z)};
       upper = {std::max(upper.x, w.x), std::max(upper.y, w.y), std::max(upper.z, w.z)};
     }
-    s.facts["bounds_m"] = {{"lower", {lower.x, lower.y, lower.z}}, {"upper", {upper.x, upper.y, upper.z}}};
+    s.facts["bounds_m"] = {{"lower", {lower.x, lower.y, lower.z}},
+                           {"upper", {upper.x, upper.y, upper.z}}};
   }
   s.facts["triangles"] = s.mesh.triangle_count();
   s.facts["materials"] = s.mesh.materials;
   if (!visible.empty()) {
     if (facing_ground > 0)
       plan.entries.push_back({"ground hemisphere", true,
-                              std::to_string(facing_ground) + " of " + std::to_string(s.mesh.triangle_count()) +
+                              std::to_string(facing_ground) + " of " +
+                                  std::to_string(s.mesh.triangle_count()) +
                                   " facets see below the horizon"});
     else
-      plan.entries.push_back({"ground hemisphere", false, "no facet sees below the horizon: the map's ground is not loaded"});
+      plan.entries.push_back({"ground hemisphere", false,
+                              "no facet sees below the horizon: the map's ground is not loaded"});
   }
 
   // Temperatures and emission.
-  const bool temperatures = !d.vehicle.material_temperature_k.empty() || !d.vehicle.temperature_file.empty();
+  const bool temperatures =
+      !d.vehicle.material_temperature_k.empty() || !d.vehicle.temperature_file.empty();
   if (!d.lwir)
-    plan.entries.push_back({"thermal emission", false,
-                            temperatures ? "temperatures given but no LWIR band rendered" : "no LWIR band rendered"});
+    plan.entries.push_back(
+        {"thermal emission", false,
+         temperatures ? "temperatures given but no LWIR band rendered" : "no LWIR band rendered"});
   else if (!temperatures)
-    plan.entries.push_back({"thermal emission", false, "no temperatures given ([vehicle.temperature_k] or temperature_file): the LWIR image shows reflected field only"});
+    plan.entries.push_back({"thermal emission", false,
+                            "no temperatures given ([vehicle.temperature_k] or temperature_file): "
+                            "the LWIR image shows reflected field only"});
   else
-    plan.entries.push_back({"thermal emission", true, "ε(θ) B(T) with ε = 1 − directional-hemispherical reflectance"});
+    plan.entries.push_back(
+        {"thermal emission", true, "ε(θ) B(T) with ε = 1 − directional-hemispherical reflectance"});
   plan.entries.push_back({"interreflection", d.interreflection,
-                          d.interreflection ? "one bounce between vehicle parts" : "off (render.interreflection = false, as the seed)"});
-  plan.entries.push_back({"mode", true, d.settings.mode == RenderMode::reference ? "reference quadrature (deterministic)"
-                                                                                  : "sampled (MIS of map, sun and BRDF)"});
+                          d.interreflection ? "one bounce between vehicle parts"
+                                            : "off (render.interreflection = false, as the seed)"});
+  plan.entries.push_back({"mode", true,
+                          d.settings.mode == RenderMode::reference
+                              ? "reference quadrature (deterministic)"
+                              : "sampled (MIS of map, sun and BRDF)"});
   const auto has = [&](const char* band) {
     return std::find(plan.bands.begin(), plan.bands.end(), band) != plan.bands.end();
   };
   if (!(has("R") && has("G") && has("B")))
-    plan.entries.push_back({"sRGB picture", false, "the rendered bands are not R, G and B (radiance EXR only)"});
+    plan.entries.push_back(
+        {"sRGB picture", false, "the rendered bands are not R, G and B (radiance EXR only)"});
   else
-    plan.entries.push_back({"sRGB through the colour calibration", !d.colour_calibration.empty(),
-                            d.colour_calibration.empty()
-                                ? "no colour_calibration in the scene file: the PNG maps R, G, B to sRGB directly"
-                                : d.colour_calibration.filename().string()});
+    plan.entries.push_back(
+        {"sRGB through the colour calibration", !d.colour_calibration.empty(),
+         d.colour_calibration.empty()
+             ? "no colour_calibration in the scene file: the PNG maps R, G, B to sRGB directly"
+             : d.colour_calibration.filename().string()});
   if (d.composite)
-    plan.entries.push_back({"insertion into the at-range image", true,
-                            "[composite]: the vehicle on the at-range camera, inserted into the bundle's photograph"});
+    plan.entries.push_back(
+        {"insertion into the at-range image", true,
+         "[composite]: the vehicle on the at-range camera, inserted into the bundle's photograph"});
   else
-    plan.entries.push_back({"insertion into the at-range image", false, "no [composite] table: the render stands alone"});
+    plan.entries.push_back({"insertion into the at-range image", false,
+                            "no [composite] table: the render stands alone"});
   s.facts["sun"] = {{"zenith_deg", bundle.sun_zenith_deg}, {"analytic_disk", analytic_sun}};
   if (plan_only) {
     // The checked plan (rview render --plan): every input the render would refuse, refused
@@ -385,19 +431,26 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   for (const auto& [material, name] : d.vehicle.coatings) {
     const auto it = std::find(s.mesh.materials.begin(), s.mesh.materials.end(), material);
     if (it == s.mesh.materials.end())
-      throw Error({.file = scene_file, .field = "vehicle.coatings." + material, .expected = "a material of the mesh"},
+      throw Error({.file = scene_file,
+                   .field = "vehicle.coatings." + material,
+                   .expected = "a material of the mesh"},
                   "the mesh has no such material");
-    material_coating[static_cast<std::size_t>(it - s.mesh.materials.begin())] = coating(name, "vehicle.coatings." + material);
+    material_coating[static_cast<std::size_t>(it - s.mesh.materials.begin())] =
+        coating(name, "vehicle.coatings." + material);
   }
   if (d.vehicle.camouflage) {
     const CamouflageSpec& c = *d.vehicle.camouflage;
     if (s.mesh.texcoords.empty())
-      throw Error({.file = scene_file, .field = "vehicle.camouflage", .expected = "a mesh with texture coordinates"},
+      throw Error({.file = scene_file,
+                   .field = "vehicle.camouflage",
+                   .expected = "a mesh with texture coordinates"},
                   "the camouflage map needs texture coordinates");
     for (const auto& material : c.materials) {
       const auto it = std::find(s.mesh.materials.begin(), s.mesh.materials.end(), material);
       if (it == s.mesh.materials.end())
-        throw Error({.file = scene_file, .field = "vehicle.camouflage.materials", .expected = "materials of the mesh",
+        throw Error({.file = scene_file,
+                     .field = "vehicle.camouflage.materials",
+                     .expected = "materials of the mesh",
                      .got = material},
                     "the mesh has no such material");
       material_camouflaged[static_cast<std::size_t>(it - s.mesh.materials.begin())] = true;
@@ -409,7 +462,8 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   }
   for (std::size_t m = 0; m < s.mesh.materials.size(); ++m)
     if (material_coating[m] == nullptr && !material_camouflaged[m])
-      throw Error({.file = scene_file, .field = "vehicle.coatings." + s.mesh.materials[m],
+      throw Error({.file = scene_file,
+                   .field = "vehicle.coatings." + s.mesh.materials[m],
                    .expected = "a coating for every material of the mesh"},
                   "material without a coating");
   s.triangle_coating.resize(s.mesh.triangle_count());
@@ -427,13 +481,16 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
       for (const auto& [material, t] : d.vehicle.material_temperature_k) {
         const auto it = std::find(s.mesh.materials.begin(), s.mesh.materials.end(), material);
         if (it == s.mesh.materials.end())
-          throw Error({.file = scene_file, .field = "vehicle.temperature_k." + material, .expected = "a material of the mesh"},
+          throw Error({.file = scene_file,
+                       .field = "vehicle.temperature_k." + material,
+                       .expected = "a material of the mesh"},
                       "the mesh has no such material");
         per_material[static_cast<std::size_t>(it - s.mesh.materials.begin())] = t;
       }
       for (std::size_t m = 0; m < per_material.size(); ++m)
         if (per_material[m] < 0)
-          throw Error({.file = scene_file, .field = "vehicle.temperature_k." + s.mesh.materials[m],
+          throw Error({.file = scene_file,
+                       .field = "vehicle.temperature_k." + s.mesh.materials[m],
                        .expected = "a temperature for every material"},
                       "material without a temperature");
       for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t)
@@ -449,13 +506,15 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   }
 
   // Light fields.
-  std::vector<std::string> visible_names(plan.bands.begin(), plan.bands.begin() + static_cast<std::ptrdiff_t>(visible.size()));
+  std::vector<std::string> visible_names(
+      plan.bands.begin(), plan.bands.begin() + static_cast<std::ptrdiff_t>(visible.size()));
   std::optional<SunDisk> sun;
   if (!visible.empty()) {
     image::RadianceImage sky = std::move(bundle.sky_map);
     if (analytic_sun) {
       SunDisk disk{bundle.sun_direction, *bundle.sun_radius_deg * kRadiansPerDegree, {}};
-      for (const std::size_t i : visible) disk.radiance.push_back(bundle.sun_radiance[i]);
+      for (const std::size_t i : visible)
+        disk.radiance.push_back(bundle.sun_radiance[i]);
       const SunRemoval removal = remove_sun_disk(sky, visible_names, disk);
       s.facts["sun"]["bundle_disk_radiance"] = disk.radiance;
       s.facts["sun"]["removed_normal_irradiance"] = removal.removed_normal_irradiance;
@@ -476,7 +535,8 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
         auto& plane = sky.plane(name);
         for (std::size_t y = 0; y < grid.height(); ++y)
           if (grid.elevation_rad(y) < 0)
-            std::fill_n(plane.begin() + static_cast<std::ptrdiff_t>(y * grid.width()), grid.width(), 0.0f);
+            std::fill_n(plane.begin() + static_cast<std::ptrdiff_t>(y * grid.width()), grid.width(),
+                        0.0f);
       }
     }
     s.visible_field.emplace(sky, visible_names);
@@ -487,7 +547,8 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
       map = image::read_exr(d.lwir->sky_map);
       sphere::check_sphere_map(map, d.lwir->sky_map.string());
       if (map.band_count() != 1)
-        throw Error({.file = d.lwir->sky_map.string(), .expected = "one band (LWIR band radiance)"}, "bad LWIR map");
+        throw Error({.file = d.lwir->sky_map.string(), .expected = "one band (LWIR band radiance)"},
+                    "bad LWIR map");
       const std::string name = map.band_names().front();
       map.add_band({.name = kLwirBand, .unit = kLwirUnit}, map.plane(name));
       s.lwir_field.emplace(map, std::vector<std::string>{kLwirBand});
@@ -505,21 +566,32 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
   scene.rays = s.rays.get();
   State* state = &s;
   scene.coating_at = [state](std::uint32_t triangle, float u, float v) -> const brdf::Brdf& {
-    if (const brdf::Brdf* fixed = state->triangle_coating[triangle]) return *fixed;
+    if (const brdf::Brdf* fixed = state->triangle_coating[triangle])
+      return *fixed;
     const auto st = geometry::texcoord_at(state->mesh, triangle, u, v);
-    return *state->camouflage_coatings[std::min<std::size_t>(state->camouflage->index_at(st[0], st[1]),
-                                                             state->camouflage_coatings.size() - 1)];
+    return *state->camouflage_coatings[std::min<std::size_t>(
+        state->camouflage->index_at(st[0], st[1]), state->camouflage_coatings.size() - 1)];
   };
   scene.band_names = plan.bands;
-  for (std::size_t i = 0; i < visible.size(); ++i) scene.band_units.push_back(std::string(image::kSpectralRadianceUnit));
-  if (d.lwir) scene.band_units.push_back(kLwirUnit);
+  for (std::size_t i = 0; i < visible.size(); ++i)
+    scene.band_units.push_back(std::string(image::kSpectralRadianceUnit));
+  if (d.lwir)
+    scene.band_units.push_back(kLwirUnit);
   if (!visible.empty()) {
-    BandGroup g{.name = "visible", .bands = {}, .environment = &*s.visible_field, .sun = sun, .emission = nullptr};
-    for (std::size_t i = 0; i < visible.size(); ++i) g.bands.push_back(i);
+    BandGroup g{.name = "visible",
+                .bands = {},
+                .environment = &*s.visible_field,
+                .sun = sun,
+                .emission = nullptr};
+    for (std::size_t i = 0; i < visible.size(); ++i)
+      g.bands.push_back(i);
     scene.groups.push_back(std::move(g));
   }
   if (d.lwir)
-    scene.groups.push_back({.name = "lwir", .bands = {visible.size()}, .environment = &*s.lwir_field, .sun = std::nullopt,
+    scene.groups.push_back({.name = "lwir",
+                            .bands = {visible.size()},
+                            .environment = &*s.lwir_field,
+                            .sun = std::nullopt,
                             .emission = s.emission ? &*s.emission : nullptr});
   scene.interreflection = d.interreflection;
   // Secondary rays start off the surface by 1e-6 of the vehicle's size (at least 10 µm) and
@@ -530,11 +602,11 @@ std::unique_ptr<LoadedScene> LoadedScene::load(const SceneDescription& d, bool p
       {1e-5, 1e-6 * norm(bounds.upper_m - bounds.lower_m), 16.0 * s.rays->vertex_spacing_m()});
   scene.clip_below_z_m = d.clip_below_z_m;
   if (d.camera.intrinsics)
-    s.camera.emplace(d.camera.position_m, d.camera.look_at_m - d.camera.position_m, d.camera.up, *d.camera.intrinsics,
-                     d.camera.width_px, d.camera.height_px);
+    s.camera.emplace(d.camera.position_m, d.camera.look_at_m - d.camera.position_m, d.camera.up,
+                     *d.camera.intrinsics, d.camera.width_px, d.camera.height_px);
   else
-    s.camera.emplace(d.camera.position_m, d.camera.look_at_m, d.camera.up, d.camera.fov_deg, d.camera.width_px,
-                     d.camera.height_px);
+    s.camera.emplace(d.camera.position_m, d.camera.look_at_m, d.camera.up, d.camera.fov_deg,
+                     d.camera.width_px, d.camera.height_px);
   s.loaded = true;
   return loaded;
 }

@@ -24,13 +24,15 @@ struct Facet {
   double normal_elevation_deg;
 };
 
-std::unique_ptr<EnvironmentLight> two_temperature_field(const thermal::WavelengthBand& band, double sky_k, double ground_k) {
+std::unique_ptr<EnvironmentLight> two_temperature_field(const thermal::WavelengthBand& band,
+                                                        double sky_k, double ground_k) {
   const auto grid = sphere::LatLongGrid::with_height(kFieldHeight);
   image::RadianceImage map(grid.width(), grid.height(), {{.name = "LWIR", .unit = "W m-2 sr-1"}});
   const auto sky = static_cast<float>(thermal::band_radiance_w_m2_sr(band, sky_k));
   const auto ground = static_cast<float>(thermal::band_radiance_w_m2_sr(band, ground_k));
   auto& plane = map.plane(std::size_t{0});
-  for (std::size_t p = 0; p < grid.pixel_count(); ++p) plane[p] = p / grid.width() < grid.height() / 2 ? sky : ground;
+  for (std::size_t p = 0; p < grid.pixel_count(); ++p)
+    plane[p] = p / grid.width() < grid.height() / 2 ? sky : ground;
   return std::make_unique<EnvironmentLight>(map, std::vector<std::string>{"LWIR"});
 }
 
@@ -44,7 +46,8 @@ double stored(const thermal::WavelengthBand& band, double t_k) {
 // in polar coordinates around the mirror direction (Gauss–Legendre in the polar angle on
 // intervals doubling from α/8, so a narrow lobe and its long tail are both resolved;
 // 720 azimuths), not the integrator's sampling.
-double reflectance_towards(const brdf::Brdf& coating, const Frame& frame, const Vec3& wo_local, double lobe_alpha, bool sky) {
+double reflectance_towards(const brdf::Brdf& coating, const Frame& frame, const Vec3& wo_local,
+                           double lobe_alpha, bool sky) {
   const Vec3 mirror{-wo_local.x, -wo_local.y, wo_local.z};
   const Frame around = Frame::around(mirror);
   const auto rule = brdf::gauss_legendre_rule(16);
@@ -59,10 +62,13 @@ double reflectance_towards(const brdf::Brdf& coating, const Frame& frame, const 
       const double w_beta = 0.5 * (hi - lo) * rule.weights[i] * std::sin(beta);
       for (int j = 0; j < kAzimuths; ++j) {
         const double gamma = 2 * std::numbers::pi * (j + 0.5) / kAzimuths;
-        const Vec3 wi = around.to_world({std::sin(beta) * std::cos(gamma), std::sin(beta) * std::sin(gamma), std::cos(beta)});
-        if (!(wi.z > 0)) continue;
+        const Vec3 wi = around.to_world(
+            {std::sin(beta) * std::cos(gamma), std::sin(beta) * std::sin(gamma), std::cos(beta)});
+        if (!(wi.z > 0))
+          continue;
         const Vec3 world = frame.to_world(wi);
-        if ((world.z > 0) != sky) continue;
+        if ((world.z > 0) != sky)
+          continue;
         coating.evaluate(wi, wo_local, f);
         total += f[0] * wi.z * w_beta * (2 * std::numbers::pi / kAzimuths);
       }
@@ -75,7 +81,9 @@ double reflectance_towards(const brdf::Brdf& coating, const Frame& frame, const 
 
 double kelvin_per_radiance(const thermal::WavelengthBand& band, double t_k) {
   const double h = 1e-3 * t_k;
-  return 2.0 * h / (thermal::band_radiance_w_m2_sr(band, t_k + h) - thermal::band_radiance_w_m2_sr(band, t_k - h));
+  return 2.0 * h /
+         (thermal::band_radiance_w_m2_sr(band, t_k + h) -
+          thermal::band_radiance_w_m2_sr(band, t_k - h));
 }
 }  // namespace
 
@@ -90,7 +98,8 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
   std::vector<Case> cases;
   cases.push_back({"isothermal", 45.0, 300.0, 300.0, 300.0});
   for (const auto& f : facets)
-    for (const double t : {280.0, 300.0, 320.0}) cases.push_back({f.name, f.normal_elevation_deg, t, 230.0, 290.0});
+    for (const double t : {280.0, 300.0, 320.0})
+      cases.push_back({f.name, f.normal_elevation_deg, t, 230.0, 290.0});
 
   RenderSettings reference_settings;
   reference_settings.mode = RenderMode::reference;
@@ -98,7 +107,8 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
   v.passed = true;
   // The specular coating: built once (its albedo table takes a while), shared by every case.
   constexpr double kAlpha = 0.02;
-  const auto specular = std::make_shared<const brdf::MicrofacetGgxBrdf>(brdf::GgxParameters{.alpha = {kAlpha}, .n = {1.5}});
+  const auto specular = std::make_shared<const brdf::MicrofacetGgxBrdf>(
+      brdf::GgxParameters{.alpha = {kAlpha}, .n = {1.5}});
   double glacis_diffuse = 0, glacis_specular = 0, wall_diffuse = 0, wall_specular = 0;
   for (const Case& c : cases) {
     const Vec3 normal{0.0, std::cos(c.normal_elevation_deg * kRadiansPerDegree),
@@ -111,13 +121,14 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
     const double specular_dhr = specular->directional_hemispherical_reflectance(cos_view, 0);
     for (const std::string coating_name : {"diffuse", "specular"}) {
       std::shared_ptr<const brdf::Brdf> coating = specular;
-      if (coating_name == "diffuse") coating = std::make_shared<brdf::LambertianBrdf>(std::vector<double>{specular_dhr});
+      if (coating_name == "diffuse")
+        coating = std::make_shared<brdf::LambertianBrdf>(std::vector<double>{specular_dhr});
       auto emission = std::make_unique<ThermalEmission>();
       emission->band = band;
       emission->triangle_temperature_k = {c.physical_k, c.physical_k};
       auto owned = detail::make_owned_scene(detail::facet_mesh({0, 0, 1}, normal, 1.0), coating,
-                                            two_temperature_field(band, c.sky_k, c.ground_k), {"LWIR"},
-                                            {"W m-2 sr-1"}, std::move(emission));
+                                            two_temperature_field(band, c.sky_k, c.ground_k),
+                                            {"LWIR"}, {"W m-2 sr-1"}, std::move(emission));
       const Vec3 eye = Vec3{0, 0, 1} + towards_eye * 20.0;
       ThermalRow row{.coating = coating_name,
                      .facet = c.facet,
@@ -127,13 +138,15 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
                      .view_angle_deg = std::acos(cos_view) / kRadiansPerDegree};
       const brdf::Brdf& brdf = *owned->coating;
       row.emissivity = brdf.directional_emissivity(cos_view, 0);
-      // The reflected field, independently of the integrator: ρ_sky B(T_sky) + ρ_ground B(T_ground).
+      // The reflected field, independently of the integrator: ρ_sky B(T_sky) + ρ_ground
+      // B(T_ground).
       double reflected = 0;
       if (coating_name == "diffuse") {
         row.sky_share = (1.0 + std::sin(c.normal_elevation_deg * kRadiansPerDegree)) / 2.0;
         const double f_sky = (1.0 + std::sin(c.normal_elevation_deg * kRadiansPerDegree)) /
                              2.0;  // view factor to the sky
-        reflected = specular_dhr * (f_sky * stored(band, c.sky_k) + (1.0 - f_sky) * stored(band, c.ground_k));
+        reflected = specular_dhr *
+                    (f_sky * stored(band, c.sky_k) + (1.0 - f_sky) * stored(band, c.ground_k));
       } else {
         // GGX has long tails: part of a narrow lobe still reaches across the horizon.
         const Frame frame = Frame::around(normal);
@@ -142,21 +155,25 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
         reflected = (1.0 - row.emissivity) * (row.sky_share * stored(band, c.sky_k) +
                                               (1.0 - row.sky_share) * stored(band, c.ground_k));
       }
-      const double predicted_l = row.emissivity * thermal::band_radiance_w_m2_sr(band, c.physical_k) + reflected;
+      const double predicted_l =
+          row.emissivity * thermal::band_radiance_w_m2_sr(band, c.physical_k) + reflected;
       row.predicted_k = thermal::brightness_temperature_k(band, predicted_l);
       if (coating_name == "diffuse") {
         const ReferenceQuadrature quadrature(owned->scene, reference_settings);
         const auto l = quadrature.radiance(eye, -towards_eye);
-        if (!l) throw Error("thermal validation: the view ray missed the facet");
+        if (!l)
+          throw Error("thermal validation: the view ray missed the facet");
         row.rendered_k = thermal::brightness_temperature_k(band, l->front());
         row.method = "reference";
         // Float storage of the field and of the emission's inputs: ~1e-7 relative.
         row.tolerance_k = 1e-3;
       } else {
         const auto l = sampled_radiance(owned->scene, eye, -towards_eye, options.samples, 11);
-        if (!l) throw Error("thermal validation: the view ray missed the facet");
+        if (!l)
+          throw Error("thermal validation: the view ray missed the facet");
         row.rendered_k = thermal::brightness_temperature_k(band, l->mean.front());
-        row.rendered_sigma_k = l->standard_error.front() * kelvin_per_radiance(band, row.rendered_k);
+        row.rendered_sigma_k =
+            l->standard_error.front() * kelvin_per_radiance(band, row.rendered_k);
         row.method = "sampled";
         // Four standard errors, and 1 mK for the prediction's quadrature of the sky share.
         row.tolerance_k = 4.0 * row.rendered_sigma_k + 1e-3;
@@ -164,12 +181,15 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
       row.error_k = row.rendered_k - row.predicted_k;
       row.passed = std::isfinite(row.rendered_k) && std::abs(row.error_k) <= row.tolerance_k;
       v.passed = v.passed && row.passed;
-      if (c.physical_k == 300.0 && c.facet == "glacis 45°") (coating_name == "diffuse" ? glacis_diffuse : glacis_specular) = row.rendered_k;
-      if (c.physical_k == 300.0 && c.facet == "side wall") (coating_name == "diffuse" ? wall_diffuse : wall_specular) = row.rendered_k;
+      if (c.physical_k == 300.0 && c.facet == "glacis 45°")
+        (coating_name == "diffuse" ? glacis_diffuse : glacis_specular) = row.rendered_k;
+      if (c.physical_k == 300.0 && c.facet == "side wall")
+        (coating_name == "diffuse" ? wall_diffuse : wall_specular) = row.rendered_k;
       v.rows.push_back(row);
     }
   }
-  v.signs_as_expected = glacis_specular < glacis_diffuse && wall_specular > wall_diffuse && glacis_diffuse < 300.0;
+  v.signs_as_expected =
+      glacis_specular < glacis_diffuse && wall_specular > wall_diffuse && glacis_diffuse < 300.0;
   v.passed = v.passed && v.signs_as_expected;
   return v;
 }
@@ -177,14 +197,21 @@ ThermalValidation validate_thermal(const ThermalOptions& options) {
 nlohmann::json ThermalValidation::to_json() const {
   nlohmann::json rows_json = nlohmann::json::array();
   for (const auto& r : rows)
-    rows_json.push_back({{"coating", r.coating},         {"facet", r.facet},
-                         {"physical_k", r.physical_k},   {"sky_k", r.sky_k},
-                         {"ground_k", r.ground_k},       {"view_angle_deg", r.view_angle_deg},
-                         {"emissivity", r.emissivity},   {"sky_share", r.sky_share},
+    rows_json.push_back({{"coating", r.coating},
+                         {"facet", r.facet},
+                         {"physical_k", r.physical_k},
+                         {"sky_k", r.sky_k},
+                         {"ground_k", r.ground_k},
+                         {"view_angle_deg", r.view_angle_deg},
+                         {"emissivity", r.emissivity},
+                         {"sky_share", r.sky_share},
                          {"predicted_k", r.predicted_k},
-                         {"rendered_k", r.rendered_k},   {"rendered_sigma_k", r.rendered_sigma_k},
-                         {"method", r.method},           {"error_k", r.error_k},
-                         {"tolerance_k", r.tolerance_k}, {"apparent_minus_physical_k", r.rendered_k - r.physical_k},
+                         {"rendered_k", r.rendered_k},
+                         {"rendered_sigma_k", r.rendered_sigma_k},
+                         {"method", r.method},
+                         {"error_k", r.error_k},
+                         {"tolerance_k", r.tolerance_k},
+                         {"apparent_minus_physical_k", r.rendered_k - r.physical_k},
                          {"passed", r.passed}});
   return {{"validation", "thermal"},
           {"band_um", {lower_um, upper_um}},
@@ -195,17 +222,24 @@ nlohmann::json ThermalValidation::to_json() const {
 
 std::string ThermalValidation::to_table() const {
   std::ostringstream out;
-  out << fmt::format("Thermal (seed Table 1 analogue), band {}–{} µm, camera {}° above the facet's horizon\n", lower_um,
-                     upper_um, kCameraElevationDeg);
-  out << fmt::format("{:<9} {:<11} {:>6} {:>6} {:>6} {:>7} {:>9} {:>10} {:>10} {:>8} {:>9} {}\n", "coating", "facet",
-                     "T K", "sky K", "gnd K", "ε(θ)", "method", "predicted", "rendered", "Ta−T", "|err| K", "ok");
+  out << fmt::format(
+      "Thermal (seed Table 1 analogue), band {}–{} µm, camera {}° above the facet's horizon\n",
+      lower_um, upper_um, kCameraElevationDeg);
+  out << fmt::format("{:<9} {:<11} {:>6} {:>6} {:>6} {:>7} {:>9} {:>10} {:>10} {:>8} {:>9} {}\n",
+                     "coating", "facet", "T K", "sky K", "gnd K", "ε(θ)", "method", "predicted",
+                     "rendered", "Ta−T", "|err| K", "ok");
   for (const auto& r : rows)
-    out << fmt::format("{:<9} {:<11} {:>6.1f} {:>6.1f} {:>6.1f} {:>7.4f} {:>9} {:>10.4f} {:>10.4f} {:>+8.3f} {:>9.2e} {}\n",
-                       r.coating, r.facet, r.physical_k, r.sky_k, r.ground_k, r.emissivity, r.method, r.predicted_k,
-                       r.rendered_k, r.rendered_k - r.physical_k, std::abs(r.error_k), r.passed ? "pass" : "FAIL");
-  out << fmt::format("signs: specular colder than diffuse on the glacis (mirrors the sky), warmer on the side wall "
-                     "(mirrors the ground): {}\n",
-                     signs_as_expected ? "yes" : "NO");
+    out << fmt::format(
+        "{:<9} {:<11} {:>6.1f} {:>6.1f} {:>6.1f} {:>7.4f} {:>9} {:>10.4f} {:>10.4f} {:>+8.3f} "
+        "{:>9.2e} {}\n",
+        r.coating, r.facet, r.physical_k, r.sky_k, r.ground_k, r.emissivity, r.method,
+        r.predicted_k, r.rendered_k, r.rendered_k - r.physical_k, std::abs(r.error_k),
+        r.passed ? "pass" : "FAIL");
+  out << fmt::format(
+      "signs: specular colder than diffuse on the glacis (mirrors the sky), warmer on the side "
+      "wall "
+      "(mirrors the ground): {}\n",
+      signs_as_expected ? "yes" : "NO");
   out << (passed ? "thermal: passed\n" : "thermal: FAILED\n");
   return out.str();
 }

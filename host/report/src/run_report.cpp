@@ -20,7 +20,8 @@ HtmlSection composite_section(const RunFolder& run) {
   const auto composites = run.find_files([](const std::string& name) {
     return name.starts_with("render/") && name.ends_with("/composite/composite.json");
   });
-  const auto manifests = run.find_files([](const std::string& name) { return name.ends_with("/manifest.csv"); });
+  const auto manifests =
+      run.find_files([](const std::string& name) { return name.ends_with("/manifest.csv"); });
   if (composites.empty() && manifests.empty()) {
     mark_missing(section, "render/*/composite/composite.json");
     return section;
@@ -28,27 +29,34 @@ HtmlSection composite_section(const RunFolder& run) {
   for (const auto& file : composites) {
     const std::string folder = file.substr(0, file.size() - std::string("composite.json").size());
     section.subheading(file);
-    add_image(section, run, folder + "composite.png", "The composite (sRGB preview of composite.exr)");
+    add_image(section, run, folder + "composite.png",
+              "The composite (sRGB preview of composite.exr)");
     if (run.exists(folder + "background.png"))
-      add_image(section, run, folder + "background.png", "The photograph alone on the same grid (vehicle absent)");
+      add_image(section, run, folder + "background.png",
+                "The photograph alone on the same grid (vehicle absent)");
     if (run.exists(folder + "composite.exr"))
-      section.paragraph("Band radiance of the composite: " + run.href(folder + "composite.exr") + ".");
+      section.paragraph("Band radiance of the composite: " + run.href(folder + "composite.exr") +
+                        ".");
     const auto facts = run.load(file);
     // The composite's report is shown as it is, whatever its keys (placement, range, angular
     // size, contrast per band, atmosphere fit, shadow ratios): nothing here restates a number.
     add_json_tables(section, *facts, "composite.json");
     // The demo's comparison of the fit with the virtual rig's truth, when the run made one.
-    if (const auto truth = run.load(folder.substr(0, folder.size() - std::string("composite/").size()) +
-                                    "atmosphere-vs-truth.json"))
+    if (const auto truth =
+            run.load(folder.substr(0, folder.size() - std::string("composite/").size()) +
+                     "atmosphere-vs-truth.json"))
       add_json_tables(section, *truth, "atmosphere-vs-truth.json");
   }
   // A batch of the run (rview batch): its manifest and numbered images.
   for (const auto& manifest : manifests) {
-    const std::string folder = manifest.substr(0, manifest.size() - std::string("manifest.csv").size());
+    const std::string folder =
+        manifest.substr(0, manifest.size() - std::string("manifest.csv").size());
     section.subheading("Batch " + folder);
-    section.paragraph("Manifest: " + run.href(manifest) + " and " + run.href(folder + "manifest.json") + ".");
-    for (const auto& image :
-         run.find_files([&](const std::string& name) { return name.starts_with(folder + "images/") && name.ends_with(".png"); }))
+    section.paragraph("Manifest: " + run.href(manifest) + " and " +
+                      run.href(folder + "manifest.json") + ".");
+    for (const auto& image : run.find_files([&](const std::string& name) {
+           return name.starts_with(folder + "images/") && name.ends_with(".png");
+         }))
       add_image(section, run, image, image);
   }
   return section;
@@ -67,9 +75,10 @@ HtmlSection render_section(const RunFolder& run) {
     const std::string folder = file.substr(0, file.size() - std::string("render.json").size());
     const auto r = run.load(file);
     section.subheading(file);
-    const bool calibrated = r->contains("files") && (*r)["files"].contains("srgb") &&
-                            (*r)["files"]["srgb"].is_object() &&
-                            !(*r)["files"]["srgb"].value("colour_calibration", nlohmann::json()).is_null();
+    const bool calibrated =
+        r->contains("files") && (*r)["files"].contains("srgb") &&
+        (*r)["files"]["srgb"].is_object() &&
+        !(*r)["files"]["srgb"].value("colour_calibration", nlohmann::json()).is_null();
     add_image(section, run, folder + "render.png",
               std::string(calibrated ? "Visible bands through the colour calibration ("
                                      : "Visible bands R, G, B on a fixed scale: display white is a "

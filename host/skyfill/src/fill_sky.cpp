@@ -17,8 +17,10 @@
 #include <string>
 
 #include "closure.hpp"
+#include "fill_pass.hpp"
 #include "rv/atmosphere/spectrl2.hpp"
 #include "rv/core/angles.hpp"
+#include "rv/core/civil_calendar.hpp"
 #include "rv/core/error.hpp"
 #include "rv/skyfill/aureole.hpp"
 #include "rv/skyfill/blind_spot.hpp"
@@ -63,61 +65,6 @@ std::vector<spectral::Band> bands_in_map_order(const image::RadianceImage& map,
   }
   return out;
 }
-
-// ∫ L sin e dΩ over the sky's valid, unsaturated pixels, per band.
-std::vector<double> sky_horizontal_irradiance(const image::RadianceImage& map,
-                                              const sphere::LatLongGrid& grid) {
-  std::vector<double> out(map.band_count(), 0.0);
-  for (std::size_t y = 0; y < grid.height(); ++y) {
-    const double projected = grid.horizontal_projected_solid_angle_sr(y);
-    if (projected == 0.0)
-      continue;
-    for (std::size_t x = 0; x < grid.width(); ++x) {
-      const std::size_t p = y * grid.width() + x;
-      if (map.is_invalid(p) || map.is_saturated(p))
-        continue;
-      for (std::size_t b = 0; b < map.band_count(); ++b)
-        out[b] += static_cast<double>(map.plane(b)[p]) * projected;
-    }
-  }
-  return out;
-}
-
-// ∫ L |sin e| dΩ over the measured or filled ground (the irradiance it sends up a horizontal
-// plane), per band, and the share of the lower hemisphere's projected solid angle (π) that
-// was measured (not filled). Rows straddling the horizon count their part below it.
-struct GroundExitance {
-  std::vector<double> irradiance;
-  double covered_fraction = 0;
-};
-GroundExitance ground_upward_irradiance(const image::RadianceImage& map,
-                                        const sphere::LatLongGrid& grid) {
-  GroundExitance out{std::vector<double>(map.band_count(), 0.0), 0.0};
-  const double width = static_cast<double>(grid.width());
-  for (std::size_t y = 0; y < grid.height(); ++y) {
-    const double bottom = grid.elevation_bottom_rad(y);
-    if (bottom >= 0.0)
-      continue;
-    const double top = std::min(grid.elevation_top_rad(y), 0.0);
-    const double projected =
-        std::numbers::pi / width * (std::pow(std::sin(bottom), 2) - std::pow(std::sin(top), 2));
-    for (std::size_t x = 0; x < grid.width(); ++x) {
-      const std::size_t p = y * grid.width() + x;
-      if (map.is_invalid(p) || map.is_saturated(p))
-        continue;
-      if (sphere::provenance_at(map, p) == sphere::Provenance::measured)
-        out.covered_fraction += projected / std::numbers::pi;
-      for (std::size_t b = 0; b < map.band_count(); ++b)
-        out.irradiance[b] += static_cast<double>(map.plane(b)[p]) * projected;
-    }
-  }
-  return out;
-}
-
-// The ground must be this well seen (measured share of the lower hemisphere's projected
-// solid angle) for its albedo to be measured rather than assumed. The lower mirror's mount
-// hides the nadir cap below about −70° (12 % of it).
-constexpr double kAlbedoMinGroundCoverage = 0.75;
 
 void check_inputs(const FillInputs& in) {
   const Vec3& d = in.sun.direction_enu;
@@ -169,28 +116,45 @@ SunGeometry sun_geometry(const sun::CivilTime& time, double latitude_deg, double
   g.apparent_zenith_deg = p.zenith_deg;
   g.earth_sun_distance_au = p.earth_sun_distance_au;
   // Day of year of the local date (SPECTRL2 uses it only for the Earth–Sun distance).
-  static constexpr int kCumulative[12] = {0, 31, 59, 90, 120, 151, 181, 212, 243, 273, 304, 334};
-  const bool leap = (time.year % 4 == 0 && time.year % 100 != 0) || time.year % 400 == 0;
-  g.day_of_year = kCumulative[time.month - 1] + time.day + (leap && time.month > 2 ? 1 : 0);
+  g.day_of_year = static_cast<int>(days_from_civil(time.year, time.month, time.day) -
+                                   days_from_civil(time.year, 1, 1) + 1);
   return g;
 }
 
-FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
-  const auto start = std::chrono::steady_clock::now();
-  const sphere::LatLongGrid grid = sphere::check_sphere_map(map, "sphere map");
-  check_inputs(inputs);
-  const std::vector<spectral::Band> bands = bands_in_map_order(map, inputs.bands);
-  const FillOptions& opt = inputs.options;
-  const std::size_t w = grid.width(), nb = map.band_count();
-  FillReport report;
-  nlohmann::json& j = report.json;
-  j = {{"schema", kFillReportSchema}};
-  const auto stage = [&](std::string name, bool ran, std::string reason, std::size_t pixels = 0) {
-    report.stages.push_back({std::move(name), ran, std::move(reason), pixels});
-  };
+namespace detail {
 
-  // --- 1. fillable pixels and the sun's region -------------------------------------------
-  std::vector<std::uint8_t> fillable(grid.pixel_count()), known(grid.pixel_count());
+FillPass::FillPass(image::RadianceImage& map, const FillInputs& inputs)
+    : start_(std::chrono::steady_clock::now()),
+      map_(map),
+      inputs_(inputs),
+      grid_(sphere::check_sphere_map(map, "sphere map")) {
+  check_inputs(inputs);
+  bands_ = bands_in_map_order(map, inputs.bands);
+  report_.json = {{"schema", kFillReportSchema}};
+}
+
+void FillPass::stage(std::string name, bool ran, std::string reason, std::size_t pixels) {
+  report_.stages.push_back({std::move(name), ran, std::move(reason), pixels});
+}
+
+// Stage 1: what is fillable (saturated or invalid), and the sun's region.
+void FillPass::classify_pixels() {
+  image::RadianceImage& map = map_;
+  const FillInputs& inputs = inputs_;
+  const sphere::LatLongGrid& grid = grid_;
+  const FillOptions& opt = inputs_.options;
+  nlohmann::json& j = report_.json;
+  auto& fillable = state_.fillable;
+  auto& known = state_.known;
+  auto& sun = state_.sun;
+  auto& radius = state_.radius;
+  auto& sun_up = state_.sun_up;
+  auto& region = state_.region;
+  auto& no_sun_reason = state_.no_sun_reason;
+  auto& sun_fill = state_.sun_fill;
+  auto& in_sun_region = state_.in_sun_region;
+  fillable.assign(grid.pixel_count(), 0);
+  known.assign(grid.pixel_count(), 0);
   std::size_t fillable_count = 0, saturated_count = 0;
   for (std::size_t p = 0; p < grid.pixel_count(); ++p) {
     const bool invalid = sphere::provenance_at(map, p) == sphere::Provenance::invalid;
@@ -199,35 +163,42 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
     fillable_count += fillable[p];
     saturated_count += map.is_saturated(p) ? 1U : 0U;
   }
-  const Vec3 sun = normalized(inputs.sun.direction_enu);
-  const double radius =
-      sun::sun_angular_radius_deg(inputs.sun.earth_sun_distance_au) * kRadiansPerDegree;
-  const bool sun_up = inputs.sun.apparent_zenith_deg < 90.0;
-  detail::SunRegion region;
-  std::string no_sun_reason;
+  sun = normalized(inputs.sun.direction_enu);
+  radius = sun::sun_angular_radius_deg(inputs.sun.earth_sun_distance_au) * kRadiansPerDegree;
+  sun_up = inputs.sun.apparent_zenith_deg < 90.0;
   if (!sun_up) {
     no_sun_reason = "the sun is below the horizon (apparent zenith " +
                     std::to_string(inputs.sun.apparent_zenith_deg) + " deg): no disk or aureole";
   } else {
-    region = detail::find_sun_region(grid, fillable, sun, radius,
-                                     opt.aureole_max_deg * kRadiansPerDegree);
+    region = find_sun_region(grid, fillable, sun, radius, opt.aureole_max_deg * kRadiansPerDegree);
     if (region.disk_pixels_fillable == 0)
       no_sun_reason = region.disk_pixels == 0
                           ? "the sun's disk falls on no sky pixel"
                           : "the sun's pixels are measured (or already filled), none saturated or "
                             "invalid: nothing to fill";
   }
-  const bool sun_fill = no_sun_reason.empty();
-  std::vector<std::uint8_t> in_sun_region(grid.pixel_count(), 0);
+  sun_fill = no_sun_reason.empty();
+  in_sun_region.assign(grid.pixel_count(), 0);
   for (const std::size_t p : region.pixels)
     in_sun_region[p] = 1;
   j["pixels"] = {
       {"total", grid.pixel_count()}, {"fillable", fillable_count}, {"saturated", saturated_count}};
+}
 
-  // --- 2. aureole fit on the ring ---------------------------------------------------------
-  std::optional<AureoleFit> aureole;
-  nlohmann::json aureole_json = nullptr;
-  std::string aureole_failure;
+// Stage 2: the aureole's power law fitted on the ring just outside the sun's region.
+void FillPass::fit_aureole_ring() {
+  image::RadianceImage& map = map_;
+  const sphere::LatLongGrid& grid = grid_;
+  const FillOptions& opt = inputs_.options;
+  const std::size_t w = grid_.width(), nb = map_.band_count();
+  auto& sun_fill = state_.sun_fill;
+  auto& region = state_.region;
+  auto& radius = state_.radius;
+  auto& known = state_.known;
+  auto& sun = state_.sun;
+  auto& aureole = state_.aureole;
+  auto& aureole_json = state_.aureole_json;
+  auto& aureole_failure = state_.aureole_failure;
   if (sun_fill) {
     const double pixel = std::numbers::pi / static_cast<double>(grid.height());
     const double inner = std::max(region.edge_rad, radius);
@@ -237,7 +208,7 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
     for (std::size_t p = 0; p < grid.pixel_count(); ++p) {
       if (!known[p] || !is_sky_row(grid, p / w))
         continue;
-      const double chi = detail::angle_between(detail::pixel_direction(grid, p % w, p / w), sun);
+      const double chi = angle_between(pixel_direction(grid, p % w, p / w), sun);
       if (chi <= inner || chi > outer)
         continue;
       AureoleSample s{chi, {}};
@@ -268,8 +239,21 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
       aureole_failure = e.description();
     }
   }
+}
 
-  // --- 3. blind spots ---------------------------------------------------------------------
+// Stage 3: every other fillable pixel filled from its surroundings.
+void FillPass::fill_blind_spots() {
+  image::RadianceImage& map = map_;
+  const sphere::LatLongGrid& grid = grid_;
+  const FillOptions& opt = inputs_.options;
+  FillReport& report = report_;
+  nlohmann::json& j = report_.json;
+  auto& fillable = state_.fillable;
+  auto& in_sun_region = state_.in_sun_region;
+  auto& sun_fill = state_.sun_fill;
+  auto& aureole = state_.aureole;
+  auto& region = state_.region;
+  auto& known = state_.known;
   {
     std::vector<std::uint8_t> blind(grid.pixel_count(), 0);
     for (std::size_t p = 0; p < grid.pixel_count(); ++p)
@@ -309,13 +293,28 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
                           : ""),
             filled);
   }
+}
 
-  // --- 4. the aureole in the sun's region -------------------------------------------------
-  const int disk_s = opt.disk_supersampling > 0
-                         ? opt.disk_supersampling
-                         : detail::disk_supersampling(grid, radius, opt.disk_min_supersampling);
+// Stage 4: the sun region's sky filled with the aureole law.
+void FillPass::fill_sun_region_sky() {
+  image::RadianceImage& map = map_;
+  const sphere::LatLongGrid& grid = grid_;
+  const FillOptions& opt = inputs_.options;
+  nlohmann::json& j = report_.json;
+  auto& disk_s = state_.disk_s;
+  auto& sun_fill = state_.sun_fill;
+  auto& aureole = state_.aureole;
+  auto& region = state_.region;
+  auto& sun = state_.sun;
+  auto& radius = state_.radius;
+  auto& aureole_json = state_.aureole_json;
+  auto& no_sun_reason = state_.no_sun_reason;
+  auto& aureole_failure = state_.aureole_failure;
+  disk_s = opt.disk_supersampling > 0
+               ? opt.disk_supersampling
+               : disk_supersampling(grid, radius, opt.disk_min_supersampling);
   if (sun_fill && aureole) {
-    detail::render_aureole(map, grid, region, sun, *aureole, disk_s, opt.aureole_supersampling);
+    render_aureole(map, grid, region, sun, *aureole, disk_s, opt.aureole_supersampling);
     aureole_json["filled_pixels"] = region.pixels.size();
     stage("aureole", true,
           "fitted on " + std::to_string(aureole->sample_count()) +
@@ -333,261 +332,20 @@ FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
     stage("aureole", false, no_sun_reason);
   }
   j["aureole"] = aureole_json;
+}
 
-  // --- 5. ground albedo and turbidity -----------------------------------------------------
-  // The albedo (SPECTRL2's ground–sky reflection) is the met's, else the sphere's own ground:
-  // per band, its upward irradiance over the downward one (the measured sky plus the model's
-  // beam at the current turbidity, so it is refined with the turbidity below).
-  nlohmann::json sources = nlohmann::json::object();
-  MetInputs met = inputs.met;
-  const GroundExitance ground = ground_upward_irradiance(map, grid);
-  const bool albedo_measured =
-      !met.ground_albedo && ground.covered_fraction >= kAlbedoMinGroundCoverage;
-  const std::vector<double> sky_diffuse_measured = sky_horizontal_irradiance(map, grid);
-  std::vector<double> band_albedo;
-  const auto measure_albedo = [&](double turbidity) {
-    std::vector<double> beam(nb, 0.0);
-    if (sun_up) {
-      nlohmann::json ignored = nlohmann::json::object();
-      MetInputs m = met;
-      m.ground_albedo = kAssumedGroundAlbedo;  // the beam does not depend on it
-      const atmosphere::Spectrl2Spectra sp = atmosphere::spectrl2(
-          spectrl2_input(m, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
-                         inputs.site_elevation_m, turbidity, ignored));
-      const spectral::Spectrum dni = atmosphere::spectrl2_spectrum(sp, sp.direct_normal, "dn");
-      // With a pyrheliometer the beam is its reading in the model's spectral shape (stage 6).
-      const double integral = dni.integral();
-      const double scale = met.pyrheliometer_dni_w_m2 && integral > 0
-                               ? std::max(*met.pyrheliometer_dni_w_m2, 0.0) / integral
-                               : 1.0;
-      beam = band_averages(dni, bands);
-      for (double& v : beam)
-        v *= scale * std::cos(inputs.sun.apparent_zenith_deg * kRadiansPerDegree);
-    }
-    band_albedo.assign(nb, 0.0);
-    double mean = 0;
-    for (std::size_t b = 0; b < nb; ++b) {
-      const double down = sky_diffuse_measured[b] + beam[b];
-      band_albedo[b] = down > 0 ? std::clamp(ground.irradiance[b] / down, 0.0, 1.0) : 0.0;
-      mean += band_albedo[b] / static_cast<double>(nb);
-    }
-    met.ground_albedo = mean;
-    sources["ground_albedo"] = {{"value", mean},
-                                {"per_band", band_albedo},
-                                {"source", "measured: the sphere's ground over its sky"}};
-  };
-  if (albedo_measured) {
-    measure_albedo(inputs.met.aerosol_turbidity_500nm.value_or(opt.fallback_turbidity_500nm));
-  } else if (!met.ground_albedo) {
-    sources["ground_albedo"] = {
-        {"value", kAssumedGroundAlbedo},
-        {"source", "assumed: the sphere's ground is " +
-                       std::to_string(static_cast<int>(100 * ground.covered_fraction)) +
-                       " % seen (needs " +
-                       std::to_string(static_cast<int>(100 * kAlbedoMinGroundCoverage)) + " %)"}};
-  }
+}  // namespace detail
 
-  double tau = opt.fallback_turbidity_500nm, tau_sigma = 0;
-  nlohmann::json turbidity_json = nullptr;
-  if (inputs.met.aerosol_turbidity_500nm) {
-    tau = *inputs.met.aerosol_turbidity_500nm;
-    tau_sigma = opt.met_turbidity_sigma;
-    report.turbidity_source = "met";
-    stage("turbidity", false, "given by the met data");
-  } else if (sun_up) {
-    try {
-      const std::vector<double>& measured = sky_diffuse_measured;
-      const auto estimate = [&] {
-        nlohmann::json ignored = sources;
-        const atmosphere::Spectrl2Input base =
-            spectrl2_input(met, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
-                           inputs.site_elevation_m, tau, ignored);
-        return estimate_turbidity_from_diffuse(
-            base, bands, measured, opt.diffuse_model_relative_uncertainty,
-            albedo_measured ? band_albedo : std::vector<double>{});
-      };
-      TurbidityEstimate e = estimate();
-      // The albedo's beam used the fallback turbidity: measure it again with the estimate
-      // and re-estimate, twice (the albedo moves with the beam's share of the downward light,
-      // τ with the albedo's small share of the diffuse: a weak coupling).
-      for (int round = 0; albedo_measured && round < 2; ++round) {
-        measure_albedo(e.turbidity_500nm);
-        e = estimate();
-      }
-      tau = e.turbidity_500nm;
-      tau_sigma = e.sigma;
-      report.turbidity_source = "estimated from the sky";
-      turbidity_json = {
-          {"method", "SPECTRL2 diffuse horizontal band irradiance matched to the measured sky's"},
-          {"turbidity_500nm", e.turbidity_500nm},
-          {"sigma", e.sigma},
-          {"rms_log_residual", e.rms_log_residual},
-          {"at_search_bound", e.at_bound},
-          {"measured_diffuse", e.measured_diffuse},
-          {"model_diffuse", e.model_diffuse},
-          {"evaluations", e.evaluations}};
-      stage("turbidity", true,
-            "estimated from the sky's diffuse irradiance" +
-                std::string(e.at_bound ? " (at a search bound: the model does not fit the sky)"
-                                       : ""));
-    } catch (const Error& e) {
-      tau_sigma = 0.5 * tau;
-      report.turbidity_source = "fallback";
-      stage("turbidity", false,
-            "could not be estimated (" + e.description() + "): fallback value used");
-    }
-  } else {
-    report.turbidity_source = "";
-    stage("turbidity", false, "the sun is below the horizon: no direct beam to model");
-  }
-  report.turbidity_500nm = sun_up ? std::optional<double>(tau) : std::nullopt;
-
-  // --- 6. the disk ------------------------------------------------------------------------
-  nlohmann::json sun_json = {
-      {"direction_enu", {sun.x, sun.y, sun.z}},
-      {"apparent_zenith_deg", inputs.sun.apparent_zenith_deg},
-      {"earth_sun_distance_au", inputs.sun.earth_sun_distance_au},
-      {"angular_radius_deg", radius / kRadiansPerDegree},
-      {"solid_angle_sr", disk_solid_angle_sr(radius)},
-      {"limb_darkening", "Hestroffer & Magnan (1998), I(mu)/I(1) = mu^alpha(lambda)"}};
-  std::vector<double> model_dni(nb, 0.0), model_diffuse(nb, 0.0), model_ghi(nb, 0.0);
-  std::vector<double> dni_relative(nb, 0.0);
-  nlohmann::json atmosphere_json = nullptr;
-  std::optional<spectral::Spectrum> dni_used;
-  if (sun_up) {
-    const atmosphere::Spectrl2Input in =
-        spectrl2_input(met, inputs.sun.apparent_zenith_deg, inputs.sun.day_of_year,
-                       inputs.site_elevation_m, tau, sources);
-    const atmosphere::Spectrl2Spectra s = atmosphere::spectrl2(in);
-    spectral::Spectrum dni = atmosphere::spectrl2_spectrum(s, s.direct_normal, "direct_normal");
-    const spectral::Spectrum diffuse =
-        atmosphere::spectrl2_spectrum(s, s.diffuse_horizontal, "diffuse_horizontal");
-    double beam_scale = 1.0, beam_relative = 0.0;
-    if (inputs.met.pyrheliometer_dni_w_m2) {
-      beam_scale = *inputs.met.pyrheliometer_dni_w_m2 / dni.integral();
-      if (!std::isfinite(beam_scale) || beam_scale < 0)
-        throw Error(
-            {.field = "pyrheliometer_dni_w_m2", .expected = "a reading >= 0 with a model beam > 0"},
-            "cannot scale the direct beam");
-      dni = dni.scaled(beam_scale, "W m-2 nm-1");
-      beam_relative = opt.pyrheliometer_relative_uncertainty;
-    }
-    model_dni = band_averages(dni, bands);
-    dni_used = dni;
-    model_diffuse = band_averages(diffuse, bands);
-    const double cos_zenith = std::cos(inputs.sun.apparent_zenith_deg * kRadiansPerDegree);
-    for (std::size_t b = 0; b < nb; ++b)
-      model_ghi[b] = model_dni[b] * cos_zenith + model_diffuse[b];
-    if (!inputs.met.pyrheliometer_dni_w_m2) {
-      // The turbidity's uncertainty carried through the model's beam.
-      atmosphere::Spectrl2Input shifted = in;
-      shifted.aerosol_turbidity_500nm = tau + tau_sigma;
-      const atmosphere::Spectrl2Spectra t = atmosphere::spectrl2(shifted);
-      const auto dni_shifted =
-          band_averages(atmosphere::spectrl2_spectrum(t, t.direct_normal, "dn"), bands);
-      for (std::size_t b = 0; b < nb; ++b)
-        dni_relative[b] =
-            std::hypot(opt.model_direct_relative_uncertainty,
-                       model_dni[b] > 0 ? std::log(model_dni[b] / dni_shifted[b]) : 0.0);
-    } else {
-      for (std::size_t b = 0; b < nb; ++b)
-        dni_relative[b] = beam_relative;
-    }
-    atmosphere_json = {
-        {"model", "SPECTRL2 (Bird & Riordan 1986)"},
-        {"inputs", sources},
-        {"turbidity_500nm", tau},
-        {"turbidity_sigma", tau_sigma},
-        {"turbidity_source", report.turbidity_source},
-        {"turbidity_estimate", turbidity_json},
-        {"relative_air_mass", s.relative_air_mass},
-        {"direct_normal_broadband_w_m2", dni.integral()},
-        {"beam_scale", beam_scale},
-        {"beam_source", inputs.met.pyrheliometer_dni_w_m2 ? "pyrheliometer" : "model"},
-        {"global_horizontal_broadband_w_m2", dni.integral() * cos_zenith + diffuse.integral()}};
-    if (inputs.met.pyranometer_ghi_w_m2) {
-      const double model = dni.integral() * cos_zenith + diffuse.integral();
-      j["pyranometer"] = {
-          {"measured_w_m2", *inputs.met.pyranometer_ghi_w_m2},
-          {"model_w_m2", model},
-          {"measured_over_model", model > 0 ? *inputs.met.pyranometer_ghi_w_m2 / model : 0.0}};
-    }
-  }
-  j["atmosphere"] = atmosphere_json;
-  if (!inputs.met.pyranometer_ghi_w_m2)
-    j["pyranometer"] = nullptr;
-  else if (!sun_up)
-    j["pyranometer"] = {{"measured_w_m2", *inputs.met.pyranometer_ghi_w_m2},
-                        {"model_w_m2", 0.0},
-                        {"measured_over_model", nullptr}};
-
-  std::vector<double> direct_h;
-  if (sun_fill) {
-    const SunDiskModel disk(*dni_used, bands, radius);
-    const detail::DiskRender render =
-        detail::render_disk(map, grid, region, sun, disk, disk_s, dni_relative);
-    const std::vector<double>& rendered = render.rendered;
-    direct_h = render.direct_horizontal;
-    const double disk_omega_filled = render.omega_filled_sr;
-    const std::size_t disk_pixels = render.pixels, disk_without_sky = render.without_sky;
-    const double omega_disk_exact = disk.solid_angle_sr();
-    nlohmann::json per_band = nlohmann::json::object();
-    for (std::size_t b = 0; b < nb; ++b) {
-      per_band[map.bands()[b].name] = {
-          {"mean_radiance", disk.mean_radiance(b)},
-          {"centre_radiance", disk.radiance(b, 1.0)},
-          {"limb_radiance_mu_0.1", disk.radiance(b, 0.1)},
-          {"direct_normal_model", model_dni[b]},
-          {"direct_normal_rendered", rendered[b]},
-          {"rendered_over_model", model_dni[b] > 0 ? rendered[b] / model_dni[b] : 0.0},
-          {"relative_uncertainty", dni_relative[b]}};
-    }
-    sun_json["bands"] = per_band;
-    sun_json["supersampling_per_side"] = disk_s;
-    sun_json["disk_fraction_in_filled_pixels"] = disk_omega_filled / omega_disk_exact;
-    sun_json["disk_pixels"] = disk_pixels;
-    sun_json["disk_pixels_without_sky"] = disk_without_sky;
-    report.disk_direct_normal_rendered = rendered;
-    report.disk_direct_normal_model = model_dni;
-    stage("sun_disk", true,
-          "rendered into " + std::to_string(disk_pixels) + " pixel(s) (" + std::to_string(disk_s) +
-              "x" + std::to_string(disk_s) + " sub-pixels each); " +
-              std::to_string(
-                  static_cast<int>(std::lround(100.0 * disk_omega_filled / omega_disk_exact))) +
-              " % of the disk lies in filled pixels",
-          disk_pixels);
-  } else {
-    stage("sun_disk", false, no_sun_reason);
-  }
-  j["sun"] = sun_json;
-
-  // --- 7. closure -------------------------------------------------------------------------
-  detail::ClosureModel closure_model{
-      model_dni, model_diffuse, model_ghi,
-      sun_up ? std::cos(inputs.sun.apparent_zenith_deg * kRadiansPerDegree) : 0.0};
-  j["closure"] = detail::closure_json(map, closure_model, sun_fill ? &direct_h : nullptr, report);
-  stage("closure", true,
-        sun_up ? "filled sphere against SPECTRL2"
-               : "filled sphere only (no model sky below the horizon)");
-
-  std::size_t sun_pixels = 0;
-  for (std::size_t p = 0; p < grid.pixel_count(); ++p)
-    sun_pixels += sphere::provenance_at(map, p) == sphere::Provenance::sun_model ? 1U : 0U;
-  report.sun_model_pixels = sun_pixels;
-  report.left_invalid_pixels = 0;
-  for (std::size_t p = 0; p < grid.pixel_count(); ++p)
-    report.left_invalid_pixels += map.is_invalid(p) ? 1U : 0U;
-  nlohmann::json stages = nlohmann::json::array();
-  for (const auto& s : report.stages)
-    stages.push_back(
-        {{"stage", s.stage}, {"ran", s.ran}, {"reason", s.reason}, {"pixels", s.pixels}});
-  j["stages"] = stages;
-  j["pixels"]["sun_model"] = report.sun_model_pixels;
-  j["pixels"]["filled"] = report.filled_pixels;
-  j["pixels"]["left_invalid"] = report.left_invalid_pixels;
-  map.validate();
-  j["run_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+FillReport fill_sky(image::RadianceImage& map, const FillInputs& inputs) {
+  detail::FillPass pass(map, inputs);
+  pass.classify_pixels();
+  pass.fit_aureole_ring();
+  pass.fill_blind_spots();
+  pass.fill_sun_region_sky();
+  pass.ground_albedo_and_turbidity();
+  pass.render_sun_disk();
+  pass.check_closure();
+  return pass.take_report();
 }
 
 }  // namespace rv::skyfill

@@ -20,7 +20,8 @@ Spectrum wavelength_ramp(double lo_nm, double hi_nm) {
 
 std::string format_nm(double nm) {
   const double rounded = std::round(nm);
-  if (std::abs(nm - rounded) < 1e-9) return std::to_string(static_cast<long long>(rounded));
+  if (std::abs(nm - rounded) < 1e-9)
+    return std::to_string(static_cast<long long>(rounded));
   return std::to_string(nm);
 }
 
@@ -28,10 +29,14 @@ std::string format_nm(double nm) {
 
 std::string to_string(BandSetKind kind) {
   switch (kind) {
-    case BandSetKind::camera_rgb: return "camera-rgb";
-    case BandSetKind::hyperspectral: return "hyperspectral";
-    case BandSetKind::lwir: return "lwir";
-    case BandSetKind::custom: return "custom";
+    case BandSetKind::camera_rgb:
+      return "camera-rgb";
+    case BandSetKind::hyperspectral:
+      return "hyperspectral";
+    case BandSetKind::lwir:
+      return "lwir";
+    case BandSetKind::custom:
+      return "custom";
   }
   return "unknown";
 }
@@ -44,10 +49,12 @@ double Band::centre_nm() const {
 
 const Band& BandSet::band(std::string_view band_name) const {
   for (const auto& b : bands) {
-    if (b.name == band_name) return b;
+    if (b.name == band_name)
+      return b;
   }
   std::string names;
-  for (const auto& b : bands) names += (names.empty() ? "" : ", ") + b.name;
+  for (const auto& b : bands)
+    names += (names.empty() ? "" : ", ") + b.name;
   throw Error({.field = std::string(band_name), .expected = "one of " + names},
               "band set '" + name + "' has no such band");
 }
@@ -68,7 +75,8 @@ Band make_band(std::string name, Spectrum response) {
 
 BandSet camera_rgb_band_set(std::string name, std::vector<Spectrum> rgb_sensitivities) {
   if (rgb_sensitivities.size() != 3) {
-    throw Error({.field = name, .expected = "three sensitivity curves (r, g, b)",
+    throw Error({.field = name,
+                 .expected = "three sensitivity curves (r, g, b)",
                  .got = std::to_string(rgb_sensitivities.size())},
                 "a camera RGB band set needs three curves");
   }
@@ -86,14 +94,15 @@ BandSet hyperspectral_band_set(double first_nm, double last_nm, double step_nm) 
                 "invalid hyperspectral band set " + std::to_string(first_nm) + ":" +
                     std::to_string(last_nm) + ":" + std::to_string(step_nm));
   }
-  BandSet set{"hyperspectral:" + format_nm(first_nm) + ":" + format_nm(last_nm) + ":" +
-                  format_nm(step_nm),
-              BandSetKind::hyperspectral,
-              {}};
+  BandSet set{
+      "hyperspectral:" + format_nm(first_nm) + ":" + format_nm(last_nm) + ":" + format_nm(step_nm),
+      BandSetKind::hyperspectral,
+      {}};
   const std::vector<double> centres = uniform_grid_nm(first_nm, last_nm + 0.5 * step_nm, step_nm);
   for (std::size_t i = 0; i < centres.size(); ++i) {
     const double centre = centres[i];
-    if (centre > last_nm + 1e-9) break;
+    if (centre > last_nm + 1e-9)
+      break;
     // The end bands are half triangles, so that the set covers exactly FIRST–LAST: a table
     // measured from FIRST to LAST (e.g. 400–700 nm) is enough for every band, and the sum of
     // the responses is still 1 everywhere in between. One band (FIRST = LAST) is a full one.
@@ -121,7 +130,8 @@ BandSet lwir_band_set() {
 }
 
 BandSet load_band_set(std::string_view reference) {
-  if (reference == "lwir") return lwir_band_set();
+  if (reference == "lwir")
+    return lwir_band_set();
   if (reference.starts_with("hyperspectral:")) {
     std::string list(reference.substr(std::string_view("hyperspectral:").size()));
     std::replace(list.begin(), list.end(), ':', ',');
@@ -131,11 +141,13 @@ BandSet load_band_set(std::string_view reference) {
   auto spectra = load_spectra(reference);
   const bool is_camera = [&] {
     for (const auto& entry : catalogue()) {
-      if (entry.name == reference) return entry.kind == SpectrumKind::camera_sensitivity;
+      if (entry.name == reference)
+        return entry.kind == SpectrumKind::camera_sensitivity;
     }
     return false;
   }();
-  if (is_camera) return camera_rgb_band_set(std::string(reference), std::move(spectra));
+  if (is_camera)
+    return camera_rgb_band_set(std::string(reference), std::move(spectra));
   BandSet set{std::string(reference), BandSetKind::custom, {}};
   for (auto& s : spectra) {
     std::string band_name = s.name();

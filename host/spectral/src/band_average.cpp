@@ -12,8 +12,9 @@ namespace rv::spectral {
 BandAverage band_average(const Spectrum& spectrum, const Band& band,
                          const BandAverageOptions& options) {
   std::vector<const Spectrum*> weights{&band.response};
-  if (options.illuminant != nullptr) weights.push_back(options.illuminant);
-  std::vector<const Spectrum* > all = weights;
+  if (options.illuminant != nullptr)
+    weights.push_back(options.illuminant);
+  std::vector<const Spectrum*> all = weights;
   all.push_back(&spectrum);
   const WavelengthRange range = common_range(all);
 
@@ -42,10 +43,12 @@ BandAverage band_average(const Spectrum& spectrum, const Band& band,
 double band_average_sampled(const Spectrum& spectrum, const Band& band,
                             const BandAverageOptions& options, double step_nm) {
   std::vector<const Spectrum*> all{&band.response, &spectrum};
-  if (options.illuminant != nullptr) all.push_back(options.illuminant);
+  if (options.illuminant != nullptr)
+    all.push_back(options.illuminant);
   const WavelengthRange range = common_range(all);
   auto grid = uniform_grid_nm(range.lo_nm, range.hi_nm, step_nm);
-  if (grid.back() < range.hi_nm) grid.push_back(range.hi_nm);  // close the range
+  if (grid.back() < range.hi_nm)
+    grid.push_back(range.hi_nm);  // close the range
   double numerator = 0.0;
   double weight = 0.0;
   for (std::size_t i = 0; i + 1 < grid.size(); ++i) {

@@ -18,36 +18,44 @@ const CatalogueEntry* find_entry(std::string_view name) {
 
 std::string catalogue_names() {
   std::string names;
-  for (const auto& e : catalogue()) names += (names.empty() ? "" : ", ") + e.name;
+  for (const auto& e : catalogue())
+    names += (names.empty() ? "" : ", ") + e.name;
   return names;
 }
 
 bool looks_like_file(std::string_view reference) {
-  return reference.find(".csv") != std::string_view::npos ||
-         reference.find('/') == 0 || reference.starts_with("./") || reference.starts_with("../");
+  return reference.find(".csv") != std::string_view::npos || reference.find('/') == 0 ||
+         reference.starts_with("./") || reference.starts_with("../");
 }
 
 std::vector<Spectrum> select_column(std::vector<Spectrum> spectra, std::string_view column,
                                     std::string_view table) {
-  if (column.empty()) return spectra;
+  if (column.empty())
+    return spectra;
   for (auto& s : spectra) {
-    if (s.name() == column) return {std::move(s)};
+    if (s.name() == column)
+      return {std::move(s)};
   }
   std::string names;
-  for (const auto& s : spectra) names += (names.empty() ? "" : ", ") + s.name();
-  throw Error({.file = std::string(table), .field = std::string(column),
-               .expected = "one of " + names},
-              "no such column");
+  for (const auto& s : spectra)
+    names += (names.empty() ? "" : ", ") + s.name();
+  throw Error(
+      {.file = std::string(table), .field = std::string(column), .expected = "one of " + names},
+      "no such column");
 }
 
 }  // namespace
 
 std::string to_string(SpectrumKind kind) {
   switch (kind) {
-    case SpectrumKind::reflectance: return "reflectance";
-    case SpectrumKind::illuminant: return "illuminant";
-    case SpectrumKind::colour_matching: return "colour-matching";
-    case SpectrumKind::camera_sensitivity: return "camera-sensitivity";
+    case SpectrumKind::reflectance:
+      return "reflectance";
+    case SpectrumKind::illuminant:
+      return "illuminant";
+    case SpectrumKind::colour_matching:
+      return "colour-matching";
+    case SpectrumKind::camera_sensitivity:
+      return "camera-sensitivity";
   }
   return "unknown";
 }
@@ -95,23 +103,23 @@ std::vector<Spectrum> load_spectra(std::string_view reference) {
   }
   const auto slash = reference.find('/');
   const auto name = reference.substr(0, slash);
-  const auto column = slash == std::string_view::npos ? std::string_view{}
-                                                      : reference.substr(slash + 1);
+  const auto column =
+      slash == std::string_view::npos ? std::string_view{} : reference.substr(slash + 1);
   const CatalogueEntry* entry = find_entry(name);
   if (entry == nullptr) {
     throw Error({.field = std::string(name),
                  .expected = "a built-in name (" + catalogue_names() + ") or a .csv file"},
                 "unknown spectrum");
   }
-  return select_column(read_spectra_csv(data_file(entry->file), entry->unit), column,
-                       entry->name);
+  return select_column(read_spectra_csv(data_file(entry->file), entry->unit), column, entry->name);
 }
 
 Spectrum load_spectrum(std::string_view reference) {
   auto spectra = load_spectra(reference);
   if (spectra.size() != 1) {
     std::string names;
-    for (const auto& s : spectra) names += (names.empty() ? "" : ", ") + s.name();
+    for (const auto& s : spectra)
+      names += (names.empty() ? "" : ", ") + s.name();
     throw Error({.field = std::string(reference),
                  .expected = "a single spectrum: pick a column with NAME/COLUMN or FILE:COLUMN",
                  .got = std::to_string(spectra.size()) + " columns (" + names + ")"},

@@ -40,17 +40,20 @@ struct GaussRule {
 };
 
 const GaussRule& gauss_rule_for_degree(std::size_t degree) {
-  static const GaussRule two{2, {-0.5773502691896257645, 0.5773502691896257645, 0, 0}, {1, 1, 0, 0}};
+  static const GaussRule two{
+      2, {-0.5773502691896257645, 0.5773502691896257645, 0, 0}, {1, 1, 0, 0}};
   static const GaussRule three{3,
                                {-0.7745966692414833770, 0.0, 0.7745966692414833770, 0},
                                {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0, 0}};
-  static const GaussRule four{4,
-                              {-0.8611363115940525752, -0.3399810435848562648,
-                               0.3399810435848562648, 0.8611363115940525752},
-                              {0.3478548451374538574, 0.6521451548625461426,
-                               0.6521451548625461426, 0.3478548451374538574}};
-  if (degree <= 3) return two;
-  if (degree <= 5) return three;
+  static const GaussRule four{
+      4,
+      {-0.8611363115940525752, -0.3399810435848562648, 0.3399810435848562648,
+       0.8611363115940525752},
+      {0.3478548451374538574, 0.6521451548625461426, 0.6521451548625461426, 0.3478548451374538574}};
+  if (degree <= 3)
+    return two;
+  if (degree <= 5)
+    return three;
   return four;
 }
 
@@ -69,7 +72,8 @@ Spectrum::Spectrum(std::string name, std::vector<double> wavelengths_nm, std::ve
                            " wavelengths but " + std::to_string(values_.size()) + " values");
   }
   if (values_.size() < 2) {
-    throw Error(where, "spectrum needs at least two samples, has " + std::to_string(values_.size()));
+    throw Error(where,
+                "spectrum needs at least two samples, has " + std::to_string(values_.size()));
   }
   for (std::size_t i = 0; i < values_.size(); ++i) {
     if (!std::isfinite(wavelengths_nm_[i]) || !std::isfinite(values_[i])) {
@@ -96,13 +100,15 @@ double Spectrum::value_at(double wavelength_nm) const {
 Spectrum Spectrum::resampled(const std::vector<double>& grid_nm) const {
   std::vector<double> values;
   values.reserve(grid_nm.size());
-  for (const double wavelength : grid_nm) values.push_back(value_at(wavelength));
+  for (const double wavelength : grid_nm)
+    values.push_back(value_at(wavelength));
   return Spectrum(name_, grid_nm, std::move(values), unit_, source_);
 }
 
 Spectrum Spectrum::scaled(double factor, std::string unit) const {
   std::vector<double> values = values_;
-  for (double& value : values) value *= factor;
+  for (double& value : values)
+    value *= factor;
   return Spectrum(name_, wavelengths_nm_, std::move(values), std::move(unit), source_);
 }
 
@@ -110,7 +116,9 @@ Spectrum Spectrum::renamed(std::string name) const {
   return Spectrum(std::move(name), wavelengths_nm_, values_, unit_, source_);
 }
 
-double Spectrum::integral() const { return integral(min_nm(), max_nm()); }
+double Spectrum::integral() const {
+  return integral(min_nm(), max_nm());
+}
 
 double Spectrum::integral(double lo_nm, double hi_nm) const {
   const Spectrum* self = this;
@@ -118,7 +126,8 @@ double Spectrum::integral(double lo_nm, double hi_nm) const {
 }
 
 WavelengthRange common_range(std::span<const Spectrum* const> spectra) {
-  if (spectra.empty()) throw Error("no spectra given for a common wavelength range");
+  if (spectra.empty())
+    throw Error("no spectra given for a common wavelength range");
   WavelengthRange range{spectra.front()->min_nm(), spectra.front()->max_nm()};
   for (const Spectrum* s : spectra) {
     range.lo_nm = std::max(range.lo_nm, s->min_nm());
@@ -155,7 +164,8 @@ double integrate_product(std::span<const Spectrum* const> factors, double lo_nm,
   std::vector<double> knots{lo_nm, hi_nm};
   for (const Spectrum* factor : factors) {
     for (const double w : factor->wavelengths_nm()) {
-      if (w > lo_nm && w < hi_nm) knots.push_back(w);
+      if (w > lo_nm && w < hi_nm)
+        knots.push_back(w);
     }
   }
   std::sort(knots.begin(), knots.end());
@@ -170,7 +180,8 @@ double integrate_product(std::span<const Spectrum* const> factors, double lo_nm,
     double product = 1.0;
     for (std::size_t f = 0; f < factors.size(); ++f) {
       const auto& xs = factors[f]->wavelengths_nm();
-      while (cursor[f] + 2 < xs.size() && xs[cursor[f] + 1] < x) ++cursor[f];
+      while (cursor[f] + 2 < xs.size() && xs[cursor[f] + 1] < x)
+        ++cursor[f];
       product *= interpolate(xs, factors[f]->values(), cursor[f], x);
     }
     return product;

@@ -14,8 +14,10 @@ std::vector<std::string> split_cells(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
   std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.emplace_back(trim(cell));
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  while (std::getline(in, cell, ','))
+    cells.emplace_back(trim(cell));
+  if (!line.empty() && line.back() == ',')
+    cells.emplace_back();
   return cells;
 }
 
@@ -34,9 +36,11 @@ std::vector<Spectrum> read_spectra_csv(const std::filesystem::path& path, const 
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
     const auto body = trim(line);
-    if (body.empty() || body.front() == '#') continue;
+    if (body.empty() || body.front() == '#')
+      continue;
     const auto cells = split_cells(line);
     if (header.empty()) {
       if (cells.size() < 2 || cells.front() != "wavelength_nm") {
@@ -96,7 +100,8 @@ std::vector<Spectrum> read_spectra_csv(const std::filesystem::path& path, const 
 }
 
 void write_spectra_csv(const std::filesystem::path& path, const std::vector<Spectrum>& spectra) {
-  if (spectra.empty()) throw Error({.file = path.string()}, "no spectra to write");
+  if (spectra.empty())
+    throw Error({.file = path.string()}, "no spectra to write");
   const auto& grid = spectra.front().wavelengths_nm();
   std::ostringstream out;
   out.precision(17);
@@ -111,7 +116,8 @@ void write_spectra_csv(const std::filesystem::path& path, const std::vector<Spec
   out << '\n';
   for (std::size_t i = 0; i < grid.size(); ++i) {
     out << grid[i];
-    for (const auto& s : spectra) out << ',' << s.values()[i];
+    for (const auto& s : spectra)
+      out << ',' << s.values()[i];
     out << '\n';
   }
   write_file_atomically(path, out.str());

@@ -30,8 +30,7 @@ std::array<double, 3> tristimulus_xyz(const Spectrum& reflectance, const Spectru
 std::array<double, 3> white_point_xyz(const Spectrum& illuminant,
                                       const ColourMatchingFunctions& observer, double lo_nm,
                                       double hi_nm) {
-  const Spectrum perfect_white("perfect_white", {lo_nm, hi_nm},
-                               {1.0, 1.0}, "1", "built-in");
+  const Spectrum perfect_white("perfect_white", {lo_nm, hi_nm}, {1.0, 1.0}, "1", "built-in");
   return tristimulus_xyz(perfect_white, illuminant, observer);
 }
 

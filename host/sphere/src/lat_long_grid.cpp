@@ -15,7 +15,8 @@ constexpr double kPi = std::numbers::pi;
 
 LatLongGrid::LatLongGrid(std::size_t width, std::size_t height) : width_(width), height_(height) {
   if (height < 2 || width != 2 * height || height > (std::size_t{1} << 20))
-    throw Error({.field = "width x height", .expected = "width = 2 x height, height in [2, 2^20]",
+    throw Error({.field = "width x height",
+                 .expected = "width = 2 x height, height in [2, 2^20]",
                  .got = std::to_string(width) + " x " + std::to_string(height)},
                 "bad latitude-longitude grid");
 }
@@ -41,12 +42,15 @@ Direction LatLongGrid::direction(std::size_t x, std::size_t y) const noexcept {
 PixelCoordinate LatLongGrid::coordinate_of(const Direction& d) const noexcept {
   const double horizontal = std::hypot(d[0], d[1]);
   const double norm = std::hypot(horizontal, d[2]);
-  if (!(norm > 0.0)) return {};
+  if (!(norm > 0.0))
+    return {};
   double a = std::atan2(d[0], d[1]);  // from north towards east
-  if (a < 0.0) a += 2.0 * kPi;
+  if (a < 0.0)
+    a += 2.0 * kPi;
   const double e = std::atan2(d[2], horizontal);
   double x = a / (2.0 * kPi) * static_cast<double>(width_);
-  if (x >= static_cast<double>(width_)) x = 0.0;  // a = 2π after rounding
+  if (x >= static_cast<double>(width_))
+    x = 0.0;  // a = 2π after rounding
   const double y = (0.5 * kPi - e) / kPi * static_cast<double>(height_);
   return {x, y};
 }
@@ -55,12 +59,14 @@ PixelCoordinate LatLongGrid::coordinate_of(const Direction& d) const noexcept {
 // poles, where sin e_top ≈ sin e_bottom ≈ ±1.
 double LatLongGrid::solid_angle_sr(std::size_t y) const noexcept {
   const double top = elevation_top_rad(y), bottom = elevation_bottom_rad(y);
-  return 2.0 * kPi / static_cast<double>(width_) * 2.0 * std::cos(0.5 * (top + bottom)) * std::sin(0.5 * (top - bottom));
+  return 2.0 * kPi / static_cast<double>(width_) * 2.0 * std::cos(0.5 * (top + bottom)) *
+         std::sin(0.5 * (top - bottom));
 }
 
 double LatLongGrid::horizontal_projected_solid_angle_sr(std::size_t y) const noexcept {
   const double top = elevation_top_rad(y);
-  if (top <= 0.0) return 0.0;
+  if (top <= 0.0)
+    return 0.0;
   const double bottom = std::max(0.0, elevation_bottom_rad(y));
   // sin² a − sin² b = sin(a + b) sin(a − b)
   return kPi / static_cast<double>(width_) * std::sin(top + bottom) * std::sin(top - bottom);

@@ -20,8 +20,9 @@ double srgb(double v) {
 
 }  // namespace
 
-PictureResult write_sphere_picture(const std::filesystem::path& path, const image::RadianceImage& map,
-                                   const std::string& name, const PictureOptions& options) {
+PictureResult write_sphere_picture(const std::filesystem::path& path,
+                                   const image::RadianceImage& map, const std::string& name,
+                                   const PictureOptions& options) {
   const LatLongGrid grid = check_sphere_map(map, name);
   std::vector<std::size_t> shown;  // red, green, blue band indices
   if (map.has_band("R") && map.has_band("G") && map.has_band("B"))
@@ -33,7 +34,9 @@ PictureResult write_sphere_picture(const std::filesystem::path& path, const imag
   double exposure = 1.0;
   if (options.exposure) {
     if (!(std::isfinite(*options.exposure) && *options.exposure > 0.0))
-      throw Error({.field = "--exposure", .expected = "a finite number > 0", .got = std::to_string(*options.exposure)},
+      throw Error({.field = "exposure",
+                   .expected = "a finite number > 0",
+                   .got = std::to_string(*options.exposure)},
                   "invalid picture option");
     exposure = *options.exposure;
   } else {
@@ -79,7 +82,8 @@ PictureResult write_sphere_picture(const std::filesystem::path& path, const imag
   std::vector<std::uint8_t> png;
   if (!cv::imencode(".png", img, png))
     throw Error({.file = path.string(), .expected = "a PNG"}, "cannot encode the sphere picture");
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_file_atomically(path,
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   return {exposure, w, h};
 }
 

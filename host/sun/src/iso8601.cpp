@@ -23,20 +23,24 @@ class Reader {
 
   bool at_end() const { return pos_ == text_.size(); }
   std::optional<char> peek() const {
-    if (at_end()) return std::nullopt;
+    if (at_end())
+      return std::nullopt;
     return text_[pos_];
   }
   void expect(char c, const char* what) {
-    if (peek() != c) fail(std::string("expected '") + c + "' " + what);
+    if (peek() != c)
+      fail(std::string("expected '") + c + "' " + what);
     ++pos_;
   }
   // Exactly `digits` decimal digits.
   int number(std::size_t digits, const char* what) {
-    if (pos_ + digits > text_.size()) fail(std::string("missing ") + what);
+    if (pos_ + digits > text_.size())
+      fail(std::string("missing ") + what);
     int value = 0;
     for (std::size_t i = 0; i < digits; ++i) {
       const char c = text_[pos_ + i];
-      if (c < '0' || c > '9') fail(std::string("bad digit in ") + what);
+      if (c < '0' || c > '9')
+        fail(std::string("bad digit in ") + what);
       value = value * 10 + (c - '0');
     }
     pos_ += digits;
@@ -47,11 +51,13 @@ class Reader {
     std::size_t count = 0;
     while (pos_ + count < text_.size() && text_[pos_ + count] >= '0' && text_[pos_ + count] <= '9')
       ++count;
-    if (count < 4 || count > 6) fail("year must have 4 to 6 digits");
+    if (count < 4 || count > 6)
+      fail("year must have 4 to 6 digits");
     return number(count, "year");
   }
   double fraction() {  // ".ddd" after the seconds, if present
-    if (peek() != '.' && peek() != ',') return 0.0;
+    if (peek() != '.' && peek() != ',')
+      return 0.0;
     ++pos_;
     const std::size_t start = pos_;
     double value = 0.0;
@@ -61,7 +67,8 @@ class Reader {
       scale /= 10.0;
       ++pos_;
     }
-    if (pos_ == start) fail("digits expected after the decimal mark");
+    if (pos_ == start)
+      fail("digits expected after the decimal mark");
     return value;
   }
 
@@ -72,7 +79,8 @@ class Reader {
 };
 
 bool leap(int year) {
-  if (year <= 1582) return year % 4 == 0;  // Julian calendar, as in the SPA's Eq. 4
+  if (year <= 1582)
+    return year % 4 == 0;  // Julian calendar, as in the SPA's Eq. 4
   return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
 }
 
@@ -91,7 +99,8 @@ CivilTime parse_iso8601(std::string_view text, ErrorContext context) {
   t.month = in.number(2, "month");
   in.expect('-', "after the month");
   t.day = in.number(2, "day");
-  if (in.peek() != 'T' && in.peek() != 't' && in.peek() != ' ') in.fail("expected 'T' before the time");
+  if (in.peek() != 'T' && in.peek() != 't' && in.peek() != ' ')
+    in.fail("expected 'T' before the time");
   in.expect(*in.peek(), "");
   t.hour = in.number(2, "hour");
   in.expect(':', "after the hour");
@@ -114,19 +123,25 @@ CivilTime parse_iso8601(std::string_view text, ErrorContext context) {
     } else if (!in.at_end()) {
       offset_minutes = in.number(2, "offset minutes");
     }
-    if (offset_hours > 18 || offset_minutes > 59) in.fail("UTC offset out of range");
+    if (offset_hours > 18 || offset_minutes > 59)
+      in.fail("UTC offset out of range");
     t.timezone_h = offset_sign * (offset_hours + offset_minutes / 60.0);
   } else {
     in.fail(in.at_end() ? "UTC offset missing: add Z or +hh:mm" : "unexpected text after the time");
   }
-  if (!in.at_end()) in.fail("unexpected text after the UTC offset");
+  if (!in.at_end())
+    in.fail("unexpected text after the UTC offset");
 
   constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  if (t.month < 1 || t.month > 12) in.fail("month must be 01-12");
+  if (t.month < 1 || t.month > 12)
+    in.fail("month must be 01-12");
   const int month_days = (t.month == 2 && leap(t.year)) ? 29 : kDays[t.month - 1];
-  if (t.day < 1 || t.day > month_days) in.fail("no such day in that month");
-  if (t.hour > 24 || t.minute > 59 || t.second >= 60.0) in.fail("time of day out of range");
-  if (t.hour == 24 && (t.minute > 0 || t.second > 0.0)) in.fail("24 is allowed only as 24:00:00");
+  if (t.day < 1 || t.day > month_days)
+    in.fail("no such day in that month");
+  if (t.hour > 24 || t.minute > 59 || t.second >= 60.0)
+    in.fail("time of day out of range");
+  if (t.hour == 24 && (t.minute > 0 || t.second > 0.0))
+    in.fail("24 is allowed only as 24:00:00");
   return t;
 }
 
@@ -158,7 +173,8 @@ CivilTime add_days(CivilTime time, int days) {
 
 std::string format_iso8601_local(const CivilTime& date, double local_hours) {
   if (!std::isfinite(local_hours) || local_hours < 0.0 || local_hours >= 24.0)
-    throw Error(ErrorContext{.field = "local_hours", .expected = "0 <= hours < 24",
+    throw Error(ErrorContext{.field = "local_hours",
+                             .expected = "0 <= hours < 24",
                              .got = fmt::format("{}", local_hours)},
                 "cannot format a time of day");
   const long total_s = static_cast<long>(std::floor(local_hours * 3600.0));
@@ -167,10 +183,10 @@ std::string format_iso8601_local(const CivilTime& date, double local_hours) {
   const long ss = total_s % 60;
   const double abs_offset_h = std::abs(date.timezone_h);
   const long offset_min = std::lround(abs_offset_h * 60.0);
-  const std::string year = date.year >= 0 && date.year <= 9999
-                               ? fmt::format("{:04d}", date.year)
-                               : fmt::format("{}{:06d}", date.year < 0 ? '-' : '+',
-                                             std::abs(date.year));
+  const std::string year =
+      date.year >= 0 && date.year <= 9999
+          ? fmt::format("{:04d}", date.year)
+          : fmt::format("{}{:06d}", date.year < 0 ? '-' : '+', std::abs(date.year));
   return fmt::format("{}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}{}{:02d}:{:02d}", year, date.month,
                      date.day, hh, mm, ss, date.timezone_h < 0.0 ? '-' : '+', offset_min / 60,
                      offset_min % 60);

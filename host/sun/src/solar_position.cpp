@@ -31,29 +31,34 @@ constexpr double kSunRadiusDeg = 0.26667;
 }
 
 std::string text(double value) {
-  if (!std::isfinite(value)) return std::isnan(value) ? "NaN" : (value > 0 ? "inf" : "-inf");
+  if (!std::isfinite(value))
+    return std::isnan(value) ? "NaN" : (value > 0 ? "inf" : "-inf");
   return fmt::format("{}", value);
 }
 
 void check_finite(const std::string& field, double value) {
-  if (!std::isfinite(value)) reject(field, "a finite number", text(value));
+  if (!std::isfinite(value))
+    reject(field, "a finite number", text(value));
 }
 
 void check_range(const std::string& field, double value, double low, double high,
                  const std::string& expected) {
   check_finite(field, value);
-  if (value < low || value > high) reject(field, expected, text(value));
+  if (value < low || value > high)
+    reject(field, expected, text(value));
 }
 
 bool is_leap_year(int year) {
   // Julian calendar (every fourth year) before the Gregorian reform of 1582, as in Eq. 4.
-  if (year <= 1582) return year % 4 == 0;
+  if (year <= 1582)
+    return year % 4 == 0;
   return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
 }
 
 int days_in_month(int year, int month) {
   constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  if (month == 2 && is_leap_year(year)) return 29;
+  if (month == 2 && is_leap_year(year))
+    return 29;
   return kDays[month - 1];
 }
 
@@ -61,15 +66,20 @@ int days_in_month(int year, int month) {
 // of a 30-day month) and where a value is not finite.
 void validate(const SolarPositionInput& in) {
   const auto i = [](int v) { return std::to_string(v); };
-  if (in.year < -2000 || in.year > 6000) reject("year", "-2000 ... 6000", i(in.year));
-  if (in.month < 1 || in.month > 12) reject("month", "1 ... 12", i(in.month));
+  if (in.year < -2000 || in.year > 6000)
+    reject("year", "-2000 ... 6000", i(in.year));
+  if (in.month < 1 || in.month > 12)
+    reject("month", "1 ... 12", i(in.month));
   const int month_days = days_in_month(in.year, in.month);
   if (in.day < 1 || in.day > month_days)
     reject("day", "1 ... " + std::to_string(month_days), i(in.day));
-  if (in.hour < 0 || in.hour > 24) reject("hour", "0 ... 24", i(in.hour));
-  if (in.minute < 0 || in.minute > 59) reject("minute", "0 ... 59", i(in.minute));
+  if (in.hour < 0 || in.hour > 24)
+    reject("hour", "0 ... 24", i(in.hour));
+  if (in.minute < 0 || in.minute > 59)
+    reject("minute", "0 ... 59", i(in.minute));
   check_finite("second", in.second);
-  if (in.second < 0.0 || in.second >= 60.0) reject("second", "0 <= second < 60", text(in.second));
+  if (in.second < 0.0 || in.second >= 60.0)
+    reject("second", "0 <= second < 60", text(in.second));
   if (in.hour == 24 && (in.minute > 0 || in.second > 0.0))
     reject(in.minute > 0 ? "minute" : "second", "0 when hour is 24",
            in.minute > 0 ? i(in.minute) : text(in.second));
@@ -81,7 +91,8 @@ void validate(const SolarPositionInput& in) {
   check_range("latitude_deg", in.latitude_deg, -90.0, 90.0, "-90 ... 90 degrees");
   check_range("longitude_deg", in.longitude_deg, -180.0, 180.0, "-180 ... 180 degrees");
   check_finite("elevation_m", in.elevation_m);
-  if (in.elevation_m < -6500000.0) reject("elevation_m", ">= -6500000 m", text(in.elevation_m));
+  if (in.elevation_m < -6500000.0)
+    reject("elevation_m", ">= -6500000 m", text(in.elevation_m));
   check_range("pressure_hpa", in.pressure_hpa, 0.0, 5000.0, "0 ... 5000 hPa");
   check_finite("temperature_c", in.temperature_c);
   if (in.temperature_c <= -273.0 || in.temperature_c > 6000.0)
@@ -104,9 +115,10 @@ void check_output(const char* name, double value) {
 }  // namespace
 
 double sun_angular_radius_deg(double earth_sun_distance_au) {
-  constexpr double kSunRadiusM = 6.957e8;        // IAU 2015 Resolution B3 nominal radius
+  constexpr double kSunRadiusM = 6.957e8;                // IAU 2015 Resolution B3 nominal radius
   constexpr double kAstronomicalUnitM = 1.495978707e11;  // IAU 2012 Resolution B2
-  if (!std::isfinite(earth_sun_distance_au) || earth_sun_distance_au * kAstronomicalUnitM <= kSunRadiusM)
+  if (!std::isfinite(earth_sun_distance_au) ||
+      earth_sun_distance_au * kAstronomicalUnitM <= kSunRadiusM)
     throw Error(ErrorContext{.field = "earth_sun_distance_au",
                              .expected = "a finite distance larger than the solar radius",
                              .got = text(earth_sun_distance_au)},
@@ -119,9 +131,8 @@ SolarPosition solar_position(const SolarPositionInput& input) {
   SolarPosition out;
 
   // Sections 3.1-3.10: time and the geocentric sun.
-  const double jd = detail::julian_day(input.year, input.month, input.day, input.hour,
-                                       input.minute, input.second, input.delta_ut1_s,
-                                       input.timezone_h);
+  const double jd = detail::julian_day(input.year, input.month, input.day, input.hour, input.minute,
+                                       input.second, input.delta_ut1_s, input.timezone_h);
   const detail::GeocentricSun sun = detail::geocentric_sun(jd, input.delta_t_s);
   out.julian_day = sun.julian_day;
   out.julian_ephemeris_day = sun.julian_ephemeris_day;
@@ -162,9 +173,10 @@ SolarPosition solar_position(const SolarPositionInput& input) {
 
   // Section 3.14: elevation without refraction (Eq. 41), refraction (Eq. 42, pressure in
   // hPa = mbar, temperature in °C) while the sun's upper limb is above the horizon.
-  const double e0_deg = degrees(std::asin(std::clamp(
-      std::sin(phi) * std::sin(delta_prime) + std::cos(phi) * std::cos(delta_prime) * std::cos(h_prime),
-      -1.0, 1.0)));
+  const double e0_deg =
+      degrees(std::asin(std::clamp(std::sin(phi) * std::sin(delta_prime) +
+                                       std::cos(phi) * std::cos(delta_prime) * std::cos(h_prime),
+                                   -1.0, 1.0)));
   double refraction_deg = 0.0;
   // The Bennett-type formula of Eq. 42 has a pole at e0 = −5.11°; the paper's threshold is
   // far above it for any refraction up to the default, and the −2° floor keeps a large
@@ -180,8 +192,9 @@ SolarPosition solar_position(const SolarPositionInput& input) {
 
   // Section 3.15: astronomers' azimuth Γ (westward from south, Eq. 45) and the navigators'
   // Φ = Γ + 180 (eastward from north, Eq. 46).
-  const double gamma_deg = detail::wrap_0_360(degrees(std::atan2(
-      std::sin(h_prime), std::cos(h_prime) * std::sin(phi) - std::tan(delta_prime) * std::cos(phi))));
+  const double gamma_deg = detail::wrap_0_360(
+      degrees(std::atan2(std::sin(h_prime), std::cos(h_prime) * std::sin(phi) -
+                                                std::tan(delta_prime) * std::cos(phi))));
   out.azimuth_deg = detail::wrap_0_360(gamma_deg + 180.0);
 
   // Section 3.16: incidence on a surface of slope ω and azimuth rotation γ (Eq. 47).
@@ -197,13 +210,15 @@ SolarPosition solar_position(const SolarPositionInput& input) {
   // × 4 min/degree, reduced to ±20 minutes.
   const double jme = sun.julian_ephemeris_millennium;
   const double mean_longitude_deg = detail::wrap_0_360(
-      280.4664567 +
-      jme * (360007.6982779 + jme * (0.03032028 + jme * (1.0 / 49931.0 +
-                                                         jme * (-1.0 / 15300.0 - jme / 2000000.0)))));
+      280.4664567 + jme * (360007.6982779 +
+                           jme * (0.03032028 + jme * (1.0 / 49931.0 +
+                                                      jme * (-1.0 / 15300.0 - jme / 2000000.0)))));
   double eot_min = 4.0 * (mean_longitude_deg - 0.0057183 - sun.right_ascension_deg +
                           sun.nutation_longitude_deg * std::cos(radians(sun.true_obliquity_deg)));
-  if (eot_min < -20.0) eot_min += 1440.0;
-  if (eot_min > 20.0) eot_min -= 1440.0;
+  if (eot_min < -20.0)
+    eot_min += 1440.0;
+  if (eot_min > 20.0)
+    eot_min -= 1440.0;
   out.equation_of_time_min = eot_min;
 
   // Appendix A.2: sunrise, transit, sunset.
@@ -228,13 +243,15 @@ SolarPosition solar_position(const SolarPositionInput& input) {
       {"transit_h", out.transit_h.value_or(0.0)},
       {"sunrise_h", out.sunrise_h.value_or(0.0)},
       {"sunset_h", out.sunset_h.value_or(0.0)}};
-  for (const auto& [name, value] : checks) check_output(name, value);
+  for (const auto& [name, value] : checks)
+    check_output(name, value);
   return out;
 }
 
 rv::Vec3 sun_direction_enu(const SolarPosition& position) {
   if (!std::isfinite(position.zenith_deg) || !std::isfinite(position.azimuth_deg))
-    throw Error(ErrorContext{.field = "zenith_deg/azimuth_deg", .expected = "finite angles",
+    throw Error(ErrorContext{.field = "zenith_deg/azimuth_deg",
+                             .expected = "finite angles",
                              .got = text(position.zenith_deg) + ", " + text(position.azimuth_deg)},
                 "cannot form the sun direction");
   const double zenith = radians(position.zenith_deg);

@@ -13,7 +13,8 @@ namespace {
 // Sum of A cos(B + C·JME) over one row group of Table A4.2 (Eqs. 9-10).
 double periodic_sum(std::span<const EarthPeriodicTerm> terms, double jme) {
   double sum = 0.0;
-  for (const EarthPeriodicTerm& term : terms) sum += term.a * std::cos(term.b + term.c * jme);
+  for (const EarthPeriodicTerm& term : terms)
+    sum += term.a * std::cos(term.b + term.c * jme);
   return sum;
 }
 
@@ -22,7 +23,8 @@ template <std::size_t N>
 double earth_value(const std::array<std::span<const EarthPeriodicTerm>, N>& groups, double jme) {
   double value = 0.0;
   // Horner evaluation of the polynomial in JME whose coefficients are the group sums.
-  for (std::size_t i = N; i-- > 0;) value = value * jme + periodic_sum(groups[i], jme);
+  for (std::size_t i = N; i-- > 0;)
+    value = value * jme + periodic_sum(groups[i], jme);
   return value / 1.0e8;
 }
 
@@ -34,7 +36,8 @@ double cubic(double a, double b, double c, double d, double x) {
 
 double wrap_0_360(double angle_deg) {
   double wrapped = std::fmod(angle_deg, 360.0);
-  if (wrapped < 0.0) wrapped += 360.0;
+  if (wrapped < 0.0)
+    wrapped += 360.0;
   return wrapped >= 360.0 ? 0.0 : wrapped;
 }
 
@@ -60,8 +63,8 @@ double julian_day(int year, int month, int day, int hour, int minute, double sec
     --y;
   }
   // INT is truncation toward zero; Y + 4716 > 0 over the valid range (year ≥ −2000).
-  double jd = std::trunc(365.25 * (y + 4716.0)) + std::trunc(30.6001 * (m + 1.0)) + day_decimal -
-              1524.5;
+  double jd =
+      std::trunc(365.25 * (y + 4716.0)) + std::trunc(30.6001 * (m + 1.0)) + day_decimal - 1524.5;
   if (jd > 2299160.0) {  // Gregorian calendar: B = 2 − A + INT(A/4), A = INT(Y/100)
     const double a = std::trunc(y / 100.0);
     jd += 2.0 - a + std::trunc(a / 4.0);
@@ -72,8 +75,8 @@ double julian_day(int year, int month, int day, int hour, int minute, double sec
 GeocentricSun geocentric_sun(double julian_day_ut, double delta_t_s) {
   GeocentricSun sun{};
   sun.julian_day = julian_day_ut;
-  sun.julian_ephemeris_day = julian_day_ut + delta_t_s / 86400.0;       // Eq. 5
-  sun.julian_century = (julian_day_ut - 2451545.0) / 36525.0;           // Eq. 6
+  sun.julian_ephemeris_day = julian_day_ut + delta_t_s / 86400.0;                   // Eq. 5
+  sun.julian_century = (julian_day_ut - 2451545.0) / 36525.0;                       // Eq. 6
   sun.julian_ephemeris_century = (sun.julian_ephemeris_day - 2451545.0) / 36525.0;  // Eq. 7
   sun.julian_ephemeris_millennium = sun.julian_ephemeris_century / 10.0;            // Eq. 8
   const double jme = sun.julian_ephemeris_millennium;
@@ -91,17 +94,17 @@ GeocentricSun geocentric_sun(double julian_day_ut, double delta_t_s) {
   // Section 3.4: nutation. Fundamental arguments in degrees (Eqs. 15-19): mean elongation
   // of the moon from the sun, mean anomalies of the sun and the moon, the moon's argument
   // of latitude and the longitude of its ascending node.
-  const std::array<double, 5> x = {
-      cubic(1.0 / 189474.0, -0.0019142, 445267.11148, 297.85036, jce),
-      cubic(-1.0 / 300000.0, -0.0001603, 35999.05034, 357.52772, jce),
-      cubic(1.0 / 56250.0, 0.0086972, 477198.867398, 134.96298, jce),
-      cubic(1.0 / 327270.0, -0.0036825, 483202.017538, 93.27191, jce),
-      cubic(1.0 / 450000.0, 0.0020708, -1934.136261, 125.04452, jce)};
+  const std::array<double, 5> x = {cubic(1.0 / 189474.0, -0.0019142, 445267.11148, 297.85036, jce),
+                                   cubic(-1.0 / 300000.0, -0.0001603, 35999.05034, 357.52772, jce),
+                                   cubic(1.0 / 56250.0, 0.0086972, 477198.867398, 134.96298, jce),
+                                   cubic(1.0 / 327270.0, -0.0036825, 483202.017538, 93.27191, jce),
+                                   cubic(1.0 / 450000.0, 0.0020708, -1934.136261, 125.04452, jce)};
   double sum_psi = 0.0;
   double sum_epsilon = 0.0;
   for (const NutationTerm& term : kNutationTerms) {
     double argument_deg = 0.0;
-    for (std::size_t j = 0; j < x.size(); ++j) argument_deg += x[j] * term.y[j];
+    for (std::size_t j = 0; j < x.size(); ++j)
+      argument_deg += x[j] * term.y[j];
     const double argument = radians(argument_deg);
     sum_psi += (term.a + term.b * jce) * std::sin(argument);      // Eq. 20
     sum_epsilon += (term.c + term.d * jce) * std::cos(argument);  // Eq. 21
@@ -112,9 +115,8 @@ GeocentricSun geocentric_sun(double julian_day_ut, double delta_t_s) {
   // Section 3.5: mean obliquity of the ecliptic in arc seconds (Eq. 24, Laskar's series
   // in U = JME/10, valid for |U| < 1), then the true obliquity (Eq. 25).
   const double u = jme / 10.0;
-  constexpr std::array<double, 11> kObliquityArcsec = {84381.448, -4680.93, -1.55, 1999.25,
-                                                       -51.38,    -249.67,  -39.05, 7.12,
-                                                       27.87,     5.79,     2.45};
+  constexpr std::array<double, 11> kObliquityArcsec = {
+      84381.448, -4680.93, -1.55, 1999.25, -51.38, -249.67, -39.05, 7.12, 27.87, 5.79, 2.45};
   double epsilon0_arcsec = 0.0;
   for (std::size_t i = kObliquityArcsec.size(); i-- > 0;)
     epsilon0_arcsec = epsilon0_arcsec * u + kObliquityArcsec[i];
@@ -136,8 +138,9 @@ GeocentricSun geocentric_sun(double julian_day_ut, double delta_t_s) {
   // Sections 3.9-3.10: geocentric right ascension (Eq. 30) and declination (Eq. 31).
   const double lambda = radians(sun.apparent_longitude_deg);
   const double beta = radians(sun.geocentric_latitude_deg);
-  sun.right_ascension_deg = wrap_0_360(degrees(std::atan2(
-      std::sin(lambda) * std::cos(epsilon) - std::tan(beta) * std::sin(epsilon), std::cos(lambda))));
+  sun.right_ascension_deg = wrap_0_360(
+      degrees(std::atan2(std::sin(lambda) * std::cos(epsilon) - std::tan(beta) * std::sin(epsilon),
+                         std::cos(lambda))));
   sun.declination_deg = degrees(std::asin(std::sin(beta) * std::cos(epsilon) +
                                           std::cos(beta) * std::sin(epsilon) * std::sin(lambda)));
   return sun;

@@ -9,8 +9,12 @@
 
 namespace rv::sun::detail {
 
-inline double radians(double degrees) { return degrees * (std::numbers::pi / 180.0); }
-inline double degrees(double radians) { return radians * (180.0 / std::numbers::pi); }
+inline double radians(double degrees) {
+  return degrees * (std::numbers::pi / 180.0);
+}
+inline double degrees(double radians) {
+  return radians * (180.0 / std::numbers::pi);
+}
 // Angle reduced to [0, 360) (paper section 3.2.6).
 double wrap_0_360(double angle_deg);
 // Angle reduced to [−180, 180).
@@ -25,10 +29,10 @@ double julian_day(int year, int month, int day, int hour, int minute, double sec
                   double delta_ut1_s, double timezone_h);
 
 struct GeocentricSun {
-  double julian_day;            // JD (UT)
-  double julian_ephemeris_day;  // JDE (Eq. 5)
-  double julian_century;        // JC (Eq. 6)
-  double julian_ephemeris_century;    // JCE (Eq. 7)
+  double julian_day;                   // JD (UT)
+  double julian_ephemeris_day;         // JDE (Eq. 5)
+  double julian_century;               // JC (Eq. 6)
+  double julian_ephemeris_century;     // JCE (Eq. 7)
   double julian_ephemeris_millennium;  // JME (Eq. 8)
   double heliocentric_longitude_deg;   // L (Eqs. 9-12)
   double heliocentric_latitude_deg;    // B (section 3.2.7)

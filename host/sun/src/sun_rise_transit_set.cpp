@@ -82,11 +82,11 @@ RiseTransitSet rise_transit_set(const SolarPositionInput& input) {
     // A.2.11 (Eq. A11): local hour angle, −180 … 180.
     hour_angle_deg[i] = wrap_pm180(nu_i_deg + longitude_deg - alpha_i_deg);
     // A.2.12 (Eq. A12): sun altitude at each event.
-    altitude_deg[i] = degrees(std::asin(std::clamp(
-        std::sin(latitude) * std::sin(radians(delta_prime_deg[i])) +
-            std::cos(latitude) * std::cos(radians(delta_prime_deg[i])) *
-                std::cos(radians(hour_angle_deg[i])),
-        -1.0, 1.0)));
+    altitude_deg[i] = degrees(
+        std::asin(std::clamp(std::sin(latitude) * std::sin(radians(delta_prime_deg[i])) +
+                                 std::cos(latitude) * std::cos(radians(delta_prime_deg[i])) *
+                                     std::cos(radians(hour_angle_deg[i])),
+                             -1.0, 1.0)));
   }
   // A.2.13 (Eq. A13): sun transit.
   result.transit_h = local_hours(m[0] - hour_angle_deg[0] / 360.0, input.timezone_h);

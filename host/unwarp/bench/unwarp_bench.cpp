@@ -38,7 +38,8 @@ const rv::unwarp::UnwarpMap& map_with(int n) {
     o.height = 1024;
     o.supersample = n;
     it = maps.emplace(n, rv::unwarp::build_unwarp_map(intrinsics(),
-                                                      rv::calib::mirror::nominal_orientation(rv::calib::mirror::MirrorRole::up),
+                                                      rv::calib::mirror::nominal_orientation(
+                                                          rv::calib::mirror::MirrorRole::up),
                                                       kWidth, kHeight, o))
              .first;
   }
@@ -109,8 +110,9 @@ void BM_ResampleHemisphere(benchmark::State& state) {
   }
   const auto sampling = rv::unwarp::channel_sampling_of(img, "bench");
   for (auto _ : state) {
-    auto sphere = rv::unwarp::resample_hemisphere(map, img, sampling, {rv::unwarp::MirrorReflectance{}}, "bench",
-                                                  static_cast<unsigned>(state.range(0)));
+    auto sphere =
+        rv::unwarp::resample_hemisphere(map, img, sampling, {rv::unwarp::MirrorReflectance{}},
+                                        "bench", static_cast<unsigned>(state.range(0)));
     benchmark::DoNotOptimize(sphere.plane(0).data());
   }
 }
@@ -121,9 +123,9 @@ void BM_BuildMap(benchmark::State& state) {
   o.height = 1024;
   o.supersample = 2;
   for (auto _ : state) {
-    auto map = rv::unwarp::build_unwarp_map(intrinsics(),
-                                            rv::calib::mirror::nominal_orientation(rv::calib::mirror::MirrorRole::up),
-                                            kWidth, kHeight, o, 2);
+    auto map = rv::unwarp::build_unwarp_map(
+        intrinsics(), rv::calib::mirror::nominal_orientation(rv::calib::mirror::MirrorRole::up),
+        kWidth, kHeight, o, 2);
     benchmark::DoNotOptimize(map.category.data());
   }
 }

@@ -26,7 +26,8 @@ image::RadianceImage merge_hemispheres(const image::RadianceImage& sky, const st
   const sphere::LatLongGrid grid = sphere::check_sphere_map(sky, sky_name);
   const sphere::LatLongGrid grid_g = sphere::check_sphere_map(ground, ground_name);
   if (grid.width() != grid_g.width())
-    throw Error({.file = ground_name, .field = "size",
+    throw Error({.file = ground_name,
+                 .field = "size",
                  .expected = std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
                              " as " + sky_name,
                  .got = std::to_string(grid_g.width()) + " x " + std::to_string(grid_g.height())},
@@ -35,17 +36,21 @@ image::RadianceImage merge_hemispheres(const image::RadianceImage& sky, const st
     throw Error({.file = ground_name, .field = "bands", .expected = "the bands of " + sky_name},
                 "hemispheres with different bands");
   if (!(options.seam_half_width_deg > 0.0 && options.seam_half_width_deg <= 15.0))
-    throw Error({.field = "--seam-deg", .expected = "0 < seam half-width <= 15 degrees",
+    throw Error({.field = "seam_half_width_deg",
+                 .expected = "0 < seam half-width <= 15 degrees",
                  .got = std::to_string(options.seam_half_width_deg)},
                 "invalid merge option");
   if (!(options.overlap_report_deg >= 0.0))
-    throw Error({.field = "--overlap-deg", .expected = ">= 0", .got = std::to_string(options.overlap_report_deg)},
+    throw Error({.field = "overlap_report_deg",
+                 .expected = ">= 0",
+                 .got = std::to_string(options.overlap_report_deg)},
                 "invalid merge option");
   std::vector<image::BandInfo> bands = sky.bands();
   image::RadianceImage out = sphere::make_sphere_map(grid, bands);
   const std::size_t nb = bands.size(), cols = grid.width();
   std::vector<float> category(grid.pixel_count(), static_cast<float>(MapCategory::beyond_rim));
-  const bool sky_has_cat = sky.has_extra_plane(kCategoryPlane), ground_has_cat = ground.has_extra_plane(kCategoryPlane);
+  const bool sky_has_cat = sky.has_extra_plane(kCategoryPlane),
+             ground_has_cat = ground.has_extra_plane(kCategoryPlane);
   MergeSummary s;
   // Planes looked up once (by name they are map lookups).
   std::vector<const float*> sky_l(nb), ground_l(nb), sky_u(nb), ground_u(nb);
@@ -107,7 +112,8 @@ image::RadianceImage merge_hemispheres(const image::RadianceImage& sky, const st
         ++s.blended;
       if (a && b && e_deg >= 0.0 && e_deg <= options.overlap_report_deg)
         for (std::size_t k = 0; k < nb; ++k) {
-          const double la = static_cast<double>(sky_l[k][p]), lb = static_cast<double>(ground_l[k][p]);
+          const double la = static_cast<double>(sky_l[k][p]),
+                       lb = static_cast<double>(ground_l[k][p]);
           const double mean = 0.5 * (la + lb);
           if (mean > 0.0) {
             const double d = (la - lb) / mean;
@@ -127,10 +133,11 @@ image::RadianceImage merge_hemispheres(const image::RadianceImage& sky, const st
     }
     s.agreement.push_back(a);
   }
-  out.metadata()["merge"] = {{"sky", sky_name},
-                             {"ground", ground_name},
-                             {"seam_half_width_deg", delta},
-                             {"seam", "linear cross-fade in elevation between +/- seam_half_width_deg"}};
+  out.metadata()["merge"] = {
+      {"sky", sky_name},
+      {"ground", ground_name},
+      {"seam_half_width_deg", delta},
+      {"seam", "linear cross-fade in elevation between +/- seam_half_width_deg"}};
   if (summary)
     *summary = s;
   return out;

@@ -24,7 +24,8 @@ double fresnel_unpolarised(double theta) {
 
 double fresnel_angle_factor(double incidence_rad) {
   if (!(incidence_rad >= 0.0 && incidence_rad <= 0.5 * std::numbers::pi))
-    throw Error({.field = "incidence angle", .expected = "0 to pi/2 rad",
+    throw Error({.field = "incidence angle",
+                 .expected = "0 to pi/2 rad",
                  .got = std::to_string(incidence_rad)},
                 "mirror reflectance outside its domain");
   static const double f0 = fresnel_unpolarised(0.0);
@@ -35,14 +36,17 @@ MirrorReflectance parse_mirror_reflectance(const std::string& text, const std::s
   MirrorReflectance r;
   const auto colon = text.find(':');
   const auto bad = [&] {
-    return Error({.field = field, .expected = "R0 or R0:SIGMA with 0 < R0 <= 1, 0 <= SIGMA < R0",
+    return Error({.field = field,
+                  .expected = "R0 or R0:SIGMA with 0 < R0 <= 1, 0 <= SIGMA < R0",
                   .got = "'" + text + "'"},
                  "invalid mirror reflectance");
   };
   double value = 0, sigma = 0;
   try {
     value = parse_finite_double(text.substr(0, colon), {.field = field});
-    sigma = colon == std::string::npos ? 0.0 : parse_finite_double(text.substr(colon + 1), {.field = field});
+    sigma = colon == std::string::npos
+                ? 0.0
+                : parse_finite_double(text.substr(colon + 1), {.field = field});
   } catch (const Error&) {
     throw bad();
   }
@@ -52,6 +56,10 @@ MirrorReflectance parse_mirror_reflectance(const std::string& text, const std::s
   r.r0_rel_sigma = sigma / value;
   r.source = "given: " + text;
   return r;
+}
+
+nlohmann::json to_json(const MirrorReflectance& r) {
+  return {{"r0", r.r0}, {"r0_rel_sigma", r.r0_rel_sigma}, {"source", r.source}};
 }
 
 }  // namespace rv::unwarp

@@ -68,19 +68,21 @@ std::array<std::size_t, 2> cfa_position(const std::string& pattern, char colour,
 std::vector<ChannelSampling> channel_sampling_of(const image::RadianceImage& img,
                                                  const std::string& name) {
   std::vector<ChannelSampling> out;
-  const bool cfa = img.has_band("R") && img.has_band("G1") && img.has_band("G2") && img.has_band("B");
+  const bool cfa =
+      img.has_band("R") && img.has_band("G1") && img.has_band("G2") && img.has_band("B");
   if (!cfa) {
     for (const auto& b : img.bands())
       out.push_back({.channel = b.name, .output_band = b.name, .scale = 1.0});
     return out;
   }
   const auto& meta = img.metadata();
-  const std::string pattern = meta.contains("raw") && meta["raw"].is_object() && meta["raw"].contains("cfa") &&
-                                      meta["raw"]["cfa"].is_string()
+  const std::string pattern = meta.contains("raw") && meta["raw"].is_object() &&
+                                      meta["raw"].contains("cfa") && meta["raw"]["cfa"].is_string()
                                   ? meta["raw"]["cfa"].get<std::string>()
                                   : std::string();
   if (!(pattern == "RGGB" || pattern == "BGGR" || pattern == "GRBG" || pattern == "GBRG"))
-    throw Error({.file = name, .field = "renderview.metadata.raw.cfa",
+    throw Error({.file = name,
+                 .field = "renderview.metadata.raw.cfa",
                  .expected = "RGGB, BGGR, GRBG or GBRG (the radiance EXR of apply-calib)",
                  .got = pattern.empty() ? "missing" : pattern},
                 "cannot place the CFA channels on the frame");
@@ -89,8 +91,11 @@ std::vector<ChannelSampling> channel_sampling_of(const image::RadianceImage& img
   const auto g_a = cfa_position(pattern, 'G', 0), g_b = cfa_position(pattern, 'G', 1);
   const auto g1 = g_a[1] == r[1] ? g_a : g_b, g2 = g_a[1] == r[1] ? g_b : g_a;
   const auto add = [&](const char* ch, const char* band, std::array<std::size_t, 2> p) {
-    out.push_back({.channel = ch, .output_band = band, .scale = 2.0,
-                   .offset_u_px = static_cast<double>(p[0]), .offset_v_px = static_cast<double>(p[1])});
+    out.push_back({.channel = ch,
+                   .output_band = band,
+                   .scale = 2.0,
+                   .offset_u_px = static_cast<double>(p[0]),
+                   .offset_v_px = static_cast<double>(p[1])});
   };
   add("R", "R", r);
   add("G1", "G", g1);
@@ -107,17 +112,21 @@ image::RadianceImage resample_hemisphere(const UnwarpMap& map, const image::Radi
   const auto start = std::chrono::steady_clock::now();
   img.check_layout();
   if (sampling.empty())
-    throw Error({.file = name, .field = "bands", .expected = "at least one band"}, "nothing to unwarp");
+    throw Error({.file = name, .field = "bands", .expected = "at least one band"},
+                "nothing to unwarp");
   const std::size_t w = img.width(), h = img.height();
   // The image must cover the map's frame.
   const double scale = sampling.front().scale;
   if (std::lround(scale * static_cast<double>(w)) != map.frame_width_px ||
       std::lround(scale * static_cast<double>(h)) != map.frame_height_px)
-    throw Error({.file = name, .field = "size",
-                 .expected = "the mirror calibration's frame " + std::to_string(map.frame_width_px) + " x " +
-                             std::to_string(map.frame_height_px) + " (at " + std::to_string(scale) + " px per pixel)",
-                 .got = std::to_string(w) + " x " + std::to_string(h)},
-                "image does not match the mirror calibration");
+    throw Error(
+        {.file = name,
+         .field = "size",
+         .expected = "the mirror calibration's frame " + std::to_string(map.frame_width_px) +
+                     " x " + std::to_string(map.frame_height_px) + " (at " + std::to_string(scale) +
+                     " px per pixel)",
+         .got = std::to_string(w) + " x " + std::to_string(h)},
+        "image does not match the mirror calibration");
 
   // Output bands in the order they first appear, with the first channel's band information.
   std::vector<image::BandInfo> bands;
@@ -146,7 +155,8 @@ image::RadianceImage resample_hemisphere(const UnwarpMap& map, const image::Radi
       for (std::size_t i = 0; i < w * h; ++i)
         c.flags[i] |= static_cast<std::uint8_t>((img.saturated_mask()[i] ? kSaturated : 0) |
                                                 (img.invalid_mask()[i] ? kInvalid : 0));
-    auto it = std::find_if(bands.begin(), bands.end(), [&](const auto& b) { return b.name == s.output_band; });
+    auto it = std::find_if(bands.begin(), bands.end(),
+                           [&](const auto& b) { return b.name == s.output_band; });
     if (it == bands.end()) {
       image::BandInfo info = img.band(s.channel);
       info.name = s.output_band;
@@ -173,15 +183,15 @@ image::RadianceImage resample_hemisphere(const UnwarpMap& map, const image::Radi
   auto& invalid = out.invalid_mask();
   const std::size_t cols = map.grid.width(), ns = map.samples_per_pixel();
   if (!(reflectance.size() == 1 || reflectance.size() == bands.size()))
-    throw Error({.field = "--mirror-reflectance",
+    throw Error({.field = "mirror_reflectance",
                  .expected = "one value or one per band (" + std::to_string(bands.size()) + ")",
                  .got = std::to_string(reflectance.size()) + " values"},
                 "mirror reflectances do not match the bands");
   const auto reflectance_of = [&](std::size_t k) -> const MirrorReflectance& {
     return reflectance.size() == 1 ? reflectance.front() : reflectance[k];
   };
-  std::vector<std::size_t> measured_rows(map.grid.height(), 0), saturated_rows(map.grid.height(), 0),
-      invalid_rows(map.grid.height(), 0);
+  std::vector<std::size_t> measured_rows(map.grid.height(), 0),
+      saturated_rows(map.grid.height(), 0), invalid_rows(map.grid.height(), 0);
 
   parallel_rows(map.grid.height(), threads, [&](std::size_t y) {
     std::vector<double> sum(bands.size()), sum_sigma(bands.size());
@@ -196,7 +206,8 @@ image::RadianceImage resample_hemisphere(const UnwarpMap& map, const image::Radi
         double s = 0, ss = 0;
         for (std::size_t k = 0; k < ns; ++k) {
           Taps t;
-          if (!taps_at(map.sample_u_px[p * ns + k], map.sample_v_px[p * ns + k], c.sampling, w, h, t)) {
+          if (!taps_at(map.sample_u_px[p * ns + k], map.sample_v_px[p * ns + k], c.sampling, w, h,
+                       t)) {
             flags |= kInvalid;
             continue;
           }

@@ -108,13 +108,28 @@ Direction3 direction_of(double azimuth_rad, double sin_elevation) {
 
 const char* to_string(MapCategory c) {
   switch (c) {
-    case MapCategory::measured: return "measured";
-    case MapCategory::blind_spot: return "blind_spot";
-    case MapCategory::mount: return "mount";
-    case MapCategory::beyond_rim: return "beyond_rim";
-    case MapCategory::outside_frame: return "outside_frame";
+    case MapCategory::measured:
+      return "measured";
+    case MapCategory::blind_spot:
+      return "blind_spot";
+    case MapCategory::mount:
+      return "mount";
+    case MapCategory::beyond_rim:
+      return "beyond_rim";
+    case MapCategory::outside_frame:
+      return "outside_frame";
   }
   return "outside_frame";
+}
+
+double rim_zenith_deg(double rim_radius_mm, double focal_parameter_mm) {
+  if (!(rim_radius_mm > 0) || !(focal_parameter_mm > 0) || !std::isfinite(rim_radius_mm) ||
+      !std::isfinite(focal_parameter_mm))
+    throw Error({.field = "rim_radius_mm, focal_parameter_mm",
+                 .expected = "finite lengths > 0",
+                 .got = std::to_string(rim_radius_mm) + ", " + std::to_string(focal_parameter_mm)},
+                "bad mirror geometry");
+  return 2.0 * std::atan(rim_radius_mm / focal_parameter_mm) * kDegreesPerRadian;
 }
 
 void validate(const UnwarpMapOptions& o, int frame_width_px, int frame_height_px) {
@@ -122,40 +137,47 @@ void validate(const UnwarpMapOptions& o, int frame_width_px, int frame_height_px
     throw bad_option("frame size", "at least 8 x 8 pixels",
                      std::to_string(frame_width_px) + " x " + std::to_string(frame_height_px));
   if (o.height < 2 || o.height > 16384)
-    throw bad_option("--height", "2 to 16384 rows", std::to_string(o.height));
+    throw bad_option("height", "2 to 16384 rows", std::to_string(o.height));
   if (o.supersample < 1 || o.supersample > 8)
-    throw bad_option("--supersample", "1 to 8 samples per axis", std::to_string(o.supersample));
+    throw bad_option("supersample", "1 to 8 samples per axis", std::to_string(o.supersample));
   const auto angle = [](const char* f, double v) {
     if (!(v > 0.0 && v < 180.0))
       throw bad_option(f, "an angle in (0, 180) degrees", std::to_string(v));
   };
-  angle("--rim-deg", o.rim_zenith_deg);
-  angle("--blind-spot-deg", o.blind_spot_deg);
+  angle("rim_zenith_deg", o.rim_zenith_deg);
+  angle("blind_spot_deg", o.blind_spot_deg);
   if (!(o.rim_margin_deg >= 0.0 && o.rim_margin_deg < o.rim_zenith_deg))
-    throw bad_option("--rim-margin-deg", "0 <= margin < rim angle", std::to_string(o.rim_margin_deg));
+    throw bad_option("rim_margin_deg", "0 <= margin < rim angle", std::to_string(o.rim_margin_deg));
   if (!(o.blind_spot_deg < o.rim_zenith_deg - o.rim_margin_deg))
-    throw bad_option("--blind-spot-deg", "smaller than the rim angle less its margin",
+    throw bad_option("blind_spot_deg", "smaller than the rim angle less its margin",
                      std::to_string(o.blind_spot_deg));
-  if (!(o.frame_margin_px >= 0.0 && o.frame_margin_px < 0.25 * std::min(frame_width_px, frame_height_px)))
-    throw bad_option("frame margin", "0 <= margin < a quarter of the frame", std::to_string(o.frame_margin_px));
+  if (!(o.frame_margin_px >= 0.0 &&
+        o.frame_margin_px < 0.25 * std::min(frame_width_px, frame_height_px)))
+    throw bad_option("frame margin", "0 <= margin < a quarter of the frame",
+                     std::to_string(o.frame_margin_px));
   for (const MountWedge& m : o.mounts)
     if (!(std::isfinite(m.azimuth_deg) && m.half_width_deg > 0.0 && m.half_width_deg < 90.0))
-      throw bad_option("--mount", "AZIMUTH,HALF_WIDTH in degrees, half-width in (0, 90)",
+      throw bad_option("mounts", "AZIMUTH,HALF_WIDTH in degrees, half-width in (0, 90)",
                        std::to_string(m.azimuth_deg) + "," + std::to_string(m.half_width_deg));
-  const auto frame_pixels = static_cast<std::size_t>(frame_width_px) * static_cast<std::size_t>(frame_height_px);
+  const auto frame_pixels =
+      static_cast<std::size_t>(frame_width_px) * static_cast<std::size_t>(frame_height_px);
   if (!o.frame_mask.empty() && o.frame_mask.size() != frame_pixels)
-    throw bad_option("--mask", "a mask of the frame's size (" + std::to_string(frame_width_px) + " x " +
-                                   std::to_string(frame_height_px) + ")",
+    throw bad_option("frame_mask",
+                     "a mask of the frame's size (" + std::to_string(frame_width_px) + " x " +
+                         std::to_string(frame_height_px) + ")",
                      std::to_string(o.frame_mask.size()) + " pixels");
 }
 
 std::vector<std::uint8_t> read_frame_mask(const std::string& file, int w, int h) {
   const cv::Mat m = cv::imread(file, cv::IMREAD_GRAYSCALE);
   if (m.empty())
-    throw Error({.file = file, .field = "--mask", .expected = "a readable 8-bit image (PNG)"}, "cannot read the mask");
+    throw Error({.file = file, .field = "frame_mask", .expected = "a readable 8-bit image (PNG)"},
+                "cannot read the mask");
   if (m.cols != w || m.rows != h || !m.isContinuous())
-    throw Error({.file = file, .field = "--mask",
-                 .expected = std::to_string(w) + " x " + std::to_string(h) + " (the mirror calibration's frame)",
+    throw Error({.file = file,
+                 .field = "frame_mask",
+                 .expected = std::to_string(w) + " x " + std::to_string(h) +
+                             " (the mirror calibration's frame)",
                  .got = std::to_string(m.cols) + " x " + std::to_string(m.rows)},
                 "mask of the wrong size");
   std::vector<std::uint8_t> out(m.datastart, m.dataend);
@@ -232,7 +254,8 @@ UnwarpMap build_unwarp_map(const calib::mirror::UnifiedIntrinsics& intrinsics,
       const double s_bottom = std::sin(map.grid.elevation_bottom_rad(y));
       for (std::size_t x = 0; x < cols; ++x) {
         const std::size_t p = y * cols + x;
-        const double az0 = 2.0 * std::numbers::pi * static_cast<double>(x) / static_cast<double>(cols);
+        const double az0 =
+            2.0 * std::numbers::pi * static_cast<double>(x) / static_cast<double>(cols);
         const double daz = 2.0 * std::numbers::pi / static_cast<double>(cols);
         MapCategory worst = MapCategory::measured;
         bool all = true;
@@ -257,8 +280,9 @@ UnwarpMap build_unwarp_map(const calib::mirror::UnifiedIntrinsics& intrinsics,
         map.incidence_rad[p] = static_cast<float>(0.5 * std::acos(std::clamp(d.z, -1.0, 1.0)));
         if (all && n == 1 && x > 0 &&
             map.category[p - 1] == static_cast<std::uint8_t>(MapCategory::measured))
-          spacing[y] = std::fmax(spacing[y], std::hypot(map.sample_u_px[p] - map.sample_u_px[p - 1],
-                                                        map.sample_v_px[p] - map.sample_v_px[p - 1]));
+          spacing[y] =
+              std::fmax(spacing[y], std::hypot(map.sample_u_px[p] - map.sample_u_px[p - 1],
+                                               map.sample_v_px[p] - map.sample_v_px[p - 1]));
         if (all && n > 1) {
           // Spacing between neighbouring samples, in frame pixels.
           const float* u = &map.sample_u_px[p * ns];
@@ -267,7 +291,8 @@ UnwarpMap build_unwarp_map(const calib::mirror::UnifiedIntrinsics& intrinsics,
             for (int i = 0; i + 1 < n; ++i) {
               const auto a = static_cast<std::size_t>(j * n + i);
               spacing[y] = std::fmax(spacing[y], std::hypot(u[a + 1] - u[a], v[a + 1] - v[a]));
-              const auto b = static_cast<std::size_t>(i * n + j), c = b + static_cast<std::size_t>(n);
+              const auto b = static_cast<std::size_t>(i * n + j),
+                         c = b + static_cast<std::size_t>(n);
               spacing[y] = std::fmax(spacing[y], std::hypot(u[c] - u[b], v[c] - v[b]));
             }
         }

@@ -12,7 +12,8 @@
 namespace rv::unwarp {
 namespace {
 
-constexpr char kMagic[16] = {'R', 'V', 'U', 'N', 'W', 'A', 'R', 'P', 'M', 'A', 'P', '1', 0, 0, 0, 0};
+constexpr char kMagic[16] = {'R', 'V', 'U', 'N', 'W', 'A', 'R', 'P',
+                             'M', 'A', 'P', '1', 0,   0,   0,   0};
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -22,7 +23,6 @@ template <class T>
 void put_array(std::string& out, const std::vector<T>& v) {
   out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
-
 
 }  // namespace
 
@@ -34,31 +34,37 @@ std::filesystem::path default_unwarp_map_cache_dir() {
   return std::filesystem::temp_directory_path() / "renderview-unwarp";
 }
 
-std::filesystem::path unwarp_map_cache_path(const std::filesystem::path& dir, const std::string& key) {
+std::filesystem::path unwarp_map_cache_path(const std::filesystem::path& dir,
+                                            const std::string& key) {
   return dir / (key + ".rvmap");
 }
 
-std::optional<UnwarpMap> read_cached_unwarp_map(const std::filesystem::path& dir, const std::string& key) {
+std::optional<UnwarpMap> read_cached_unwarp_map(const std::filesystem::path& dir,
+                                                const std::string& key) {
   const auto path = unwarp_map_cache_path(dir, key);
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
   if (ec || !in)
     return std::nullopt;
-  const auto get = [&](auto& v) { return static_cast<bool>(in.read(reinterpret_cast<char*>(&v), sizeof(v))); };
+  const auto get = [&](auto& v) {
+    return static_cast<bool>(in.read(reinterpret_cast<char*>(&v), sizeof(v)));
+  };
   const auto get_array = [&](auto& v, std::size_t n) {
     v.resize(n);
-    return static_cast<bool>(in.read(reinterpret_cast<char*>(v.data()),
-                                     static_cast<std::streamsize>(n * sizeof(v[0]))));
+    return static_cast<bool>(
+        in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(v[0]))));
   };
   char magic[16];
   char stored_key[64];
   std::uint64_t height = 0, n = 0, fw = 0, fh = 0;
   double spacing = 0;
   if (!get(magic) || std::memcmp(magic, kMagic, 16) != 0 || !get(stored_key) ||
-      std::string(stored_key, 64) != key || !get(height) || !get(n) || !get(fw) || !get(fh) || !get(spacing))
+      std::string(stored_key, 64) != key || !get(height) || !get(n) || !get(fw) || !get(fh) ||
+      !get(spacing))
     return std::nullopt;
-  if (height < 2 || height > 16384 || n < 1 || n > 8 || fw < 8 || fh < 8 || fw > 1u << 20 || fh > 1u << 20)
+  if (height < 2 || height > 16384 || n < 1 || n > 8 || fw < 8 || fh < 8 || fw > 1u << 20 ||
+      fh > 1u << 20)
     return std::nullopt;
   UnwarpMap map;
   map.grid = sphere::LatLongGrid::with_height(height);
@@ -85,8 +91,9 @@ void write_cached_unwarp_map(const std::filesystem::path& dir, const UnwarpMap& 
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec)
-    throw Error({.file = dir.string(), .field = "--map-cache", .expected = "a folder that can be created"},
-                "cannot create the map cache: " + ec.message());
+    throw Error(
+        {.file = dir.string(), .field = "map_cache", .expected = "a folder that can be created"},
+        "cannot create the map cache: " + ec.message());
   std::string out;
   out.reserve(128 + map.category.size() * 5 + map.sample_u_px.size() * 8);
   out.append(kMagic, 16);

@@ -18,11 +18,11 @@ TEST_CASE("fields are quoted exactly when RFC 4180 requires it") {
       {"plain", "plain"},
       {"", ""},
       {"0.125", "0.125"},
-      {" leading space", " leading space"},      // spaces are data (section 2, rule 4)
-      {"a,b", "\"a,b\""},                          // rule 6
-      {"say \"hi\"", "\"say \"\"hi\"\"\""},        // rule 7
+      {" leading space", " leading space"},  // spaces are data (section 2, rule 4)
+      {"a,b", "\"a,b\""},                    // rule 6
+      {"say \"hi\"", "\"say \"\"hi\"\"\""},  // rule 7
       {"\"", "\"\"\"\""},
-      {"two\r\nlines", "\"two\r\nlines\""},        // rule 6
+      {"two\r\nlines", "\"two\r\nlines\""},  // rule 6
       {"lf\nonly", "\"lf\nonly\""},
       {"cr\ronly", "\"cr\ronly\""},
       {"[\"camo_green\",\"camo_brown\"]", "\"[\"\"camo_green\"\",\"\"camo_brown\"\"]\""},

@@ -37,7 +37,8 @@ TEST_CASE("the issue's example expands to 12 items, first axis slowest") {
 
   CHECK(items[0].id == "0001");
   CHECK(items[11].id == "0012");
-  CHECK(items[9].folder == "0010_1km_woodland");  // k = 9 = 2·4 + 0·2 + 1: 1000 m, woodland, bundle-b
+  CHECK(items[9].folder ==
+        "0010_1km_woodland");  // k = 9 = 2·4 + 0·2 + 1: 1000 m, woodland, bundle-b
   CHECK(items[9].settings[2].name == "../bundle-b");  // unnamed axis: the value's text
   CHECK_FALSE(items[9].settings[2].named);
   CHECK(items[9].settings[0].key == "composite.range_m");
@@ -121,7 +122,7 @@ values = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 
           69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90,
           91, 92, 93, 94, 95, 96, 97, 98, 99, 100]
 )",
-                            "x = 1\n");  // a tiny base scene: 9999 copies of it stay cheap
+                           "x = 1\n");  // a tiny base scene: 9999 copies of it stay cheap
   const std::vector<BatchItem> items = expand(read_batch_file(folder.batch_file));
   REQUIRE(items.size() == 9999);
   CHECK(items.front().id == "0001");

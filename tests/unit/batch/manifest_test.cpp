@@ -71,17 +71,18 @@ TEST_CASE("manifest.json and manifest.csv round-trip every item, failed and pend
   CHECK(json["batch"]["name"] == "camouflage-study-1");
   CHECK(json["batch"]["scene"] == batch.scene_file.string());
   CHECK(json["axes"].size() == 3);
-  CHECK(json["axes"][1]["values"][1] ==
-        nlohmann::json({"camo_brown", "camo_brown", "camo_black"}));
+  CHECK(json["axes"][1]["values"][1] == nlohmann::json({"camo_brown", "camo_brown", "camo_black"}));
   CHECK(json["axes"][2]["names"].is_null());
-  CHECK(json["counts"] == nlohmann::json({{"total", 12}, {"ok", 10}, {"failed", 1}, {"pending", 1}}));
+  CHECK(json["counts"] ==
+        nlohmann::json({{"total", 12}, {"ok", 10}, {"failed", 1}, {"pending", 1}}));
   REQUIRE(json["items"].size() == 12);
   const nlohmann::json& item5 = json["items"][4];
   CHECK(item5["id"] == "0005");
   CHECK(item5["folder"] == "0005_500m_woodland");
-  CHECK(item5["settings"][0] ==
-        nlohmann::json({{"key", "composite.range_m"}, {"label", "range_m"}, {"value", 500},
-                        {"name", "500m"}}));
+  CHECK(
+      item5["settings"][0] ==
+      nlohmann::json(
+          {{"key", "composite.range_m"}, {"label", "range_m"}, {"value", 500}, {"name", "500m"}}));
   CHECK(item5["settings"][2]["name"].is_null());
   // 0.12 + 4/100 computed once and written with shortest round-trip digits: equal exactly.
   CHECK(item5["numbers"]["contrast"]["R"].get<double>() == 0.12 + 4.0 / 100);
@@ -143,14 +144,17 @@ TEST_CASE("results the manifest cannot hold faithfully are refused, and nothing 
   const std::vector<Case> cases = {
       {"NaN", [](ItemResult& r) { r.numbers["contrast"]["R"] = std::nan(""); },
        "field 'item 0003 numbers.contrast.R': non-finite number"},
-      {"infinity", [](ItemResult& r) { r.numbers["p"] = {1.0, std::numeric_limits<double>::infinity()}; },
+      {"infinity",
+       [](ItemResult& r) {
+         r.numbers["p"] = {1.0, std::numeric_limits<double>::infinity()};
+       },
        "field 'item 0003 numbers.p.1': non-finite number"},
       {"string number", [](ItemResult& r) { r.numbers["note"] = "high"; },
        "field 'item 0003 numbers.note': not a number"},
       {"null number", [](ItemResult& r) { r.numbers["x"] = nullptr; }, "not a number"},
       {"numbers not an object", [](ItemResult& r) { r.numbers = 3; }, "numbers are not an object"},
-      {"names collide flattened",
-       [](ItemResult& r) { r.numbers["contrast.R"] = 1; }, "two numbers with one dotted name"},
+      {"names collide flattened", [](ItemResult& r) { r.numbers["contrast.R"] = 1; },
+       "two numbers with one dotted name"},
       {"failed without message", [](ItemResult& r) { r.status = ItemStatus::failed; },
        "a failed item without a message"},
       {"absolute output", [](ItemResult& r) { r.outputs["composite_png"] = "/tmp/x.png"; },

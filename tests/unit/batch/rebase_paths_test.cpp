@@ -19,7 +19,8 @@ coatings = "/data/coatings.toml"
 mesh = "models/t72.obj"
 [vehicle.camouflage]
 map = "builtin"
-)", std::string_view("scene.toml"));
+)",
+                                  std::string_view("scene.toml"));
   rebase_relative_paths(scene,
                         {"bundle", "coatings", "vehicle.mesh", "vehicle.camouflage.map",
                          "vehicle.temperature_file", "bands.lwir.sky_map"},
@@ -27,7 +28,7 @@ map = "builtin"
   // /data/study/scenes/../bundle = /data/study/bundle, seen from /data/study/out/0001_250m
   CHECK(scene["bundle"].value<std::string>() == "../../bundle");
   CHECK(scene["vehicle"]["mesh"].value<std::string>() == "../../scenes/models/t72.obj");
-  CHECK(scene["coatings"].value<std::string>() == "/data/coatings.toml");  // absolute: kept
+  CHECK(scene["coatings"].value<std::string>() == "/data/coatings.toml");          // absolute: kept
   CHECK(scene["vehicle"]["camouflage"]["map"].value<std::string>() == "builtin");  // kept
   CHECK_FALSE(scene.contains("bands"));  // absent keys are not created
 

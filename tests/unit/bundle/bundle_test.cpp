@@ -28,10 +28,12 @@ void write(const fs::path& p, const std::string& text) {
 
 // A minimal valid bundle: bundle.json with the fields the reader needs and a sphere map.
 nlohmann::json minimal_bundle(const fs::path& dir) {
-  rv::image::RadianceImage map = rv::sphere::make_sphere_map(rv::sphere::LatLongGrid::with_height(8),
-                                                             {{.name = "R"}, {.name = "G"}, {.name = "B"}});
+  rv::image::RadianceImage map = rv::sphere::make_sphere_map(
+      rv::sphere::LatLongGrid::with_height(8), {{.name = "R"}, {.name = "G"}, {.name = "B"}});
   rv::image::write_exr(dir / "sky.exr", map);
-  nlohmann::json band{{"name", "R"}, {"spectral_response", {{"wavelength_nm", {400, 700}}, {"response", {0.1, 0.9}}}}};
+  nlohmann::json band{
+      {"name", "R"},
+      {"spectral_response", {{"wavelength_nm", {400, 700}}, {"response", {0.1, 0.9}}}}};
   nlohmann::json bands = nlohmann::json::array({band, band, band});
   bands[1]["name"] = "G";
   bands[2]["name"] = "B";
@@ -79,7 +81,8 @@ TEST_CASE("the calibration set is strict: files must exist, keys must be known")
   for (const char* f : {"r.json", "m.json", "o.json"})
     write(dir.path() / f, "{}");
   write(dir.path() / "calibration.toml",
-        "[up]\nradiometric = \"r.json\"\nmirror = \"m.json\"\norientation = \"o.json\"\nmounts = [\"89,8\"]\n"
+        "[up]\nradiometric = \"r.json\"\nmirror = \"m.json\"\norientation = \"o.json\"\nmounts = "
+        "[\"89,8\"]\n"
         "[down]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
   const CalibrationSet s = load_calibration_set(dir.path() / "calibration.toml");
   CHECK(s.up.orientation.has_value());
@@ -89,17 +92,24 @@ TEST_CASE("the calibration set is strict: files must exist, keys must be known")
   CHECK_FALSE(s.down.orientation.has_value());
   CHECK_FALSE(s.range_radiometric.has_value());
 
-  write(dir.path() / "unknown.toml", "[up]\nradiometric = \"r.json\"\nmirror = \"m.json\"\ncolour = 1\n"
-                                     "[down]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
-  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "unknown.toml"), doctest::Contains("colour"), rv::Error);
-  write(dir.path() / "missing.toml", "[up]\nradiometric = \"nope.json\"\nmirror = \"m.json\"\n"
-                                     "[down]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
-  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "missing.toml"), doctest::Contains("nope.json"), rv::Error);
-  write(dir.path() / "strut.toml", "[up]\nradiometric = \"r.json\"\nmirror = \"m.json\"\nmounts = [\"89\"]\n"
-                                   "[down]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
-  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "strut.toml"), doctest::Contains("mounts"), rv::Error);
+  write(dir.path() / "unknown.toml",
+        "[up]\nradiometric = \"r.json\"\nmirror = \"m.json\"\ncolour = 1\n"
+        "[down]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
+  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "unknown.toml"),
+                       doctest::Contains("colour"), rv::Error);
+  write(dir.path() / "missing.toml",
+        "[up]\nradiometric = \"nope.json\"\nmirror = \"m.json\"\n"
+        "[down]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
+  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "missing.toml"),
+                       doctest::Contains("nope.json"), rv::Error);
+  write(dir.path() / "strut.toml",
+        "[up]\nradiometric = \"r.json\"\nmirror = \"m.json\"\nmounts = [\"89\"]\n"
+        "[down]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
+  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "strut.toml"), doctest::Contains("mounts"),
+                       rv::Error);
   write(dir.path() / "no-down.toml", "[up]\nradiometric = \"r.json\"\nmirror = \"m.json\"\n");
-  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "no-down.toml"), doctest::Contains("down"), rv::Error);
+  CHECK_THROWS_WITH_AS(load_calibration_set(dir.path() / "no-down.toml"), doctest::Contains("down"),
+                       rv::Error);
 }
 
 TEST_CASE("a bundle reads back, and a damaged one is named by file and field") {
@@ -121,10 +131,14 @@ TEST_CASE("a bundle reads back, and a damaged one is named by file and field") {
   damaged([](nlohmann::json& j) { j["version"] = 2; }, "version");
   damaged([](nlohmann::json& j) { j["place"].erase("latitude_deg"); }, "place.latitude_deg");
   damaged([](nlohmann::json& j) { j["sun"]["zenith_deg"] = "high"; }, "sun.zenith_deg");
-  damaged([](nlohmann::json& j) { j["bands"][0]["spectral_response"]["response"] = {1.0}; }, "bands[0].spectral_response");
+  damaged([](nlohmann::json& j) { j["bands"][0]["spectral_response"]["response"] = {1.0}; },
+          "bands[0].spectral_response");
   damaged([](nlohmann::json& j) { j["bands"].erase(2); }, "bands");
-  damaged([](nlohmann::json& j) { j["files"]["at_range"] = {{"image", "at-range.exr"}, {"camera", "c.json"}}; },
-          "at-range.exr");
+  damaged(
+      [](nlohmann::json& j) {
+        j["files"]["at_range"] = {{"image", "at-range.exr"}, {"camera", "c.json"}};
+      },
+      "at-range.exr");
   write(dir.path() / "bundle.json", good.dump().substr(0, 40));
   CHECK_THROWS_WITH_AS(read_bundle(dir.path()), doctest::Contains("bundle.json"), rv::Error);
 
@@ -137,7 +151,8 @@ TEST_CASE("a bundle reads back, and a damaged one is named by file and field") {
   nlohmann::json renamed = good;
   renamed["bands"][2]["name"] = "NIR";
   write(dir.path() / "bundle.json", renamed.dump());
-  CHECK_THROWS_WITH_AS(read_bundle(dir.path(), nullptr, SkyCheck::header), doctest::Contains("sky.exr"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_bundle(dir.path(), nullptr, SkyCheck::header),
+                       doctest::Contains("sky.exr"), rv::Error);
   rv::image::RadianceImage map;
   CHECK_THROWS_AS(read_bundle(dir.path(), &map, SkyCheck::header), rv::Error);
 }
@@ -151,11 +166,13 @@ TEST_CASE("the sun fit profile separates measured and modelled rings and draws t
   for (std::size_t y = 0; y < grid.height(); ++y)
     for (std::size_t x = 0; x < grid.width(); ++x) {
       const auto d = grid.direction(x, y);
-      const double chi = std::acos(std::fmin(1.0, d[0] * sun.x + d[1] * sun.y + d[2] * sun.z)) * 180 / M_PI;
+      const double chi =
+          std::acos(std::fmin(1.0, d[0] * sun.x + d[1] * sun.y + d[2] * sun.z)) * 180 / M_PI;
       const std::size_t i = y * grid.width() + x;
       const bool model = chi < 1.0;
       map.plane(0)[i] = model ? 100.0F : 1.0F;
-      rv::sphere::set_pixel(map, i, model ? rv::sphere::Provenance::sun_model : rv::sphere::Provenance::measured);
+      rv::sphere::set_pixel(
+          map, i, model ? rv::sphere::Provenance::sun_model : rv::sphere::Provenance::measured);
     }
   const nlohmann::json aureole{{"bands", {{"R", {{"amplitude_at_1deg", 2.0}, {"exponent", 1.0}}}}}};
   const nlohmann::json p = sun_profile(map, sun, aureole);

@@ -21,7 +21,8 @@ namespace {
 constexpr std::int64_t kMono = 5'000'000'000;
 constexpr std::int64_t kUtc = 1781000000'000000000LL;  // 2026-06-09T10:13:20Z
 
-fw::CaptureId add_capture(fw::Session& s, std::int64_t mono, fw::UtcSource source, bool with_sensors) {
+fw::CaptureId add_capture(fw::Session& s, std::int64_t mono, fw::UtcSource source,
+                          bool with_sensors) {
   const fw::CaptureTime time{.monotonic_ns = mono, .utc_ns = kUtc + mono, .utc_source = source};
   const auto id = s.begin_capture({.requested = time});
   for (const char* cam : {"sky", "ground", "range"})
@@ -69,10 +70,11 @@ TEST_CASE("the capture's time, place, weather and images come from the session, 
   REQUIRE(c.met.is_object());
   CHECK(c.met["pressure_pa"].get<double>() == doctest::Approx(99'000.0));
   CHECK_FALSE(c.met.contains("relative_humidity_percent"));  // absent stays absent
-  CHECK(c.images_by_role.size() == 2);                        // the range camera did not fire
+  CHECK(c.images_by_role.size() == 2);                       // the range camera did not fire
   CHECK(c.images_by_role.at("up").filename() == "sky-DSC_1.NEF");
   CHECK(c.images_by_role.at("down").filename() == "ground-DSC_2.NEF");
-  CHECK_THROWS_WITH_AS(read_capture_context(dir, 7), doctest::Contains("no such capture"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_capture_context(dir, 7), doctest::Contains("no such capture"),
+                       rv::Error);
 }
 
 TEST_CASE("a capture without a position, without sensors or incomplete is refused, naming why") {
@@ -81,8 +83,8 @@ TEST_CASE("a capture without a position, without sensors or incomplete is refuse
   {
     fw::Session s = fw::Session::create(tmp.path(), RV_TEST_RIG, "night");
     dir = s.directory();
-    add_capture(s, kMono, fw::UtcSource::gnss, true);        // 1: no GNSS fix in the session
-    add_capture(s, 2 * kMono, fw::UtcSource::gnss, false);   // 2: no capture_sensors row
+    add_capture(s, kMono, fw::UtcSource::gnss, true);       // 1: no GNSS fix in the session
+    add_capture(s, 2 * kMono, fw::UtcSource::gnss, false);  // 2: no capture_sensors row
     const auto id = s.begin_capture({.requested = {.monotonic_ns = 3 * kMono, .utc_ns = kUtc}});
     s.mark_incomplete(id, "test: the range camera never answered");  // 3
   }
@@ -94,9 +96,10 @@ TEST_CASE("a capture without a position, without sensors or incomplete is refuse
   CHECK_THROWS_WITH_AS(build_bundle(c, none, RV_TEST_RIG, tmp.path() / "bundle", {}),
                        doctest::Contains("capture without a position"), rv::Error);
   CHECK_FALSE(fs::exists(tmp.path() / "bundle"));
-  CHECK_THROWS_WITH_AS(read_capture_context(dir, 2), doctest::Contains("capture without its time and sensors"),
+  CHECK_THROWS_WITH_AS(read_capture_context(dir, 2),
+                       doctest::Contains("capture without its time and sensors"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_capture_context(dir, 3), doctest::Contains("is not complete"),
                        rv::Error);
-  CHECK_THROWS_WITH_AS(read_capture_context(dir, 3), doctest::Contains("is not complete"), rv::Error);
   fs::create_directories(tmp.path() / "exists");
   CHECK_THROWS_WITH_AS(build_bundle(c, none, RV_TEST_RIG, tmp.path() / "exists", {}),
                        doctest::Contains("will not overwrite"), rv::Error);

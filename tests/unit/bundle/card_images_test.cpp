@@ -18,7 +18,9 @@ using nlohmann::json;
 
 namespace {
 
-void write(const fs::path& path, const json& j) { std::ofstream(path) << j.dump(2); }
+void write(const fs::path& path, const json& j) {
+  std::ofstream(path) << j.dump(2);
+}
 
 }  // namespace
 
@@ -35,13 +37,15 @@ TEST_CASE("bundle --ingest: a card image fills the role the capture lacks, check
   c.rig_file = RV_TEST_RIG;
   c.images_by_role["up"] = session / "captures/2/sky-DSC_1.NEF";
   c.images_by_role["down"] = session / "captures/2/ground-DSC_2.NEF";
-  const json match{{"capture_id", 2}, {"camera", "range"}, {"file", (card / "DSC_0042.NEF").string()}};
-  json report{{"schema", "rv.ingest/1"},
-              {"session", session.string()},
-              {"on_card",
-               json::array({match,
-                            {{"capture_id", 1}, {"camera", "range"}, {"file", "/elsewhere/DSC_0041.NEF"}},
-                            {{"capture_id", 2}, {"camera", "sky"}, {"file", "/elsewhere/DSC_9.NEF"}}})}};
+  const json match{
+      {"capture_id", 2}, {"camera", "range"}, {"file", (card / "DSC_0042.NEF").string()}};
+  json report{
+      {"schema", "rv.ingest/1"},
+      {"session", session.string()},
+      {"on_card",
+       json::array({match,
+                    {{"capture_id", 1}, {"camera", "range"}, {"file", "/elsewhere/DSC_0041.NEF"}},
+                    {{"capture_id", 2}, {"camera", "sky"}, {"file", "/elsewhere/DSC_9.NEF"}}})}};
   const fs::path file = tmp.path() / "ingest.json";
   write(file, report);
 
@@ -61,12 +65,14 @@ TEST_CASE("bundle --ingest: a card image fills the role the capture lacks, check
   SUBCASE("a card that is not mounted: the file is named") {
     report["on_card"][0]["file"] = (tmp.path() / "unmounted/DSC_0042.NEF").string();
     write(file, report);
-    CHECK_THROWS_WITH_AS(add_card_images(c, file), doctest::Contains("unmounted/DSC_0042.NEF"), rv::Error);
+    CHECK_THROWS_WITH_AS(add_card_images(c, file), doctest::Contains("unmounted/DSC_0042.NEF"),
+                         rv::Error);
   }
   SUBCASE("a camera the rig file lacks") {
     report["on_card"][0]["camera"] = "nope";
     write(file, report);
-    CHECK_THROWS_WITH_AS(add_card_images(c, file), doctest::Contains("on_card[0].camera"), rv::Error);
+    CHECK_THROWS_WITH_AS(add_card_images(c, file), doctest::Contains("on_card[0].camera"),
+                         rv::Error);
   }
   SUBCASE("not an ingest report") {
     write(file, json{{"schema", "rv.bundle/1"}});

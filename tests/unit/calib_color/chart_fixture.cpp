@@ -54,4 +54,6 @@ calib::ChartCorners true_corners(const sim::ChartCapture& c) {
 // LeakSanitizer in every detection case; the stacks end inside libopencv_core without frame
 // pointers). LeakSanitizer reads this hook in ASan builds only; our own allocations are not
 // made through OpenCV and stay checked.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libopencv_core.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libopencv_core.so\n";
+}

@@ -108,8 +108,8 @@ TEST_CASE("detection: no chart gives a message asking for corners") {
   s.corners_px = {{{-900, -900}, {-800, -900}, {-800, -850}, {-900, -850}}};  // outside the frame
   const auto cap = sim::simulate_chart_capture(s);
   const auto ref = calib::predict_checker(test::ohta(), test::at_range_illuminant(), test::d70());
-  CHECK_THROWS_WITH_AS(calib::calibrate_checker(cap.image, ref), doctest::Contains("--corners"),
-                       Error);
+  CHECK_THROWS_WITH_AS(calib::calibrate_checker(cap.image, ref),
+                       doctest::Contains("the corners option"), Error);
 }
 
 TEST_CASE("corner sidecar: read, and bad files named") {

@@ -5,10 +5,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "rv/calib/mirror/chessboard_corners.hpp"
 #include "rv/calib/mirror/mirror_calibration_json.hpp"
+#include "rv/calib/mirror/mirror_orientation.hpp"
 #include "rv/calib/mirror/rim_circle.hpp"
 #include "rv/core/error.hpp"
 
@@ -141,4 +143,23 @@ TEST_CASE("the rim circle of a synthetic mirror image is found to a fraction of 
   CHECK(none.reason == "too few edges in the image");
   CHECK_THROWS_WITH_AS(find_rim_circle(dir / "nope.png"), doctest::Contains("cannot read image"),
                        rv::Error);
+}
+
+TEST_CASE("the orientation to unwarp with: the file's for its role, else the nominal one") {
+  using namespace rv::calib::mirror;
+  const fs::path dir = scratch("orientation");
+  const fs::path down = dir / "down.json";
+  {
+    std::ofstream out(down);
+    out << to_json(nominal_orientation(MirrorRole::down), nullptr).dump();
+  }
+  CHECK(orientation_or_nominal(down, MirrorRole::down).role == MirrorRole::down);
+  CHECK(orientation_or_nominal(down, std::nullopt).role == MirrorRole::down);
+  CHECK_THROWS_WITH_AS(orientation_or_nominal(down, MirrorRole::up),
+                       doctest::Contains("orientation file for the other mirror"), rv::Error);
+  const MirrorOrientation nominal = orientation_or_nominal(std::nullopt, MirrorRole::up);
+  CHECK(nominal.role == MirrorRole::up);
+  CHECK(nominal.world_to_camera[2][2] == -1.0);  // the sky camera looks down into its mirror
+  CHECK_THROWS_WITH_AS(orientation_or_nominal(std::nullopt, std::nullopt),
+                       doctest::Contains("field 'orientation'"), rv::Error);
 }

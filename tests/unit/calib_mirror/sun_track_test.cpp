@@ -17,6 +17,7 @@
 
 #include "rv/calib/mirror/exact_mirror_model.hpp"
 #include "rv/calib/mirror/sun_centroid.hpp"
+#include "rv/calib/mirror/sun_day.hpp"
 #include "rv/calib/mirror/sun_track_fit.hpp"
 #include "rv/calib/mirror/unified_fit.hpp"
 #include "rv/core/error.hpp"
@@ -373,6 +374,24 @@ TEST_CASE("sun track end to end: a rendered day of DNG frames through the centro
     }
     obs.push_back({raw.filename().string(), *c.centroid, c.sigma_px, t});
   }
+  // The library's day observation (what `rview calib orient` runs: decoding in a child
+  // process, the size and time checks) finds the same suns at the same centroids.
+  std::vector<fs::path> frames;
+  for (const auto& frame : manifest["frames"])
+    frames.push_back(dir / frame["raw"].get<std::string>());
+  const MirrorCalibrationFile calibration{s.intrinsics, s.sigma, w, h, 0.0};
+  const SunDayObservations day = observe_sun_day(frames, calibration, "stand-in", "-04:00", {});
+  REQUIRE(day.observations.size() == obs.size());
+  CHECK(day.rejected.size() == rejected.size());
+  CHECK(day.detections.size() == frames.size());
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    CHECK(day.observations[i].name == obs[i].name);
+    CHECK(day.observations[i].centroid.u_px == obs[i].centroid.u_px);
+    CHECK(day.observations[i].centroid.v_px == obs[i].centroid.v_px);
+  }
+  const MirrorCalibrationFile wrong_size{s.intrinsics, s.sigma, w + 2, h, 0.0};
+  CHECK_THROWS_WITH_AS(observe_sun_day(frames, wrong_size, "stand-in", "-04:00", {}),
+                       doctest::Contains("frame and mirror calibration differ in size"), rv::Error);
   const SunTrackResult r = fit_sun_track(obs, s.intrinsics, s.sigma, kWarren, {}, rejected);
   const RigAngles want = expected_angles(s, kAttitude);
   MESSAGE(fmt::format(

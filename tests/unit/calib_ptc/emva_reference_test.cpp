@@ -65,11 +65,14 @@ TEST_CASE("the EMVA 1288 reference data set converts and analyses to the referen
 TEST_CASE("malformed descriptor data is an error naming the file") {
   CHECK_THROWS_WITH_AS(parse_emva1288_reference("{'format': {'bits': 12}", "d.txt"),
                        doctest::Contains("d.txt"), rv::Error);
-  CHECK_THROWS_WITH_AS(parse_emva1288_reference("{'format': {'bits': 12, 'width': 4, 'height': 4}}", "d.txt"),
-                       doctest::Contains("temporal"), rv::Error);
+  CHECK_THROWS_WITH_AS(
+      parse_emva1288_reference("{'format': {'bits': 12, 'width': 4, 'height': 4}}", "d.txt"),
+      doctest::Contains("temporal"), rv::Error);
   CHECK_THROWS_WITH_AS(
       parse_emva1288_reference("{'format': {'bits': 12, 'width': 4, 'height': 4}, 'temporal': "
-                               "{'bright': {1.0: {5.0: {'pvar': 1, 'sum': 2}}}, 'dark': {}}}", "d.txt"),
+                               "{'bright': {1.0: {5.0: {'pvar': 1, 'sum': 2}}}, 'dark': {}}}",
+                               "d.txt"),
       doctest::Contains("dark pair"), rv::Error);
-  CHECK_THROWS_WITH_AS(parse_emva1288_reference("{'format': nan}", "d.txt"), doctest::Contains("d.txt"), rv::Error);
+  CHECK_THROWS_WITH_AS(parse_emva1288_reference("{'format': nan}", "d.txt"),
+                       doctest::Contains("d.txt"), rv::Error);
 }

@@ -129,7 +129,8 @@ TEST_CASE("saturation never reached: K with a warning, no saturation capacity, n
 
 TEST_CASE("one exposure time without photon counts: no linearity, no R or η") {
   PtcChannelSeries s = model_series(1, 110);
-  for (PtcPoint& p : s.points) p.photons_per_pixel.reset();
+  for (PtcPoint& p : s.points)
+    p.photons_per_pixel.reset();
   const ChannelPtcResult r = analyse_ptc_channel(s);
   CHECK(r.irradiation_measure.empty());
   CHECK(*r.system_gain_dn_per_e.value == doctest::Approx(kGain));
@@ -141,7 +142,8 @@ TEST_CASE("one exposure time without photon counts: no linearity, no R or η") {
   CHECK(*r.saturation_capacity_e.value == doctest::Approx(kCapacity));
 }
 
-TEST_CASE("exposure-time series at constant irradiance: linearity against time, darks fitted in t") {
+TEST_CASE(
+    "exposure-time series at constant irradiance: linearity against time, darks fitted in t") {
   PtcChannelSeries s{.channel = "r", .points = {}, .floor_pixels = 0};
   for (int k = 1; k <= 110; ++k) {
     // 100 e per ms; the dark signal grows 2 DN/s and its variance 0.5 DN²/s (dark current).
@@ -150,7 +152,8 @@ TEST_CASE("exposure-time series at constant irradiance: linearity against time, 
     p.dark_mean_dn += 2.0 * p.exposure_s;
     p.mean_dn += 2.0 * p.exposure_s;
     p.dark_variance_dn2 += 0.5 * p.exposure_s;
-    if (p.saturated_fraction == 0.0) p.variance_dn2 += 0.5 * p.exposure_s;
+    if (p.saturated_fraction == 0.0)
+      p.variance_dn2 += 0.5 * p.exposure_s;
     s.points.push_back(p);
   }
   const ChannelPtcResult r = analyse_ptc_channel(s);
@@ -178,14 +181,16 @@ TEST_CASE("signals at and below the dark level stay in the K fit but not in the 
 
 TEST_CASE("a quantisation-limited dark variance is floored at 0.24 DN² with a warning") {
   PtcChannelSeries s = model_series(1, 110);
-  for (PtcPoint& p : s.points) p.dark_variance_dn2 = 0.1;
+  for (PtcPoint& p : s.points)
+    p.dark_variance_dn2 = 0.1;
   const ChannelPtcResult r = analyse_ptc_channel(s);
   CHECK(*r.temporal_dark_noise_dn.value == doctest::Approx(std::sqrt(0.24)));
   CHECK_FALSE(r.warnings.empty());
 }
 
 TEST_CASE("an empty series is unidentifiable throughout, invalid numbers are errors") {
-  const ChannelPtcResult empty = analyse_ptc_channel({.channel = "b", .points = {}, .floor_pixels = 0});
+  const ChannelPtcResult empty =
+      analyse_ptc_channel({.channel = "b", .points = {}, .floor_pixels = 0});
   CHECK_FALSE(empty.system_gain_dn_per_e.value);
   CHECK_FALSE(empty.temporal_dark_noise_dn.value);
   PtcChannelSeries s = model_series(1, 10);
@@ -203,17 +208,26 @@ TEST_CASE("DSNU and PRNU from stack statistics") {
   ChannelPtcResult r = analyse_ptc_channel(model_series(1, 110));
   // Dark stack of L = 4: spatial variance 0.5 DN², temporal 0.8 DN² / L = 0.2 DN² →
   // s²_dark = 0.3 DN², DSNU = √0.3 DN / K.
-  const SpatialChannelStats dark{.mean_dn = 64.0, .spatial_variance_dn2 = 0.5,
-                                 .stack_temporal_variance_dn2 = 0.8, .frame_count = 4, .used_pixels = 10000};
+  const SpatialChannelStats dark{.mean_dn = 64.0,
+                                 .spatial_variance_dn2 = 0.5,
+                                 .stack_temporal_variance_dn2 = 0.8,
+                                 .frame_count = 4,
+                                 .used_pixels = 10000};
   // Bright stack: signal 1000 DN, s²_y = 110 − 40 / 4 = 100 DN² → PRNU = √(100 − 0.3) / 1000.
-  const SpatialChannelStats bright{.mean_dn = 1064.0, .spatial_variance_dn2 = 110.0,
-                                   .stack_temporal_variance_dn2 = 40.0, .frame_count = 4, .used_pixels = 10000};
+  const SpatialChannelStats bright{.mean_dn = 1064.0,
+                                   .spatial_variance_dn2 = 110.0,
+                                   .stack_temporal_variance_dn2 = 40.0,
+                                   .frame_count = 4,
+                                   .used_pixels = 10000};
   add_nonuniformity(r, bright, dark);
   CHECK(*r.dsnu_e.value == doctest::Approx(std::sqrt(0.3) / kGain));
   CHECK(*r.prnu_pct.value == doctest::Approx(100.0 * std::sqrt(99.7) / 1000.0));
   // A dark spatial variance below its temporal part: DSNU not resolved, reported absent.
-  const SpatialChannelStats flat{.mean_dn = 64.0, .spatial_variance_dn2 = 0.1,
-                                 .stack_temporal_variance_dn2 = 0.8, .frame_count = 4, .used_pixels = 10000};
+  const SpatialChannelStats flat{.mean_dn = 64.0,
+                                 .spatial_variance_dn2 = 0.1,
+                                 .stack_temporal_variance_dn2 = 0.8,
+                                 .frame_count = 4,
+                                 .used_pixels = 10000};
   add_nonuniformity(r, bright, flat);
   CHECK_FALSE(r.dsnu_e.value);
   CHECK(r.dsnu_e.note.find("not resolved") != std::string::npos);

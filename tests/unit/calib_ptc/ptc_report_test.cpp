@@ -56,12 +56,13 @@ TEST_CASE("the report holds every parameter, nulls with reasons, and the files a
     CHECK(std::filesystem::file_size(dir.path() / name) > 0);
   }
   std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++entries;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path()))
+    ++entries;
   CHECK(entries == files.size());  // no temporaries left behind
   std::ifstream csv(dir.path() / "ptc-points.csv");
   std::string header;
   std::getline(csv, header);
   CHECK(header.rfind("channel,index,exposure_s", 0) == 0);
-  CHECK_THROWS_WITH_AS(write_ptc_report(report, dir.path() / "missing"), doctest::Contains("does not exist"),
-                       rv::Error);
+  CHECK_THROWS_WITH_AS(write_ptc_report(report, dir.path() / "missing"),
+                       doctest::Contains("does not exist"), rv::Error);
 }

@@ -48,7 +48,8 @@ rv::sim::ExposureInput flat(double rate_e_per_s, std::uint64_t seed) {
   rv::sim::ExposureInput in;
   in.width = kSide;
   in.height = kSide;
-  in.electron_rate_e_per_s.assign(static_cast<std::size_t>(kSide * kSide), static_cast<float>(rate_e_per_s));
+  in.electron_rate_e_per_s.assign(static_cast<std::size_t>(kSide * kSide),
+                                  static_cast<float>(rate_e_per_s));
   in.nominal_exposure_s = kExposureS;
   in.seed = seed;
   in.threads = 0;  // all cores: the frame is the same for any thread count
@@ -63,13 +64,14 @@ TEST_CASE("virtual rig: K within 1 %, read noise within 2 % of truth, per channe
   const double k_truth = 1.0 / params.gain_e_per_dn;
   const double clip_e = rv::sim::saturation_capacity_e(params);
   // Read noise plus the dark current's shot noise at the exposure (0.005 e²: negligible).
-  const double read_truth_e =
-      std::sqrt(params.read_noise_e * params.read_noise_e +
-                rv::sim::dark_current_e_per_s(params, 25.0) * kExposureS);
+  const double read_truth_e = std::sqrt(params.read_noise_e * params.read_noise_e +
+                                        rv::sim::dark_current_e_per_s(params, 25.0) * kExposureS);
   // 60 steps up to 69 % of the clip, 8 more from 75 % to 124 % (past saturation).
   std::vector<double> electrons;
-  for (int i = 1; i <= 60; ++i) electrons.push_back(0.0115 * i * clip_e);
-  for (int i = 0; i < 8; ++i) electrons.push_back((0.75 + 0.07 * i) * clip_e);
+  for (int i = 1; i <= 60; ++i)
+    electrons.push_back(0.0115 * i * clip_e);
+  for (int i = 0; i < 8; ++i)
+    electrons.push_back((0.75 + 0.07 * i) * clip_e);
 
   for (const std::uint64_t seed : {11U, 23U}) {
     CAPTURE(seed);
@@ -78,14 +80,16 @@ TEST_CASE("virtual rig: K within 1 %, read noise within 2 % of truth, per channe
     for (const double e : electrons) {
       const auto a = sensor.expose(flat(e / kExposureS, frame_seed++));
       const auto b = sensor.expose(flat(e / kExposureS, frame_seed++));
-      bright.push_back({.exposure_s = kExposureS, .photons_per_pixel = e / kEta,
+      bright.push_back({.exposure_s = kExposureS,
+                        .photons_per_pixel = e / kEta,
                         .stats = pair_statistics(to_mosaic(a), to_mosaic(b))});
     }
     std::vector<PairRecord> dark;
     for (int i = 0; i < kDarkPairs; ++i) {
       const auto a = sensor.expose(flat(0.0, frame_seed++));
       const auto b = sensor.expose(flat(0.0, frame_seed++));
-      dark.push_back({.exposure_s = kExposureS, .photons_per_pixel = std::nullopt,
+      dark.push_back({.exposure_s = kExposureS,
+                      .photons_per_pixel = std::nullopt,
                       .stats = pair_statistics(to_mosaic(a), to_mosaic(b))});
     }
     for (const PtcChannelSeries& s : build_ptc_series(bright, dark)) {

@@ -13,8 +13,8 @@
 
 namespace {
 
-using rv::calib::ApplyInput;
 using rv::calib::apply_radiometric_calibration;
+using rv::calib::ApplyInput;
 
 struct Fixture {
   rv::test::SphereSimSetup setup{};
@@ -49,7 +49,8 @@ ZStats z_scores(const rv::image::RadianceImage& img, const std::array<double, 3>
     const auto& u = img.extra_plane("uncertainty." + band);
     const auto& sat = img.extra_plane("saturated." + band);
     for (std::size_t i = 0; i < l.size(); ++i) {
-      if (sat[i] != 0.0f) continue;
+      if (sat[i] != 0.0f)
+        continue;
       const double zi = (static_cast<double>(l[i]) - l_true) / static_cast<double>(u[i]);
       sum += zi;
       sum2 += zi * zi;
@@ -70,23 +71,28 @@ TEST_CASE("apply-calib reproduces the certificate's band radiance within the sta
   // were taken about a plane, the vignetting slope inflated the PRNU to 1.36 % (rms z 0.70).
   for (const auto& c : fx.fit.channels) {
     CHECK(c.noise.prnu_rel == doctest::Approx(fx.fit_series.params.prnu_sigma).epsilon(0.1));
-    CHECK(c.noise.shot_dn_per_e == doctest::Approx(1.0 / fx.fit_series.params.gain_e_per_dn).epsilon(0.1));
+    CHECK(c.noise.shot_dn_per_e ==
+          doctest::Approx(1.0 / fx.fit_series.params.gain_e_per_dn).epsilon(0.1));
   }
   // Setting 0 at 1/15 s (≈ 19 % of the span in green) and 1/4 s (≈ 70 %): shot-noise and
   // PRNU dominated respectively.
   for (const std::size_t e : {3U, 4U}) {
     const auto& f = fx.frame(0, e);
     rv::calib::ApplySummary summary;
-    const auto img = apply_radiometric_calibration(
-        fx.fit, {.mosaic = &f.mosaic, .saturated = &f.saturated, .nominal_exposure_s = f.nominal_exposure_s,
-                 .flat_field = nullptr, .name = f.name},
-        &summary);
+    const auto img = apply_radiometric_calibration(fx.fit,
+                                                   {.mosaic = &f.mosaic,
+                                                    .saturated = &f.saturated,
+                                                    .nominal_exposure_s = f.nominal_exposure_s,
+                                                    .flat_field = nullptr,
+                                                    .name = f.name},
+                                                   &summary);
     img.validate();  // finite everywhere
     CHECK(img.width() == 48);
     CHECK(img.bands()[0].unit == "W m-2 sr-1 nm-1");
     CHECK(summary.saturated_photosites == 0);
     const ZStats z = z_scores(img, fx.check_series.band_radiance[0]);
-    INFO("exposure " << f.nominal_exposure_s << " s: mean z " << z.mean << ", rms z " << z.rms << " over " << z.n);
+    INFO("exposure " << f.nominal_exposure_s << " s: mean z " << z.mean << ", rms z " << z.rms
+                     << " over " << z.n);
     MESSAGE("exposure " << f.nominal_exposure_s << " s: mean z " << z.mean << ", rms z " << z.rms);
     // 6144 photosites: the sampling error of the mean z is 1/√N = 0.013 and of the rms
     // 1/√(2N) = 0.009. The calibration's own error is common to all photosites (≈ 0.1 % against
@@ -103,17 +109,21 @@ TEST_CASE("apply-calib masks saturated photosites with 0, never NaN") {
   const Fixture fx;
   const auto& f = fx.frame(2, 4);  // the brightest setting at 1/4 s: far beyond saturation
   rv::calib::ApplySummary summary;
-  const auto img = apply_radiometric_calibration(
-      fx.fit, {.mosaic = &f.mosaic, .saturated = &f.saturated, .nominal_exposure_s = f.nominal_exposure_s,
-               .flat_field = nullptr, .name = f.name},
-      &summary);
+  const auto img = apply_radiometric_calibration(fx.fit,
+                                                 {.mosaic = &f.mosaic,
+                                                  .saturated = &f.saturated,
+                                                  .nominal_exposure_s = f.nominal_exposure_s,
+                                                  .flat_field = nullptr,
+                                                  .name = f.name},
+                                                 &summary);
   img.validate();
   CHECK(summary.saturated_photosites > 0);
   std::size_t masked = 0;
   for (const std::string band : {"R", "G1", "G2", "B"}) {
     const auto& sat = img.extra_plane("saturated." + band);
     for (std::size_t i = 0; i < sat.size(); ++i) {
-      if (sat[i] == 0.0f) continue;
+      if (sat[i] == 0.0f)
+        continue;
       ++masked;
       CHECK(img.plane(band)[i] == 0.0f);
       CHECK(img.extra_plane("uncertainty." + band)[i] == 0.0f);
@@ -126,13 +136,18 @@ TEST_CASE("apply-calib masks saturated photosites with 0, never NaN") {
 TEST_CASE("apply-calib: JSON round trip, flat-field map, dark frame and refusals") {
   const Fixture fx;
   const auto& f = fx.frame(0, 4);
-  const ApplyInput in{.mosaic = &f.mosaic, .saturated = &f.saturated, .nominal_exposure_s = f.nominal_exposure_s,
-                      .flat_field = nullptr, .name = f.name};
+  const ApplyInput in{.mosaic = &f.mosaic,
+                      .saturated = &f.saturated,
+                      .nominal_exposure_s = f.nominal_exposure_s,
+                      .flat_field = nullptr,
+                      .name = f.name};
   const auto direct = apply_radiometric_calibration(fx.fit, in);
-  const auto back = rv::calib::sphere_fit_from_json(rv::calib::to_json(fx.fit, nlohmann::json::object()), "c.json");
+  const auto back = rv::calib::sphere_fit_from_json(
+      rv::calib::to_json(fx.fit, nlohmann::json::object()), "c.json");
   const auto via_json = apply_radiometric_calibration(back, in);
   // Flat field from the fit's model, through its image form: the same V, so the same radiance.
-  const auto flat = rv::calib::flat_field_from_image(rv::calib::flat_field_to_image(rv::calib::flat_field_from_fit(fx.fit), "c.json"), "f.exr");
+  const auto flat = rv::calib::flat_field_from_image(
+      rv::calib::flat_field_to_image(rv::calib::flat_field_from_fit(fx.fit), "c.json"), "f.exr");
   ApplyInput with_flat = in;
   with_flat.flat_field = &flat;
   const auto via_flat = apply_radiometric_calibration(fx.fit, with_flat);
@@ -143,35 +158,44 @@ TEST_CASE("apply-calib: JSON round trip, flat-field map, dark frame and refusals
     // Without the R–V correlation the uncertainty changes, but only slightly: per-photosite
     // noise dominates.
     CHECK(static_cast<double>(via_flat.extra_plane("uncertainty.G1")[i]) ==
-          doctest::Approx(static_cast<double>(direct.extra_plane("uncertainty.G1")[i])).epsilon(0.05));
+          doctest::Approx(static_cast<double>(direct.extra_plane("uncertainty.G1")[i]))
+              .epsilon(0.05));
   }
   // A dark frame: zero and negative black-subtracted values stay as they are (finite, centred
   // on 0 radiance), nothing masked.
   const auto& dark = fx.fit_series.frames.back();
   REQUIRE(dark.setting == -1);
-  const auto dimg = apply_radiometric_calibration(
-      fx.fit, {.mosaic = &dark.mosaic, .saturated = &dark.saturated, .nominal_exposure_s = dark.nominal_exposure_s,
-               .flat_field = nullptr, .name = dark.name});
+  const auto dimg =
+      apply_radiometric_calibration(fx.fit, {.mosaic = &dark.mosaic,
+                                             .saturated = &dark.saturated,
+                                             .nominal_exposure_s = dark.nominal_exposure_s,
+                                             .flat_field = nullptr,
+                                             .name = dark.name});
   dimg.validate();
   CHECK(dimg.invalid_count() == 0);
   const ZStats z = z_scores(dimg, {0.0, 0.0, 0.0});
-  CHECK(std::abs(z.mean) < 0.2);  // this frame was in the fit; 1/√N = 0.013, black level fitted on it
+  CHECK(std::abs(z.mean) <
+        0.2);  // this frame was in the fit; 1/√N = 0.013, black level fitted on it
   CHECK(z.rms == doctest::Approx(1.0).epsilon(0.15));
   // Refusals.
   ApplyInput wrong = in;
   wrong.nominal_exposure_s = 1.0 / 30;
-  CHECK_THROWS_WITH(apply_radiometric_calibration(fx.fit, wrong), doctest::Contains("does not cover this shutter speed"));
+  CHECK_THROWS_WITH(apply_radiometric_calibration(fx.fit, wrong),
+                    doctest::Contains("does not cover this shutter speed"));
   rv::raw::RawMosaic small = f.mosaic;
   small.width = 48;
   small.dn.resize(48 * 64);
   wrong = in;
   wrong.mosaic = &small;
   wrong.saturated = nullptr;
-  CHECK_THROWS_WITH(apply_radiometric_calibration(fx.fit, wrong), doctest::Contains("calibrated sensor layout"));
+  CHECK_THROWS_WITH(apply_radiometric_calibration(fx.fit, wrong),
+                    doctest::Contains("calibrated sensor layout"));
   nlohmann::json bad = rv::calib::to_json(fx.fit, nlohmann::json::object());
   bad["channels"][1].erase("noise");
-  CHECK_THROWS_WITH(rv::calib::sphere_fit_from_json(bad, "c.json"), doctest::Contains("c.json: field 'channels[1].noise'"));
+  CHECK_THROWS_WITH(rv::calib::sphere_fit_from_json(bad, "c.json"),
+                    doctest::Contains("c.json: field 'channels[1].noise'"));
   bad = rv::calib::to_json(fx.fit, nlohmann::json::object());
   bad["schema"] = "rv.calib.ptc";
-  CHECK_THROWS_WITH(rv::calib::sphere_fit_from_json(bad, "c.json"), doctest::Contains("field 'schema'"));
+  CHECK_THROWS_WITH(rv::calib::sphere_fit_from_json(bad, "c.json"),
+                    doctest::Contains("field 'schema'"));
 }

@@ -23,7 +23,8 @@ std::string grid_table(double step, int skip_row = -1, const std::string& bad = 
   int row = 0;
   for (double w = 300.0; w <= 1100.0; w += step, ++row) {
     if (row == skip_row) {
-      if (bad.empty()) continue;
+      if (bad.empty())
+        continue;
       text += std::to_string(w) + "," + bad + ",0.02\n";
       continue;
     }
@@ -39,12 +40,15 @@ TEST_CASE("a certificate gives each setting's band radiance") {
   const auto cert = rv::calib::read_source_certificate(path);
   REQUIRE(cert.settings.size() == 2);
   CHECK(rv::calib::setting_index(cert, "high") == 1);
-  CHECK_THROWS_WITH_AS(rv::calib::setting_index(cert, "mid"), doctest::Contains("low, high"), rv::Error);
+  CHECK_THROWS_WITH_AS(rv::calib::setting_index(cert, "mid"), doctest::Contains("low, high"),
+                       rv::Error);
   const auto response = rv::calib::load_camera_response("nikon-d70");
   // A spectrally flat source: the band average is the flat value exactly.
   for (const auto& r : response) {
-    CHECK(rv::calib::band_radiance(cert.settings[0], r, "r") == doctest::Approx(0.01).epsilon(1e-12));
-    CHECK(rv::calib::band_radiance(cert.settings[1], r, "r") == doctest::Approx(0.02).epsilon(1e-12));
+    CHECK(rv::calib::band_radiance(cert.settings[0], r, "r") ==
+          doctest::Approx(0.01).epsilon(1e-12));
+    CHECK(rv::calib::band_radiance(cert.settings[1], r, "r") ==
+          doctest::Approx(0.02).epsilon(1e-12));
   }
 }
 
@@ -56,12 +60,15 @@ TEST_CASE("certificate errors name the file and the line") {
   };
   const Case cases[] = {
       // Row 30 (780 nm) and on missing: a 20 nm step in a 10 nm table → line 2 + 30 = 32.
-      {"gap", [] {
+      {"gap",
+       [] {
          std::string t = "wavelength_nm,lamp\n";
          for (int w = 300; w <= 1100; w += 10)
-           if (w < 600 || w > 640) t += std::to_string(w) + ",0.01\n";
+           if (w < 600 || w > 640)
+             t += std::to_string(w) + ",0.01\n";
          return t;
-       }(), "gap"},
+       }(),
+       "gap"},
       {"nan", grid_table(10.0, 5, "nan"), ":8:"},  // header on line 2, row 5 on line 8
       {"empty", grid_table(10.0, 7, " "), ":10:"},
       {"negative", grid_table(10.0, 3, "-0.5"), ":6:"},

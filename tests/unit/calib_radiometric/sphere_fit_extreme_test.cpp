@@ -16,7 +16,8 @@
 namespace {
 
 bool mentions(const std::vector<std::string>& list, const std::string& what) {
-  return std::any_of(list.begin(), list.end(), [&](const std::string& s) { return s.find(what) != std::string::npos; });
+  return std::any_of(list.begin(), list.end(),
+                     [&](const std::string& s) { return s.find(what) != std::string::npos; });
 }
 
 }  // namespace
@@ -39,17 +40,21 @@ TEST_CASE("one exposure time: the shutter table and dark current are reported un
   CHECK(*r.shutter[0].ratio.value == 1.0);
   // With one speed the gauge is that speed: R within 0.2 % of the truth in that gauge.
   for (std::size_t c = 0; c < 3; ++c)
-    CHECK(std::abs(*r.channels[c].responsivity.value / (sim.responsivity_true[c] * sim.actual_over_nominal[0]) - 1.0) <
-          2e-3);
+    CHECK(std::abs(*r.channels[c].responsivity.value /
+                       (sim.responsivity_true[c] * sim.actual_over_nominal[0]) -
+                   1.0) < 2e-3);
 }
 
-TEST_CASE("exposure times from 1/8000 s to 30 s: shutter table within 0.1 %, dark current from 30 s darks") {
+TEST_CASE(
+    "exposure times from 1/8000 s to 30 s: shutter table within 0.1 %, dark current from 30 s "
+    "darks") {
   rv::test::SphereSimSetup setup;
   setup.width = 64;
   setup.height = 48;
-  setup.exposures_s = {1.0 / 8000, 1.0 / 4000, 1.0 / 2000, 1.0 / 1000, 1.0 / 500, 1.0 / 250, 1.0 / 125,
-                       1.0 / 60,   1.0 / 30,   1.0 / 15,   1.0 / 8,    1.0 / 4,   1.0 / 2,   1.0,
-                       2.0,        4.0,        8.0,        15.0,       30.0};
+  setup.exposures_s = {1.0 / 8000, 1.0 / 4000, 1.0 / 2000, 1.0 / 1000, 1.0 / 500,
+                       1.0 / 250,  1.0 / 125,  1.0 / 60,   1.0 / 30,   1.0 / 15,
+                       1.0 / 8,    1.0 / 4,    1.0 / 2,    1.0,        2.0,
+                       4.0,        8.0,        15.0,       30.0};
   setup.frames_per_step = 1;
   setup.settings = 7;
   setup.level_step = 8.0;  // 3 stops per setting: each speed sees 1–2 settings in range
@@ -69,7 +74,8 @@ TEST_CASE("exposure times from 1/8000 s to 30 s: shutter table within 0.1 %, dar
   for (std::size_t ci = 0; ci < 3; ++ci) {
     const auto& c = r.channels[ci];
     REQUIRE(c.dark_current_dn_per_s.value);
-    CHECK(std::abs(*c.dark_current_dn_per_s.value - dark_dn_per_s) < 4.0 * c.dark_current_dn_per_s.sigma + 1e-3);
+    CHECK(std::abs(*c.dark_current_dn_per_s.value - dark_dn_per_s) <
+          4.0 * c.dark_current_dn_per_s.sigma + 1e-3);
     // One 64 × 48 frame per step (not the default series): within 4σ and 0.5 %.
     const double truth = sim.responsivity_true[ci] * g;
     CHECK(std::abs(*c.responsivity.value - truth) < 4.0 * c.responsivity.sigma);
@@ -87,7 +93,8 @@ TEST_CASE("hot pixels are down-weighted by the robust loss") {
   std::size_t downweighted = 0;
   for (std::size_t c = 0; c < 3; ++c) {
     downweighted += r.channels[c].blocks_downweighted;
-    CHECK(std::abs(*r.channels[c].responsivity.value / (sim.responsivity_true[c] * g) - 1.0) < 2e-3);
+    CHECK(std::abs(*r.channels[c].responsivity.value / (sim.responsivity_true[c] * g) - 1.0) <
+          2e-3);
   }
   CHECK(downweighted > 0);
 }
@@ -104,9 +111,10 @@ TEST_CASE("bad series input is refused with a clear error") {
   // Dark frames only.
   std::vector<rv::calib::SphereFrame> dark;
   for (const auto& f : sim.frames)
-    if (f.setting < 0) dark.push_back(f);
-  CHECK_THROWS_WITH_AS(rv::calib::fit_sphere(dark, sim.band_radiance), doctest::Contains("no usable lit block"),
-                       rv::Error);
+    if (f.setting < 0)
+      dark.push_back(f);
+  CHECK_THROWS_WITH_AS(rv::calib::fit_sphere(dark, sim.band_radiance),
+                       doctest::Contains("no usable lit block"), rv::Error);
   // Odd block size.
   CHECK_THROWS_AS(rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 7}), rv::Error);
   // A non-positive band radiance, and a NaN one.
@@ -123,7 +131,9 @@ TEST_CASE("bad series input is refused with a clear error") {
                        doctest::Contains("saturated"), rv::Error);
 }
 
-TEST_CASE("one source setting at many speeds: the non-linearity is reported unidentifiable, the shutter table is not") {
+TEST_CASE(
+    "one source setting at many speeds: the non-linearity is reported unidentifiable, the shutter "
+    "table is not") {
   // Within one setting every speed's actual time absorbs a signal-dependent response, so the
   // non-linearity must be held at 0 and named, not fitted with a ballooning σ.
   rv::test::SphereSimSetup setup;
@@ -133,10 +143,12 @@ TEST_CASE("one source setting at many speeds: the non-linearity is reported unid
   const auto r = rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
   REQUIRE(r.unidentifiable.size() == 1);  // the non-linearity and nothing else
   CHECK(mentions(r.unidentifiable, "non-linearity"));
-  for (const auto& c : r.channels) CHECK_FALSE(c.nonlinearity.value);
+  for (const auto& c : r.channels)
+    CHECK_FALSE(c.nonlinearity.value);
   double gauge = 0.0;
   for (const auto& s : r.shutter)
-    if (s.ratio.note.rfind("gauge", 0) == 0) gauge = s.nominal_s;
+    if (s.ratio.note.rfind("gauge", 0) == 0)
+      gauge = s.nominal_s;
   const double g = rv::test::gauge_ratio(sim, gauge);
   REQUIRE(r.shutter.size() == setup.exposures_s.size());
   for (std::size_t k = 0; k < r.shutter.size(); ++k) {
@@ -147,8 +159,10 @@ TEST_CASE("one source setting at many speeds: the non-linearity is reported unid
     // (at 1/1000 s it is ~10 DN, so shot and read noise alone give ~0.2 %).
     const double truth = sim.actual_over_nominal[k] / g;
     CHECK(std::abs(*r.shutter[k].ratio.value / truth - 1.0) < 1e-3);
-    CHECK(std::abs(*r.shutter[k].ratio.value - truth) <= 4.0 * r.shutter[k].ratio.sigma);  // gauge: 0 <= 0
-    if (r.shutter[k].nominal_s >= 1.0 / 250) CHECK(r.shutter[k].ratio.sigma < 1e-3);
+    CHECK(std::abs(*r.shutter[k].ratio.value - truth) <=
+          4.0 * r.shutter[k].ratio.sigma);  // gauge: 0 <= 0
+    if (r.shutter[k].nominal_s >= 1.0 / 250)
+      CHECK(r.shutter[k].ratio.sigma < 1e-3);
   }
 }
 
@@ -161,7 +175,8 @@ TEST_CASE("two source settings at one speed: the non-linearity is fitted") {
   const auto sim = rv::test::simulate_sphere_series(setup, rv::test::test_sensor(6));
   const auto r = rv::calib::fit_sphere(sim.frames, sim.band_radiance, {.block_px = 8});
   CHECK_FALSE(mentions(r.unidentifiable, "non-linearity"));
-  for (const auto& c : r.channels) CHECK(c.nonlinearity.value);
+  for (const auto& c : r.channels)
+    CHECK(c.nonlinearity.value);
 }
 
 TEST_CASE(

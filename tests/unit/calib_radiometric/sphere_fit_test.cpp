@@ -16,11 +16,13 @@ using rv::calib::SphereFitResult;
 
 double gauge_exposure(const SphereFitResult& r) {
   for (const auto& s : r.shutter)
-    if (s.ratio.note.rfind("gauge", 0) == 0) return s.nominal_s;
+    if (s.ratio.note.rfind("gauge", 0) == 0)
+      return s.nominal_s;
   return 0.0;
 }
 
-double vignetting_rms_error(const SphereFitResult& r, const rv::test::SphereSim& sim, std::size_t c) {
+double vignetting_rms_error(const SphereFitResult& r, const rv::test::SphereSim& sim,
+                            std::size_t c) {
   const auto& v = r.channels[c].vignetting;
   double sum = 0.0;
   int n = 0;

@@ -30,7 +30,8 @@ std::string slurp(const std::filesystem::path& p) {
 
 }  // namespace
 
-TEST_CASE("flat field from the fit: V per photosite with its uncertainty, and its EXR form checked") {
+TEST_CASE(
+    "flat field from the fit: V per photosite with its uncertainty, and its EXR form checked") {
   const auto fit = small_fit();
   const auto flat = rv::calib::flat_field_from_fit(fit);
   REQUIRE(flat.relative.size() == 64U * 48U);
@@ -47,9 +48,11 @@ TEST_CASE("flat field from the fit: V per photosite with its uncertainty, and it
   CHECK(back.relative == flat.relative);
   CHECK_FALSE(back.resolves_prnu);
   img.plane("V")[5] = 0.0f;
-  CHECK_THROWS_WITH(rv::calib::flat_field_from_image(img, "f.exr"), doctest::Contains("f.exr: field 'V'"));
+  CHECK_THROWS_WITH(rv::calib::flat_field_from_image(img, "f.exr"),
+                    doctest::Contains("f.exr: field 'V'"));
   img.metadata()["schema"] = "other";
-  CHECK_THROWS_WITH(rv::calib::flat_field_from_image(img, "f.exr"), doctest::Contains("not a flat-field EXR"));
+  CHECK_THROWS_WITH(rv::calib::flat_field_from_image(img, "f.exr"),
+                    doctest::Contains("not a flat-field EXR"));
 }
 
 TEST_CASE("sphere report: residual map, cost against iteration and time, parameter table, HTML") {
@@ -57,19 +60,22 @@ TEST_CASE("sphere report: residual map, cost against iteration and time, paramet
   REQUIRE(fit.residual_map_rel[1].size() == fit.blocks_x * fit.blocks_y);
   // The model fits the virtual rig to well under 1 % per block (vignetting model error
   // 0.02–0.08 %, block noise ≈ 0.1 %).
-  for (const double v : fit.residual_map_rel[1]) CHECK(std::abs(v) < 0.01);
+  for (const double v : fit.residual_map_rel[1])
+    CHECK(std::abs(v) < 0.01);
   const auto dir = std::filesystem::temp_directory_path() / "rv-sphere-report-test";
   std::filesystem::remove_all(dir);
   const auto files = rv::calib::write_sphere_report(fit, dir);
   CHECK(files.size() == 8);
-  for (const auto& f : files) CHECK(std::filesystem::file_size(f) > 0);
+  for (const auto& f : files)
+    CHECK(std::filesystem::file_size(f) > 0);
   const std::string csv = slurp(dir / "sphere-parameters.csv");
   CHECK(csv.rfind("name,value,sigma,sigma_model,sigma_cluster,note\n", 0) == 0);
   CHECK(csv.find("g.responsivity_dn_per_s_per_w_m2_sr_nm,") != std::string::npos);
   CHECK(csv.find("gauge") != std::string::npos);  // the gauge speed's note
   const std::string html = slurp(dir / "index.html");
-  for (const char* link : {"sphere-residual-map.png", "sphere-fit-cost.png", "sphere-fit-iterations.png",
-                           "sphere-parameters.csv", "sphere-fit-cost.json"})
+  for (const char* link :
+       {"sphere-residual-map.png", "sphere-fit-cost.png", "sphere-fit-iterations.png",
+        "sphere-parameters.csv", "sphere-fit-cost.json"})
     CHECK(html.find(link) != std::string::npos);
   std::filesystem::remove_all(dir);
 }

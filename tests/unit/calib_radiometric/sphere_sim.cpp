@@ -33,21 +33,22 @@ SphereSim simulate_sphere_series(const SphereSimSetup& setup, sim::SensorParams 
   const spectral::Spectrum lamp = spectral::load_spectrum("a");
   const spectral::Spectrum unit = lamp.scaled(1.0 / lamp.value_at(560.0), "W m-2 sr-1 nm-1");
   const auto response = calib::load_camera_response("nikon-d70");
-  const sim::ElectronRateImage unit_rate =
-      sim::render_uniform_source(unit, params, static_cast<std::size_t>(setup.width),
-                                 static_cast<std::size_t>(setup.height));
+  const sim::ElectronRateImage unit_rate = sim::render_uniform_source(
+      unit, params, static_cast<std::size_t>(setup.width), static_cast<std::size_t>(setup.height));
   std::array<double, 3> rate_unit{};  // on-axis e/s of each colour at unit level
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 2; ++x)
-      rate_unit[static_cast<std::size_t>(sim::cfa_channel(params.cfa, x, y))] =
-          static_cast<double>(unit_rate.rate_e_per_s[static_cast<std::size_t>(y * setup.width + x)]);
+      rate_unit[static_cast<std::size_t>(sim::cfa_channel(params.cfa, x, y))] = static_cast<double>(
+          unit_rate.rate_e_per_s[static_cast<std::size_t>(y * setup.width + x)]);
   std::array<double, 3> band_unit{};
-  for (std::size_t c = 0; c < 3; ++c) band_unit[c] = calib::band_radiance(unit, response[c], "test");
+  for (std::size_t c = 0; c < 3; ++c)
+    band_unit[c] = calib::band_radiance(unit, response[c], "test");
   for (std::size_t c = 0; c < 3; ++c)
     out.responsivity_true[c] = rate_unit[c] / params.gain_e_per_dn / band_unit[c];
   const double span = sim::white_level_dn(params) - params.black_level_dn;
   const double longest = *std::max_element(setup.exposures_s.begin(), setup.exposures_s.end());
-  const double level0 = setup.first_level_fraction * span / (out.responsivity_true[1] * band_unit[1] * longest);
+  const double level0 =
+      setup.first_level_fraction * span / (out.responsivity_true[1] * band_unit[1] * longest);
   const sim::SensorSimulator sensor(params, setup.width, setup.height);
   std::uint64_t frame_seed = setup.seed * 1000003;
   const auto add = [&](const std::vector<float>& rates, double t, int setting) {
@@ -77,30 +78,38 @@ SphereSim simulate_sphere_series(const SphereSimSetup& setup, sim::SensorParams 
   const double hot_rate_e = setup.hot_pixel_dn_per_s * params.gain_e_per_dn;
   for (int s = 0; s < setup.settings; ++s) {
     const double level = level0 * std::pow(setup.level_step, s);
-    const spectral::Spectrum radiance = unit.scaled(level, "W m-2 sr-1 nm-1").renamed("setting-" + std::to_string(s));
+    const spectral::Spectrum radiance =
+        unit.scaled(level, "W m-2 sr-1 nm-1").renamed("setting-" + std::to_string(s));
     out.certificate.push_back(radiance);
     out.band_radiance.push_back({band_unit[0] * level, band_unit[1] * level, band_unit[2] * level});
     std::vector<float> rates = unit_rate.rate_e_per_s;
-    for (float& r : rates) r = static_cast<float>(static_cast<double>(r) * level);
-    for (const std::size_t i : hot) rates[i] += static_cast<float>(hot_rate_e);
+    for (float& r : rates)
+      r = static_cast<float>(static_cast<double>(r) * level);
+    for (const std::size_t i : hot)
+      rates[i] += static_cast<float>(hot_rate_e);
     for (const double t : setup.exposures_s)
-      for (int k = 0; k < setup.frames_per_step; ++k) add(rates, t, s);
+      for (int k = 0; k < setup.frames_per_step; ++k)
+        add(rates, t, s);
   }
   if (setup.dark_frames) {
     std::vector<float> dark(static_cast<std::size_t>(setup.width * setup.height), 0.0f);
-    for (const std::size_t i : hot) dark[i] = static_cast<float>(hot_rate_e);
+    for (const std::size_t i : hot)
+      dark[i] = static_cast<float>(hot_rate_e);
     for (const double t : setup.exposures_s)
-      for (int k = 0; k < setup.frames_per_step; ++k) add(dark, t, -1);
+      for (int k = 0; k < setup.frames_per_step; ++k)
+        add(dark, t, -1);
   }
   out.exposures_s = setup.exposures_s;
   std::sort(out.exposures_s.begin(), out.exposures_s.end());
-  for (const double t : out.exposures_s) out.actual_over_nominal.push_back(sim::actual_exposure_s(params, t) / t);
+  for (const double t : out.exposures_s)
+    out.actual_over_nominal.push_back(sim::actual_exposure_s(params, t) / t);
   return out;
 }
 
 double gauge_ratio(const SphereSim& sim, double gauge_exposure_s) {
   for (std::size_t k = 0; k < sim.exposures_s.size(); ++k)
-    if (std::abs(sim.exposures_s[k] - gauge_exposure_s) <= 1e-9 * gauge_exposure_s) return sim.actual_over_nominal[k];
+    if (std::abs(sim.exposures_s[k] - gauge_exposure_s) <= 1e-9 * gauge_exposure_s)
+      return sim.actual_over_nominal[k];
   return 1.0;
 }
 

@@ -32,8 +32,8 @@ struct SphereSim {
   std::vector<spectral::Spectrum> certificate;  // spectral radiance per setting (the lab's)
   std::vector<std::array<double, 3>> band_radiance;
   std::array<double, 3> responsivity_true{};  // DN/s per band radiance, on axis, true time
-  std::vector<double> exposures_s;             // ascending
-  std::vector<double> actual_over_nominal;     // per exposure (truth)
+  std::vector<double> exposures_s;            // ascending
+  std::vector<double> actual_over_nominal;    // per exposure (truth)
 };
 
 // Default test sensor: strong vignetting with a decentred axis (cos⁴ of a short exit pupil

@@ -208,8 +208,8 @@ TEST_CASE("virtual rig: the boards' grass pads light them alike whatever the gro
   // scaled by that ratio. With them, the ground beyond 25 m is ~2–3 % of the ground's share
   // (at_range_scene.cpp), so the faces agree to ~0.1 %; 3e-3 leaves room for that.
   const auto bands = spectral::load_band_set("nikon-d200");
-  for (const std::uint64_t seed : {std::uint64_t{5355785570781487993ULL}, std::uint64_t{2},
-                                   std::uint64_t{77}}) {
+  for (const std::uint64_t seed :
+       {std::uint64_t{5355785570781487993ULL}, std::uint64_t{2}, std::uint64_t{77}}) {
     CAPTURE(seed);
     sim::WorldConfig config;
     config.ground_seed = seed;
@@ -238,8 +238,8 @@ TEST_CASE("virtual rig: the boards' grass pads light them alike whatever the gro
   const double tau = scene.transmittance(rv::norm(ground));
   CHECK(w[grass] > 0.99 * tau);
   for (const auto& other : {"ground_dry_soil", "ground_gravel"}) {
-    const auto i = static_cast<std::size_t>(std::find(names.begin(), names.end(), other) -
-                                            names.begin());
+    const auto i =
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), other) - names.begin());
     REQUIRE(i < names.size());
     CHECK(w[i] < 0.01);  // only the horizon's share, which holds no ground
   }

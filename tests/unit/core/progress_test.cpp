@@ -11,7 +11,8 @@ std::string contents(std::FILE* file) {
   std::fflush(file);
   std::rewind(file);
   std::string text;
-  for (int c = std::fgetc(file); c != EOF; c = std::fgetc(file)) text += static_cast<char>(c);
+  for (int c = std::fgetc(file); c != EOF; c = std::fgetc(file))
+    text += static_cast<char>(c);
   return text;
 }
 
@@ -23,7 +24,8 @@ TEST_CASE("progress is silent when the stream is not a terminal") {
   {
     rv::ProgressReporter progress("render", 10, file);
     CHECK_FALSE(progress.visible());
-    for (std::size_t i = 0; i <= 10; ++i) progress.update(i);
+    for (std::size_t i = 0; i <= 10; ++i)
+      progress.update(i);
   }
   CHECK(contents(file).empty());  // CI logs and pipes stay clean
   std::fclose(file);

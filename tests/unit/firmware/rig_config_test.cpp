@@ -173,7 +173,8 @@ const std::vector<RuleCase>& rule_cases() {
       {"unknown driver",
        {{"[cameras.range]\nrole = \"range\"\ndriver = \"sim\"",
          "[cameras.range]\nrole = \"range\"\ndriver = \"usb\" #!"}},
-       "field 'cameras.range.driver': unknown value: expected one of gphoto2, card, sim, got 'usb'"},
+       "field 'cameras.range.driver': unknown value: expected one of gphoto2, card, sim, got "
+       "'usb'"},
       {"unknown role",
        {{"role = \"down\"", "role = \"side\" #!"}},
        "field 'cameras.ground.role': unknown value: expected one of up, down, range, got 'side'"},
@@ -273,12 +274,14 @@ const std::vector<RuleCase>& unknown_key_cases() {
        "field 'session.store': unknown key: expected one of store_dir"},
       {"new table", {{"", "[[extras]] #!\n"}}, "field 'extras': unknown key"},
       {"odd sensor width",
-       {{"", "[cameras.sky.optics]\nfocal_length_mm = 200\nf_number = 8\nwidth_px = 3007 #!\n"
-             "height_px = 2000\npixel_pitch_um = 7.8\n"}},
+       {{"",
+         "[cameras.sky.optics]\nfocal_length_mm = 200\nf_number = 8\nwidth_px = 3007 #!\n"
+         "height_px = 2000\npixel_pitch_um = 7.8\n"}},
        "field 'cameras.sky.optics.width_px': odd sensor size"},
       {"unknown CFA",
-       {{"", "[cameras.sky.optics]\nfocal_length_mm = 200\nf_number = 8\nwidth_px = 3008\n"
-             "height_px = 2000\npixel_pitch_um = 7.8\ncfa = \"RGBW\" #!\n"}},
+       {{"",
+         "[cameras.sky.optics]\nfocal_length_mm = 200\nf_number = 8\nwidth_px = 3008\n"
+         "height_px = 2000\npixel_pitch_um = 7.8\ncfa = \"RGBW\" #!\n"}},
        "field 'cameras.sky.optics.cfa'"},
       {"simulation key misspelt",
        {{"", "[cameras.sky.simulation]\nfull_well = 40000 #!\n"}},
@@ -442,10 +445,10 @@ TEST_CASE("named target points: read in order, checked, unknown keys refused") {
   CHECK(rig.targets[0].height_m == 150.0);
   CHECK(rig.targets[1].height_m == 0.0);  // default: on the ellipsoid
   CHECK(fw::to_json(rig)["targets"]["far_tree"]["latitude_deg"] == 42.5236);
-  CHECK_THROWS_WITH_AS(fw::parse_rig_config(std::string(kValidRig) +
-                                                "[targets.x]\nlatitude_deg = 91\nlongitude_deg = 0\n",
-                                            "t.toml"),
-                       doctest::Contains("targets.x.latitude_deg"), rv::Error);
+  CHECK_THROWS_WITH_AS(
+      fw::parse_rig_config(
+          std::string(kValidRig) + "[targets.x]\nlatitude_deg = 91\nlongitude_deg = 0\n", "t.toml"),
+      doctest::Contains("targets.x.latitude_deg"), rv::Error);
   CHECK_THROWS_WITH_AS(fw::parse_rig_config(std::string(kValidRig) +
                                                 "[targets.x]\nlatitude_deg = 1\nlongitude_deg = 0\n"
                                                 "lat = 3\n",

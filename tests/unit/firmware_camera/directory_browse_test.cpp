@@ -16,9 +16,8 @@ namespace {
 namespace fw = rv::firmware;
 
 // settle 0: return as soon as a look found files; no test waits on the real clock.
-const fw::GphotoOptions kFast{.detection = fw::NewFileDetection::automatic,
-                              .settle_ms = 0.0,
-                              .poll_interval_ms = 5.0};
+const fw::GphotoOptions kFast{
+    .detection = fw::NewFileDetection::automatic, .settle_ms = 0.0, .poll_interval_ms = 5.0};
 
 std::unique_ptr<fw::GphotoCamera> open_directory(const std::filesystem::path& dir,
                                                  fw::GphotoOptions options = kFast) {
@@ -101,11 +100,11 @@ TEST_CASE("Directory Browse: files stay listed after download (the card keeps it
 TEST_CASE("Directory Browse: settings it does not have are refused, naming the camera") {
   rv::test::TempDir card("camera-dirbrowse-config");
   auto camera = open_directory(card);
-  CHECK_NOTHROW(camera->configure({.image_format = fw::ImageFormat::unchanged,
-                                   .exposure_mode = fw::ExposureMode::unchanged}));
+  CHECK_NOTHROW(camera->configure(
+      {.image_format = fw::ImageFormat::unchanged, .exposure_mode = fw::ExposureMode::unchanged}));
   try {
-    camera->configure({.image_format = fw::ImageFormat::raw,
-                       .exposure_mode = fw::ExposureMode::unchanged});
+    camera->configure(
+        {.image_format = fw::ImageFormat::raw, .exposure_mode = fw::ExposureMode::unchanged});
     FAIL("configure(raw) should throw");
   } catch (const rv::Error& error) {
     const std::string what = error.what();

@@ -66,7 +66,8 @@ TEST_CASE("virtual-rig raw source: each role gets its camera's file, every captu
 TEST_CASE("virtual-rig raw source: frames without a kind map by camera sky/ground/range") {
   rv::test::TempDir run("camera-vrig-nokind");
   nlohmann::json manifest = fixture_manifest();
-  for (auto& f : manifest["frames"]) f.erase("kind");
+  for (auto& f : manifest["frames"])
+    f.erase("kind");
   write_run(run, manifest);
   fw::VirtualRigRawSource source(run);
   CHECK(source.raw_file(0, fw::CameraRole::down).name == "capture-ground.dng");

@@ -11,4 +11,6 @@ extern "C" const char* __lsan_default_suppressions() {
          "leak:gp_port_usb_find_device\n";
 }
 
-extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+extern "C" const char* __asan_default_options() {
+  return "fast_unwind_on_malloc=0";
+}

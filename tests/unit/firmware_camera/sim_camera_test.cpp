@@ -38,7 +38,8 @@ Stats stats_of(const std::vector<double>& values) {
     s.min = std::min(s.min, v);
   }
   s.mean /= static_cast<double>(values.size());
-  for (double v : values) s.sd += (v - s.mean) * (v - s.mean);
+  for (double v : values)
+    s.sd += (v - s.mean) * (v - s.mean);
   s.sd = std::sqrt(s.sd / static_cast<double>(values.size() - 1));
   return s;
 }
@@ -77,7 +78,8 @@ TEST_CASE("sim camera: the same seed gives the same lags, another seed or role d
     fw::SimCamera camera(config, std::make_shared<fw::SyntheticRawSource>(16),
                          {.lag_jitter_ms = 3.0, .seed = seed});
     std::vector<std::int64_t> out;
-    for (int i = 0; i < 5; ++i) out.push_back(*camera.release(0));
+    for (int i = 0; i < 5; ++i)
+      out.push_back(*camera.release(0));
     return out;
   };
   CHECK(draws(7, fw::CameraRole::up) == draws(7, fw::CameraRole::up));
@@ -87,7 +89,8 @@ TEST_CASE("sim camera: the same seed gives the same lags, another seed or role d
 
 TEST_CASE("shutter lag: a jitter as large as the mean never gives a negative lag") {
   fw::ShutterLagModel lag(2.0, 3.0, 99);
-  for (int i = 0; i < 1000; ++i) CHECK(lag.draw_ms() >= 0.0);
+  for (int i = 0; i < 1000; ++i)
+    CHECK(lag.draw_ms() >= 0.0);
   fw::ShutterLagModel fixed(58.0, 0.0, 1);
   CHECK(fixed.draw_ns() == 58 * kMs);
   CHECK_THROWS_AS(fw::ShutterLagModel(-1.0, 1.0, 1), rv::Error);
@@ -105,8 +108,8 @@ TEST_CASE("sim camera: a file appears once its write has finished, each exactly 
   fw::SimCamera camera(sky_config(80.0), source, {.lag_jitter_ms = 0.0, .write_ms = 1500.0});
   CHECK(camera.identity().serial == "SIM-D100-UP");
   CHECK(camera.identity().port == "sim:sky");
-  camera.configure({.image_format = fw::ImageFormat::raw,
-                    .exposure_mode = fw::ExposureMode::manual});
+  camera.configure(
+      {.image_format = fw::ImageFormat::raw, .exposure_mode = fw::ExposureMode::manual});
   CHECK(camera.settings().exposure_mode == fw::ExposureMode::manual);
 
   CHECK(camera.release(1000 * kMs) == 1080 * kMs);
@@ -129,7 +132,8 @@ TEST_CASE("sim camera: a file appears once its write has finished, each exactly 
 TEST_CASE("sim camera: a camera that never fires gives no exposure and no file") {
   fw::SimCamera camera(sky_config(), std::make_shared<fw::SyntheticRawSource>(16),
                        {.fault = fw::SimCameraFault::never_fires});
-  for (int i = 0; i < 10; ++i) CHECK_FALSE(camera.release(i * 1000 * kMs).has_value());
+  for (int i = 0; i < 10; ++i)
+    CHECK_FALSE(camera.release(i * 1000 * kMs).has_value());
   CHECK(camera.captures_fired() == 0);
   CHECK(camera.collect_new_files(1'000'000 * kMs).empty());
   camera.set_fault(fw::SimCameraFault::none);

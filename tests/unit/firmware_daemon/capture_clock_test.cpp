@@ -39,8 +39,8 @@ TEST_CASE("capture clock: a synchronised kernel clock is ntp with its maxerror")
 TEST_CASE("capture clock: NMEA time beats a free clock, loses to a good NTP clock") {
   auto evidence = clocks();
   rv::firmware::sensors::GnssFix fix;
-  fix.monotonic_ns = kCapture - 700'000'000;         // its first sentence came 0.7 s before
-  fix.utc_unix_ms = 1'781'000'000'000 - 1000;        // and names a time 1 s before "now"
+  fix.monotonic_ns = kCapture - 700'000'000;   // its first sentence came 0.7 s before
+  fix.utc_unix_ms = 1'781'000'000'000 - 1000;  // and names a time 1 s before "now"
   evidence.latest_fix = fix;
   auto t = fw::capture_time(kCapture, evidence);
   CHECK(t.utc_source == fw::UtcSource::gnss);

@@ -89,9 +89,11 @@ TEST_CASE("coordinator: a camera that vanishes flags the capture, the others are
                   "camera-failed:" + rig.config.cameras[1].id) != record.flags.end());
   CHECK(record.skew_ms.has_value());
   REQUIRE(record.incomplete_reason.has_value());
-  CHECK(record.incomplete_reason->find(rig.config.cameras[1].id + " (failed)") != std::string::npos);
+  CHECK(record.incomplete_reason->find(rig.config.cameras[1].id + " (failed)") !=
+        std::string::npos);
   for (const auto& c : record.cameras)
-    if (c.camera_id == rig.config.cameras[1].id) CHECK(c.download_state == fw::DownloadState::failed);
+    if (c.camera_id == rig.config.cameras[1].id)
+      CHECK(c.download_state == fw::DownloadState::failed);
 }
 
 TEST_CASE("coordinator: a camera that never fires is reported missing") {
@@ -127,14 +129,16 @@ struct CardRig {
     fw::CoordinatorOptions options;
     options.simulated_time = true;
     options.on_released = [this](std::size_t camera, std::int64_t release_ns) {
-      if (sims.at(camera)) sims[camera]->release(release_ns);
+      if (sims.at(camera))
+        sims[camera]->release(release_ns);
     };
     coordinator = std::make_unique<fw::CaptureCoordinator>(config, gpio, cameras, session, options);
   }
   static fw::RigConfig card_config() {
     fw::RigConfig c = fw::load_rig_config(RV_RIGS_DIR "/sim.toml");
     for (auto& camera : c.cameras) {
-      if (camera.role != fw::CameraRole::range) continue;
+      if (camera.role != fw::CameraRole::range)
+        continue;
       camera.driver = fw::CameraDriver::card;
       camera.serial = "5009213";
     }
@@ -144,12 +148,14 @@ struct CardRig {
     fw::SimulatedGpioOptions o;
     o.cameras = fw::simulated_camera_timings(c, 2.0);
     for (std::size_t i = 0; i < c.cameras.size(); ++i)
-      if (c.cameras[i].driver == fw::CameraDriver::card) o.cameras[i].fires = card_answers;
+      if (c.cameras[i].driver == fw::CameraDriver::card)
+        o.cameras[i].fires = card_answers;
     return o;
   }
   std::size_t card_index() const {
     for (std::size_t i = 0; i < config.cameras.size(); ++i)
-      if (config.cameras[i].driver == fw::CameraDriver::card) return i;
+      if (config.cameras[i].driver == fw::CameraDriver::card)
+        return i;
     return config.cameras.size();
   }
 
@@ -163,7 +169,8 @@ struct CardRig {
 
 fw::DownloadState state_of(const fw::CaptureRecord& record, const std::string& camera_id) {
   for (const auto& c : record.cameras)
-    if (c.camera_id == camera_id) return c.download_state;
+    if (c.camera_id == camera_id)
+      return c.download_state;
   FAIL("no row for camera " << camera_id);
   return fw::DownloadState::pending;
 }
@@ -222,7 +229,8 @@ class JournalCheckingGpio final : public fw::RigGpio {
       : inner_(inner), session_(session) {}
   const fw::GpioLinePlan& plan() const noexcept override { return inner_.plan(); }
   fw::BulkWriteTiming set_wake(bool asserted) override {
-    if (asserted) rows_at_wake.push_back(session_.captures().size());
+    if (asserted)
+      rows_at_wake.push_back(session_.captures().size());
     return inner_.set_wake(asserted);
   }
   fw::BulkWriteTiming set_release(const std::vector<bool>& asserted) override {
@@ -270,10 +278,12 @@ TEST_CASE("coordinator: the journal row is committed after the wake and before a
     sims.at(camera)->release(release_ns);
   };
   fw::CaptureCoordinator coordinator(config, gpio, cameras, session, options);
-  for (int i = 0; i < 3; ++i) CHECK(coordinator.fire(gpio.now_ns()).state == fw::CaptureState::complete);
+  for (int i = 0; i < 3; ++i)
+    CHECK(coordinator.fire(gpio.now_ns()).state == fw::CaptureState::complete);
   // At each wake the previous captures only (the new row is begun during the wake lead)...
   CHECK(gpio.rows_at_wake == std::vector<std::size_t>{0, 1, 2});
   // ...and at every release write asserting a line, the new row is there, pending.
   REQUIRE_FALSE(gpio.pending_at_release.empty());
-  for (const bool pending : gpio.pending_at_release) CHECK(pending);
+  for (const bool pending : gpio.pending_at_release)
+    CHECK(pending);
 }

@@ -28,9 +28,11 @@ class RunningDaemon {
     options.session_name = "test";
     options.handle_signals = false;
     options.indicator_time_scale = 0.01;
-    if (adjust) adjust(options);
+    if (adjust)
+      adjust(options);
     firmware::RigConfig rig = firmware::load_rig_config(RV_RIGS_DIR "/sim.toml");
-    if (adjust_rig) adjust_rig(rig);
+    if (adjust_rig)
+      adjust_rig(rig);
     daemon_.emplace(std::move(rig), options);
     thread_ = std::thread([this] { daemon_->run(); });
   }
@@ -39,7 +41,8 @@ class RunningDaemon {
   RunningDaemon& operator=(const RunningDaemon&) = delete;
 
   void stop() {
-    if (!thread_.joinable()) return;
+    if (!thread_.joinable())
+      return;
     daemon_->request_stop();
     thread_.join();
   }

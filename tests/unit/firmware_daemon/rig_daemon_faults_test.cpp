@@ -20,7 +20,8 @@ json ask(const rv::test::RunningDaemon& daemon, const char* command) {
 
 bool contains(const json& list, const std::string& value) {
   for (const auto& item : list)
-    if (item.get<std::string>().find(value) != std::string::npos) return true;
+    if (item.get<std::string>().find(value) != std::string::npos)
+      return true;
   return false;
 }
 
@@ -31,7 +32,8 @@ TEST_CASE("rigd faults: the disk fills up mid-capture, nothing is acknowledged a
   fw::FaultInjectingFileSystem fs;
   std::filesystem::path session_dir;
   {
-    rv::test::RunningDaemon daemon(dir, [&](fw::DaemonOptions& options) { options.file_system = &fs; });
+    rv::test::RunningDaemon daemon(dir,
+                                   [&](fw::DaemonOptions& options) { options.file_system = &fs; });
     session_dir = daemon.session_dir();
     // A clean capture first, counting the store's calls it takes.
     const std::uint64_t before = fs.calls();
@@ -78,7 +80,8 @@ TEST_CASE("rigd faults: the disk fills up mid-capture, nothing is acknowledged a
 TEST_CASE("rigd faults: a nearly full card refuses the capture and says how much is free") {
   rv::test::TempDir dir("rigd-card-full");
   fw::FaultInjectingFileSystem fs;
-  rv::test::RunningDaemon daemon(dir, [&](fw::DaemonOptions& options) { options.file_system = &fs; });
+  rv::test::RunningDaemon daemon(dir,
+                                 [&](fw::DaemonOptions& options) { options.file_system = &fs; });
   fs.set_available_bytes(10'000'000);
   const json status = ask(daemon, "status");
   CHECK(status["ready"] == false);
@@ -120,16 +123,19 @@ TEST_CASE("rigd faults: a camera vanishing mid-capture flags it, the others are 
   for (const auto& record : records) {
     CHECK(record.state == fw::CaptureState::incomplete);
     int stored = 0;
-    for (const auto& camera : record.cameras) stored += camera.download_state == fw::DownloadState::stored;
+    for (const auto& camera : record.cameras)
+      stored += camera.download_state == fw::DownloadState::stored;
     CHECK(stored == 2);
   }
 }
 
 TEST_CASE("rigd faults: --sim-fault naming a camera the rig does not have is refused") {
   rv::test::TempDir dir("rigd-bad-fault");
-  CHECK_THROWS_WITH(rv::test::RunningDaemon(dir, [](fw::DaemonOptions& options) {
-                      options.sim_faults.emplace_back("nope", fw::SimCameraFault::never_fires);
-                    }),
+  CHECK_THROWS_WITH(rv::test::RunningDaemon(dir,
+                                            [](fw::DaemonOptions& options) {
+                                              options.sim_faults.emplace_back(
+                                                  "nope", fw::SimCameraFault::never_fires);
+                                            }),
                     doctest::Contains("has no camera 'nope'"));
 }
 

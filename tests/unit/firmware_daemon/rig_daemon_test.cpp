@@ -20,13 +20,13 @@
 #include <thread>
 #include <vector>
 
+#include "daemon_test_support.hpp"
 #include "rv/core/error.hpp"
 #include "rv/firmware/control_client.hpp"
 #include "rv/firmware/control_protocol.hpp"
 #include "rv/firmware/rig_config.hpp"
 #include "rv/firmware/rig_daemon.hpp"
 #include "rv/firmware/session.hpp"
-#include "daemon_test_support.hpp"
 #include "scratch_dir.hpp"
 
 namespace fw = rv::firmware;
@@ -48,7 +48,8 @@ class RawClient {
   std::optional<json> read_reply() {
     boost::system::error_code error;
     const std::size_t n = asio::read_until(socket_, asio::dynamic_buffer(buffer_), '\n', error);
-    if (error) return std::nullopt;
+    if (error)
+      return std::nullopt;
     json reply = json::parse(buffer_.substr(0, n - 1));
     buffer_.erase(0, n);
     return reply;
@@ -94,7 +95,8 @@ TEST_CASE("rigd: status, fire gives a durable capture with 3 files, captures lis
     CHECK(fire["flags"].empty());
     CHECK(fire["files"].size() == 3);
 
-    const json captures = fw::send_control_request(daemon.socket(), {{"id", 3}, {"cmd", "captures"}});
+    const json captures =
+        fw::send_control_request(daemon.socket(), {{"id", 3}, {"cmd", "captures"}});
     REQUIRE(captures["captures"].size() == 1);
     CHECK(captures["captures"][0]["state"] == "complete");
     CHECK(captures["captures"][0]["cameras"].size() == 3);
@@ -129,7 +131,8 @@ TEST_CASE("rigd: a card camera is fired, not downloaded, and its image recorded 
   {
     RunningDaemon daemon(dir, {}, [&](fw::RigConfig& rig) {
       for (auto& camera : rig.cameras) {
-        if (camera.role != fw::CameraRole::range) continue;
+        if (camera.role != fw::CameraRole::range)
+          continue;
         camera.driver = fw::CameraDriver::card;
         camera.serial = "5009213";
         card_id = camera.id;
@@ -142,7 +145,8 @@ TEST_CASE("rigd: a card camera is fired, not downloaded, and its image recorded 
     const json cameras = fw::send_control_request(daemon.socket(), {{"id", 2}, {"cmd", "cameras"}});
     bool listed = false;
     for (const auto& c : cameras["cameras"]) {
-      if (c["id"] != card_id) continue;
+      if (c["id"] != card_id)
+        continue;
       listed = true;
       CHECK(c["driver"] == "card");
       CHECK(c["serial"] == "5009213");
@@ -173,7 +177,8 @@ TEST_CASE("rigd: bad lines get error replies and the connection stays usable") {
   rv::test::TempDir dir("rigd-bad");
   RunningDaemon daemon(dir);
   RawClient client(daemon.socket());
-  for (const std::string line : {"nonsense", "{\"cmd\": 1}", "{\"id\": 1, \"cmd\": \"dance\"}", "[]", ""}) {
+  for (const std::string line :
+       {"nonsense", "{\"cmd\": 1}", "{\"id\": 1, \"cmd\": \"dance\"}", "[]", ""}) {
     CAPTURE(line);
     client.send(line + "\n");
     const auto reply = client.read_reply();
@@ -206,7 +211,8 @@ TEST_CASE("rigd: 20 clients at once each get their own reply") {
   RunningDaemon daemon(dir);
   constexpr int kClients = 20;
   std::vector<std::unique_ptr<RawClient>> clients;
-  for (int i = 0; i < kClients; ++i) clients.push_back(std::make_unique<RawClient>(daemon.socket()));
+  for (int i = 0; i < kClients; ++i)
+    clients.push_back(std::make_unique<RawClient>(daemon.socket()));
   auto command = [](int i) { return i % 7 == 0 ? "fire" : (i % 2 ? "status" : "captures"); };
   for (int i = 0; i < kClients; ++i)  // every request is in before any reply is read
     clients[static_cast<std::size_t>(i)]->send(json{{"id", i}, {"cmd", command(i)}}.dump() + "\n");

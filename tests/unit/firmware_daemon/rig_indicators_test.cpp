@@ -21,7 +21,8 @@ struct Output {
 
 int beeps(const std::vector<fw::IndicatorStep>& steps) {
   int count = 0;
-  for (const auto& step : steps) count += step.buzzer ? 1 : 0;
+  for (const auto& step : steps)
+    count += step.buzzer ? 1 : 0;
   return count;
 }
 
@@ -49,8 +50,12 @@ TEST_CASE("indicators: each signal has its documented pattern") {
 TEST_CASE("indicators: a flagged capture beeps three times, then the LED rests steady on") {
   boost::asio::io_context io;
   std::vector<Output> outputs;
-  fw::RigIndicators indicators(io, [&](bool led, bool buzzer) { outputs.push_back({led, buzzer}); },
-                               0.01);
+  fw::RigIndicators indicators(
+      io,
+      [&](bool led, bool buzzer) {
+        outputs.push_back({led, buzzer});
+      },
+      0.01);
   indicators.set_ready(true);
   REQUIRE(outputs.size() == 1);
   CHECK(outputs.back().led);
@@ -60,7 +65,8 @@ TEST_CASE("indicators: a flagged capture beeps three times, then the LED rests s
   io.run_for(200ms);  // the pattern lasts 400 ms × 0.01
   int rising_buzzer = 0;
   for (std::size_t i = 1; i < outputs.size(); ++i)
-    if (outputs[i].buzzer && !outputs[i - 1].buzzer) ++rising_buzzer;
+    if (outputs[i].buzzer && !outputs[i - 1].buzzer)
+      ++rising_buzzer;
   CHECK(rising_buzzer == 3);
   CHECK(outputs.back().led);
   CHECK_FALSE(outputs.back().buzzer);
@@ -69,15 +75,21 @@ TEST_CASE("indicators: a flagged capture beeps three times, then the LED rests s
 TEST_CASE("indicators: not ready blinks until ready, a new signal cuts the old one short") {
   boost::asio::io_context io;
   std::vector<Output> outputs;
-  fw::RigIndicators indicators(io, [&](bool led, bool buzzer) { outputs.push_back({led, buzzer}); },
-                               0.01);
+  fw::RigIndicators indicators(
+      io,
+      [&](bool led, bool buzzer) {
+        outputs.push_back({led, buzzer});
+      },
+      0.01);
   indicators.set_ready(false);
   io.run_for(60ms);  // six periods of 10 ms
   int led_changes = 0;
   for (std::size_t i = 1; i < outputs.size(); ++i)
-    if (outputs[i].led != outputs[i - 1].led) ++led_changes;
+    if (outputs[i].led != outputs[i - 1].led)
+      ++led_changes;
   CHECK(led_changes >= 6);  // ~11 at exactly 5 ms per half period; timers may run late
-  for (const auto& output : outputs) CHECK_FALSE(output.buzzer);
+  for (const auto& output : outputs)
+    CHECK_FALSE(output.buzzer);
 
   io.restart();
   indicators.signal(fw::IndicatorSignal::capture_refused);  // 10 ms tone

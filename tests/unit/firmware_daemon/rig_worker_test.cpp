@@ -41,7 +41,8 @@ TEST_CASE("rig worker: a bouncing press fires once, jobs run in order on the rig
     });
   {
     std::unique_lock lock(mutex);
-    changed.wait_for(lock, std::chrono::seconds(2), [&] { return jobs.size() == 5 && !presses.empty(); });
+    changed.wait_for(lock, std::chrono::seconds(2),
+                     [&] { return jobs.size() == 5 && !presses.empty(); });
   }
   // Let the loop drain whatever is left of the press (bounces inside the debounce window).
   worker.post([] {});

@@ -43,11 +43,12 @@ class RigdProcess {
  public:
   RigdProcess(const std::filesystem::path& root, const std::filesystem::path& socket,
               const std::filesystem::path& log) {
-    std::vector<std::string> args = {RV_RIGD_PATH, "--config", RV_RIGS_DIR "/sim.toml", "--sim",
-                                     "--session-root", root.string(), "--socket", socket.string(),
-                                     "--log-level", "warn"};
+    std::vector<std::string> args = {
+        RV_RIGD_PATH,  "--config", RV_RIGS_DIR "/sim.toml", "--sim",       "--session-root",
+        root.string(), "--socket", socket.string(),         "--log-level", "warn"};
     std::vector<char*> argv;
-    for (auto& arg : args) argv.push_back(arg.data());
+    for (auto& arg : args)
+      argv.push_back(arg.data());
     argv.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
@@ -58,7 +59,8 @@ class RigdProcess {
     REQUIRE_MESSAGE(error == 0, "cannot start " << RV_RIGD_PATH << ": " << std::strerror(error));
   }
   ~RigdProcess() {
-    if (pid_ > 0) kill_now();
+    if (pid_ > 0)
+      kill_now();
   }
   RigdProcess(const RigdProcess&) = delete;
   RigdProcess& operator=(const RigdProcess&) = delete;
@@ -76,7 +78,8 @@ class RigdProcess {
   // The pid once it has exited (status filled in), 0 while it runs.
   pid_t try_wait(int& status) {
     const pid_t done = ::waitpid(pid_, &status, WNOHANG);
-    if (done > 0) pid_ = -1;
+    if (done > 0)
+      pid_ = -1;
     return done;
   }
 
@@ -105,7 +108,8 @@ class Connection {
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;
   ~Connection() {
-    if (fd_ >= 0) ::close(fd_);
+    if (fd_ >= 0)
+      ::close(fd_);
   }
 
   bool send(const json& request) {
@@ -121,13 +125,17 @@ class Connection {
         buffer_.erase(0, newline + 1);
         return reply;
       }
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-      if (left.count() <= 0) return std::nullopt;
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      if (left.count() <= 0)
+        return std::nullopt;
       pollfd poll_fd{fd_, POLLIN, 0};
-      if (::poll(&poll_fd, 1, static_cast<int>(left.count())) <= 0) return std::nullopt;
+      if (::poll(&poll_fd, 1, static_cast<int>(left.count())) <= 0)
+        return std::nullopt;
       char chunk[4096];
       const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
-      if (n <= 0) return std::nullopt;
+      if (n <= 0)
+        return std::nullopt;
       buffer_.append(chunk, static_cast<std::size_t>(n));
     }
   }
@@ -138,9 +146,11 @@ class Connection {
   std::string buffer_;
 };
 
-std::optional<Connection> connect_before(const std::filesystem::path& socket, Clock::time_point deadline) {
+std::optional<Connection> connect_before(const std::filesystem::path& socket,
+                                         Clock::time_point deadline) {
   while (Clock::now() < deadline) {
-    if (auto connection = Connection::open(socket)) return connection;
+    if (auto connection = Connection::open(socket))
+      return connection;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return std::nullopt;
@@ -154,14 +164,18 @@ struct Acknowledged {
 void fire_until(const std::filesystem::path& socket, Clock::time_point kill_at,
                 std::map<std::int64_t, Acknowledged>& acknowledged) {
   auto connection = connect_before(socket, kill_at);
-  if (!connection) return;
+  if (!connection)
+    return;
   int id = 0;
   while (Clock::now() < kill_at) {
-    if (!connection->send({{"id", ++id}, {"cmd", "fire"}})) return;
+    if (!connection->send({{"id", ++id}, {"cmd", "fire"}}))
+      return;
     const auto reply = connection->reply_before(kill_at);
-    if (!reply) return;
+    if (!reply)
+      return;
     if ((*reply)["ok"] == true)
-      acknowledged[(*reply)["capture"].get<std::int64_t>()] = {(*reply)["state"].get<std::string>()};
+      acknowledged[(*reply)["capture"].get<std::int64_t>()] = {
+          (*reply)["state"].get<std::string>()};
   }
 }
 
@@ -186,7 +200,8 @@ void run_kills(std::uint32_t seed, int kills) {
       REQUIRE(connection->send({{"id", i}, {"cmd", "fire"}}));
       const auto reply = connection->reply_before(Clock::now() + std::chrono::seconds(30));
       REQUIRE(reply);
-      acknowledged[(*reply)["capture"].get<std::int64_t>()] = {(*reply)["state"].get<std::string>()};
+      acknowledged[(*reply)["capture"].get<std::int64_t>()] = {
+          (*reply)["state"].get<std::string>()};
     }
     const auto t2 = Clock::now();
     startup_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -219,11 +234,13 @@ void run_kills(std::uint32_t seed, int kills) {
 
   std::vector<std::filesystem::path> sessions;
   for (const auto& entry : std::filesystem::directory_iterator(root))
-    if (entry.is_directory()) sessions.push_back(entry.path());
-  REQUIRE_MESSAGE(sessions.size() == 1, "the kills split the run into " << sessions.size() << " sessions");
+    if (entry.is_directory())
+      sessions.push_back(entry.path());
+  REQUIRE_MESSAGE(sessions.size() == 1,
+                  "the kills split the run into " << sessions.size() << " sessions");
 
   fw::Session session = fw::Session::open(sessions.front());
-  CHECK(session.recovery().completed.empty());   // the clean run left nothing to recover
+  CHECK(session.recovery().completed.empty());  // the clean run left nothing to recover
   CHECK(session.recovery().incomplete.empty());
   CHECK(session.last_event_kind() == "daemon_stopped");
   const auto records = session.captures();
@@ -235,7 +252,8 @@ void run_kills(std::uint32_t seed, int kills) {
     if (record.state == fw::CaptureState::complete) {
       ++complete;
       std::string problems;
-      for (const auto& problem : session.check_capture(record.id)) problems += problem + "; ";
+      for (const auto& problem : session.check_capture(record.id))
+        problems += problem + "; ";
       CHECK_MESSAGE(problems.empty(), "capture " << record.id << ": " << problems);
     } else {
       CHECK(record.incomplete_reason.has_value());
@@ -245,19 +263,27 @@ void run_kills(std::uint32_t seed, int kills) {
     REQUIRE_MESSAGE(by_id.count(id) == 1, "acknowledged capture " << id << " is not in the store");
     CHECK(std::string(fw::to_string(by_id[id]->state)) == ack.state);
   }
-  MESSAGE("seed " << seed << ": " << kills << " kills (rigd starts in ~" << static_cast<int>(startup_ms)
-                  << " ms, a capture takes ~" << static_cast<int>(capture_ms) << " ms), "
-                  << records.size() << " captures (" << complete << " complete), "
-                  << acknowledged.size() << " acknowledged");
+  MESSAGE("seed " << seed << ": " << kills << " kills (rigd starts in ~"
+                  << static_cast<int>(startup_ms) << " ms, a capture takes ~"
+                  << static_cast<int>(capture_ms) << " ms), " << records.size() << " captures ("
+                  << complete << " complete), " << acknowledged.size() << " acknowledged");
   CHECK(acknowledged.size() > 3);  // more than the calibration's: kills landed after captures
 }
 
 }  // namespace
 
-TEST_CASE("rigd kill -9: seed 1, 50 kills") { run_kills(1, 50); }
-TEST_CASE("rigd kill -9: seed 2, 50 kills") { run_kills(2, 50); }
-TEST_CASE("rigd kill -9: seed 3, 50 kills") { run_kills(3, 50); }
-TEST_CASE("rigd kill -9: seed 4, 50 kills") { run_kills(4, 50); }
+TEST_CASE("rigd kill -9: seed 1, 50 kills") {
+  run_kills(1, 50);
+}
+TEST_CASE("rigd kill -9: seed 2, 50 kills") {
+  run_kills(2, 50);
+}
+TEST_CASE("rigd kill -9: seed 3, 50 kills") {
+  run_kills(3, 50);
+}
+TEST_CASE("rigd kill -9: seed 4, 50 kills") {
+  run_kills(4, 50);
+}
 
 TEST_CASE("rigd --sim: the simulated receiver and station reach the store, and shutdown is clean") {
   rv::test::TempDir dir("rigd-sim-sensors");
@@ -275,13 +301,15 @@ TEST_CASE("rigd --sim: the simulated receiver and station reach the store, and s
     const auto reply = connection->reply_before(deadline);
     REQUIRE(reply);
     sensors = *reply;
-    if (sensors["gnss"]["state"] == "ok" && sensors["met"]["state"] == "ok") break;
+    if (sensors["gnss"]["state"] == "ok" && sensors["met"]["state"] == "ok")
+      break;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   REQUIRE(sensors["gnss"]["state"] == "ok");
   REQUIRE(sensors["met"]["state"] == "ok");
   // rigs/sim.toml puts the simulated receiver at 42.5128 N, 83.0353 W.
-  CHECK(sensors["gnss"]["latest"]["latitude_deg"].get<double>() == doctest::Approx(42.5128).epsilon(1e-5));
+  CHECK(sensors["gnss"]["latest"]["latitude_deg"].get<double>() ==
+        doctest::Approx(42.5128).epsilon(1e-5));
   REQUIRE(connection->send({{"id", "f"}, {"cmd", "fire"}}));
   const auto fire = connection->reply_before(Clock::now() + std::chrono::seconds(20));
   REQUIRE(fire);
@@ -299,7 +327,8 @@ TEST_CASE("rigd --sim: the simulated receiver and station reach the store, and s
 
   std::vector<std::filesystem::path> sessions;
   for (const auto& entry : std::filesystem::directory_iterator(root))
-    if (entry.is_directory()) sessions.push_back(entry.path());
+    if (entry.is_directory())
+      sessions.push_back(entry.path());
   REQUIRE(sessions.size() == 1);
   fw::Session session = fw::Session::open(sessions.front());
   CHECK_FALSE(session.gnss_history().empty());

@@ -31,7 +31,8 @@ std::string log_head(std::size_t lines) {
   std::string line;
   std::string out;
   for (std::size_t i = 0; i < lines && std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
+    if (line.empty() || line[0] == '#')
+      continue;
     out += line + "\n";
     ++i;
   }
@@ -51,7 +52,9 @@ struct Rig {
   }
 };
 
-std::int64_t now() { return fw::transport::monotonic_now_ns(); }
+std::int64_t now() {
+  return fw::transport::monotonic_now_ns();
+}
 
 // "$BODY*hh\n" with the NMEA checksum (XOR of the body's bytes, NMEA 0183 §5.2.1).
 std::string nmea_sentence(const std::string& body) {
@@ -90,7 +93,8 @@ TEST_CASE("sensor hub: a receiver and a station on serial lines are read, stored
   fw::SensorHub hub(io, rig.config);
   hub.start();
   CHECK(hub.state(fw::HistorySensor::gnss, now()) == "connecting");
-  REQUIRE(rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
   REQUIRE(rv::test::write_all(io, rig.gnss_pty, log));
   REQUIRE(rv::test::write_all(io, rig.met_pty, kWxt));
   REQUIRE(rv::test::run_until(io, [&] {
@@ -132,24 +136,29 @@ TEST_CASE("sensor hub: a quiet sensor goes stale, opens a gap, closes it when it
   options.met_stale_ns = 60'000'000;  // 60 ms, so the test need not wait two minutes
   fw::SensorHub hub(io, rig.config, options);
   hub.start();
-  REQUIRE(rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::met, now()) == "waiting"; }));
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::met, now()) == "waiting"; }));
   const fw::SensorBatch at_start = hub.take_batch(now());
   int opened = 0;
-  for (const auto& gap : at_start.gaps) opened += gap.opened ? 1 : 0;
+  for (const auto& gap : at_start.gaps)
+    opened += gap.opened ? 1 : 0;
   CHECK(opened == 2);  // neither sensor has delivered yet: both histories start with a gap
 
   REQUIRE(rv::test::write_all(io, rig.met_pty, kWxt));
-  REQUIRE(rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::met, now()) == "ok"; }));
+  REQUIRE(
+      rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::met, now()) == "ok"; }));
   const fw::SensorBatch resumed = hub.take_batch(now());
   REQUIRE(resumed.gaps.size() == 1);
   CHECK_FALSE(resumed.gaps[0].opened);
   CHECK(resumed.gaps[0].at_ns == resumed.met.at(0).monotonic_ns);  // closed at the sample
 
-  REQUIRE(rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::met, now()) == "stale"; }));
+  REQUIRE(
+      rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::met, now()) == "stale"; }));
   const auto problems = hub.problems(now());
   bool named = false;
-  for (const auto& problem : problems) named |= problem.find("met station") != std::string::npos &&
-                                                problem.find("stale") != std::string::npos;
+  for (const auto& problem : problems)
+    named |= problem.find("met station") != std::string::npos &&
+             problem.find("stale") != std::string::npos;
   CHECK(named);
   const fw::SensorBatch quiet = hub.take_batch(now());
   REQUIRE(quiet.gaps.size() == 1);
@@ -210,9 +219,11 @@ TEST_CASE("sensor hub: a receiver that disappears is reported disconnected, nami
   Rig rig;
   fw::SensorHub hub(io, rig.config);
   hub.start();
-  REQUIRE(rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "waiting"; }));
   rig.gnss_pty.close_master();
-  REQUIRE(rv::test::run_until(io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "disconnected"; }));
+  REQUIRE(rv::test::run_until(
+      io, [&] { return hub.state(fw::HistorySensor::gnss, now()) == "disconnected"; }));
   bool named = false;
   for (const auto& problem : hub.problems(now()))
     named |= problem.find(rig.gnss_pty.slave_path()) != std::string::npos;

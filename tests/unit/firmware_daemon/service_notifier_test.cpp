@@ -51,12 +51,15 @@ class FakeSystemd {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
       pollfd poll_fd{fd_, POLLIN, 0};
-      if (::poll(&poll_fd, 1, 20) <= 0) continue;
+      if (::poll(&poll_fd, 1, 20) <= 0)
+        continue;
       char buffer[4096];
       const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
-      if (n <= 0) continue;
+      if (n <= 0)
+        continue;
       messages.emplace_back(buffer, static_cast<std::size_t>(n));
-      if (messages.back().find(wanted) != std::string::npos) return true;
+      if (messages.back().find(wanted) != std::string::npos)
+        return true;
     }
     return false;
   }
@@ -85,11 +88,13 @@ TEST_CASE("systemd: READY=1, watchdog pings while the rig thread answers, STOPPI
   const auto status = fw::send_control_request(daemon.socket(), {{"id", 1}, {"cmd", "status"}});
   CHECK(status["ok"] == true);
   int pings = 0;
-  for (int i = 0; i < 3; ++i) pings += systemd.wait_for("WATCHDOG=1", std::chrono::seconds(2)) ? 1 : 0;
+  for (int i = 0; i < 3; ++i)
+    pings += systemd.wait_for("WATCHDOG=1", std::chrono::seconds(2)) ? 1 : 0;
   CHECK(pings == 3);
   daemon.stop();
   CHECK(systemd.wait_for("STOPPING=1", std::chrono::seconds(2)));
   bool saw_status = false;
-  for (const auto& message : systemd.messages) saw_status |= message.find("STATUS=") != std::string::npos;
+  for (const auto& message : systemd.messages)
+    saw_status |= message.find("STATUS=") != std::string::npos;
   CHECK(saw_status);
 }

@@ -64,8 +64,10 @@ TEST_CASE("startup: a session interrupted in an earlier boot is recovered, close
   CHECK(startup.interrupted[0].recovery.incomplete.size() == 1);
   fw::Session day1 = fw::Session::open(root / "day1");
   CHECK(day1.last_event_kind() == "session_closed");
-  CHECK(day1.latest_event_details("session_closed")->at("reason").get<std::string>().find(
-            "earlier boot") != std::string::npos);
+  CHECK(day1.latest_event_details("session_closed")
+            ->at("reason")
+            .get<std::string>()
+            .find("earlier boot") != std::string::npos);
 }
 
 TEST_CASE("startup: after a clean stop a new session starts, with a free name") {

@@ -18,8 +18,8 @@ double dms(double degrees, double minutes, double seconds) {
 TEST_CASE("JFK to Singapore Changi: GeodSolve(1) man page example") {
   // echo 40:38:23N 073:46:44W 01:21:33N 103:59:22E | GeodSolve -i -: -p 0
   //   => 003:18:29.9 177:29:09.2 15347628
-  const auto range = geodesic_inverse(dms(40, 38, 23), -dms(73, 46, 44), dms(1, 21, 33),
-                                      dms(103, 59, 22));
+  const auto range =
+      geodesic_inverse(dms(40, 38, 23), -dms(73, 46, 44), dms(1, 21, 33), dms(103, 59, 22));
   CHECK(std::abs(range.distance_m - 15347628.0) <= 0.5);  // printed to the metre
   CHECK(std::abs(range.forward_azimuth_deg - dms(3, 18, 29.9)) < 0.05 / 3600.0);
   CHECK(std::abs(range.arrival_azimuth_deg - dms(177, 29, 9.2)) < 0.05 / 3600.0);

@@ -47,9 +47,9 @@ TEST_CASE("the poles are UPS (zone 0) at the false origin 2000 km, 2000 km") {
     const std::string mgrs = mgrs_of(latitude, 0.0);
     CHECK(mgrs.front() == (latitude > 0 ? 'Z' : 'B'));  // UPS band letters east of 0
   }
-  CHECK(utm_of(84.5, 0.0).zone == 0);    // north of 84N
-  CHECK(utm_of(83.9, 0.0).zone == 31);   // still UTM
-  CHECK(utm_of(-80.5, 0.0).zone == 0);   // south of 80S
+  CHECK(utm_of(84.5, 0.0).zone == 0);   // north of 84N
+  CHECK(utm_of(83.9, 0.0).zone == 31);  // still UTM
+  CHECK(utm_of(-80.5, 0.0).zone == 0);  // south of 80S
 }
 
 TEST_CASE("the antimeridian: 180E and 180W are the same place in zone 1, 179.9E is zone 60") {
@@ -72,6 +72,5 @@ TEST_CASE("invalid inputs name the field") {
                        rv::Error);
   CHECK_THROWS_WITH_AS((void)mgrs_of(0.0, 1e9), doctest::Contains("field 'longitude_deg'"),
                        rv::Error);
-  CHECK_THROWS_WITH_AS((void)mgrs_of(0.0, 0.0, 12), doctest::Contains("field 'digits'"),
-                       rv::Error);
+  CHECK_THROWS_WITH_AS((void)mgrs_of(0.0, 0.0, 12), doctest::Contains("field 'digits'"), rv::Error);
 }

@@ -23,7 +23,8 @@ TEST_CASE("the origin is (0, 0, 0), x east, y north, z up") {
   const EnuPoint origin = frame.to_enu(kRig);
   CHECK(norm(origin, EnuPoint{}) < 1e-9);
 
-  const EnuPoint north = frame.to_enu({kRig.latitude_deg + 0.01, kRig.longitude_deg, kRig.height_m});
+  const EnuPoint north =
+      frame.to_enu({kRig.latitude_deg + 0.01, kRig.longitude_deg, kRig.height_m});
   CHECK(north.north_m > 1100.0);
   CHECK(std::abs(north.east_m) < 1e-6);
   CHECK(north.up_m < 0.0);  // the ellipsoid curves away below the tangent plane
@@ -90,8 +91,8 @@ TEST_CASE("a frame at the pole and across the antimeridian still round-trips") {
 }
 
 TEST_CASE("an invalid origin or point names the field") {
-  CHECK_THROWS_WITH_AS(LocalFrame({95.0, 0.0, 0.0}), doctest::Contains("field 'origin.latitude_deg'"),
-                       rv::Error);
+  CHECK_THROWS_WITH_AS(LocalFrame({95.0, 0.0, 0.0}),
+                       doctest::Contains("field 'origin.latitude_deg'"), rv::Error);
   const LocalFrame frame(kRig);
   CHECK_THROWS_WITH_AS((void)frame.to_enu({0.0, 0.0, std::nan("")}),
                        doctest::Contains("field 'point.height_m'"), rv::Error);

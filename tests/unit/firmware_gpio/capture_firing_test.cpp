@@ -16,10 +16,12 @@ const RigConfig& sim_rig() {
   return config;
 }
 
-std::vector<const LineChange*> changes_of(const SimulatedRigGpio& gpio, OutputRole role, bool value) {
+std::vector<const LineChange*> changes_of(const SimulatedRigGpio& gpio, OutputRole role,
+                                          bool value) {
   std::vector<const LineChange*> out;
   for (const LineChange& change : gpio.changes()) {
-    if (change.role == role && change.value == value) out.push_back(&change);
+    if (change.role == role && change.value == value)
+      out.push_back(&change);
   }
   return out;
 }
@@ -50,7 +52,8 @@ TEST_CASE("fire: wake precedes the one bulk release by wake_lead_ms, then both d
   REQUIRE(release_off.size() == 3);
   REQUIRE(wake_off.size() == 3);
   // All release lines changed in one write, and were the only lines that write touched.
-  for (const LineChange* c : release_on) CHECK(c->write_index == release_on[0]->write_index);
+  for (const LineChange* c : release_on)
+    CHECK(c->write_index == release_on[0]->write_index);
   CHECK(gpio.writes()[release_on[0]->write_index].lines_written == 3);
   CHECK(std::count_if(gpio.writes().begin(), gpio.writes().end(),
                       [](const WriteRecord& w) { return w.role == OutputRole::release; }) == 2);
@@ -60,12 +63,14 @@ TEST_CASE("fire: wake precedes the one bulk release by wake_lead_ms, then both d
   CHECK(lead_ns <= 500'000'000 + 20'000);
   // The release is held, then dropped in one write; the wake lines drop last.
   CHECK(release_off[0]->time_ns - release_on[0]->time_ns >= timing.release_hold_ns);
-  for (const LineChange* c : release_off) CHECK(c->write_index == release_off[0]->write_index);
+  for (const LineChange* c : release_off)
+    CHECK(c->write_index == release_off[0]->write_index);
   CHECK(wake_off[0]->time_ns > release_off[0]->time_ns);
   CHECK(record.release.writes.size() == 1);
   // Every camera's exposure start is the simulated truth.
   REQUIRE(record.sync.size() == 3);
-  for (const SimulatedResponse& r : gpio.responses()) CHECK(record.sync[r.camera].exposure_start_ns == r.sync_ns);
+  for (const SimulatedResponse& r : gpio.responses())
+    CHECK(record.sync[r.camera].exposure_start_ns == r.sync_ns);
   // sim.toml's lags (80, 85, 58 ms, 2 ms jitter) are inside 35 ms without compensation.
   const SkewAssessment skew = assess_skew(record.sync, sim_rig().timing.window_ms);
   CHECK(skew.verdict == SkewVerdict::within_window);
@@ -90,7 +95,8 @@ TEST_CASE("fire: a camera that never fires is reported missing, the capture stil
 
 TEST_CASE("fire: without sync lines the skew is recorded as not measured") {
   RigConfig config = sim_rig();
-  for (CameraConfig& camera : config.cameras) camera.lines.sync.reset();
+  for (CameraConfig& camera : config.cameras)
+    camera.lines.sync.reset();
   SimulatedRigGpio gpio(config);
   const FireRecord record = fire_capture(gpio, plan_release_schedule({0, 0, 0}), FireTiming{});
   const SkewAssessment skew = assess_skew(record.sync, 35.0);
@@ -128,12 +134,14 @@ TEST_CASE("compensation: raw skew above 35 ms is brought under it within ~10 cap
       const ReleaseSchedule schedule = plan_release_schedule(delays);
       const FireRecord record = fire_capture(gpio, schedule, FireTiming{});
       std::vector<std::optional<std::int64_t>> starts;
-      for (const SyncObservation& s : record.sync) starts.push_back(s.exposure_start_ns);
+      for (const SyncObservation& s : record.sync)
+        starts.push_back(s.exposure_start_ns);
       lags.add_capture(record.release.release_ns, starts);
       const SkewAssessment skew = assess_skew(record.sync, timing.window_ms);
       REQUIRE(skew.skew_ns);
       skews_ns.push_back(*skew.skew_ns);
-      if (capture == 0) CHECK(skew.verdict == SkewVerdict::outside_window);  // nominal lags are wrong
+      if (capture == 0)
+        CHECK(skew.verdict == SkewVerdict::outside_window);  // nominal lags are wrong
       if (capture >= 1) {
         CHECK(skew.verdict == SkewVerdict::within_window);
         CHECK(record.release.writes.size() == 3);  // one bulk write per stagger step

@@ -10,9 +10,11 @@ TEST_CASE("lag: median of the last N, nominal until a sample arrives") {
   LagEstimator estimator({80.0, 60.0}, 5);
   CHECK(estimator.estimate_ns(0) == 80'000'000);
   CHECK(estimator.estimate_ns(1) == 60'000'000);
-  for (std::int64_t lag_ms : {100, 102, 98, 500, 101}) CHECK(estimator.add_lag(0, lag_ms * 1'000'000));
+  for (std::int64_t lag_ms : {100, 102, 98, 500, 101})
+    CHECK(estimator.add_lag(0, lag_ms * 1'000'000));
   CHECK(estimator.estimate_ns(0) == 101'000'000);  // the 500 ms outlier does not move it
-  for (std::int64_t lag_ms : {90, 90, 90, 90, 90}) estimator.add_lag(0, lag_ms * 1'000'000);
+  for (std::int64_t lag_ms : {90, 90, 90, 90, 90})
+    estimator.add_lag(0, lag_ms * 1'000'000);
   CHECK(estimator.sample_count(0) == 5);
   CHECK(estimator.estimate_ns(0) == 90'000'000);  // the window forgot the older ones
   CHECK(estimator.estimate_ns(1) == 60'000'000);
@@ -28,13 +30,15 @@ TEST_CASE("lag: implausible lags are rejected") {
 
 TEST_CASE("lag: add_capture takes the cameras that reported") {
   LagEstimator estimator({80.0, 80.0, 80.0});
-  const std::size_t accepted = estimator.add_capture({1'000, 1'000, 2'000}, {1'000 + 70'000'000, std::nullopt, 1'000});
+  const std::size_t accepted =
+      estimator.add_capture({1'000, 1'000, 2'000}, {1'000 + 70'000'000, std::nullopt, 1'000});
   CHECK(accepted == 1);  // camera 2's edge precedes its release: rejected
   CHECK(estimator.estimate_ns(0) == 70'000'000);
   CHECK(estimator.estimate_ns(1) == 80'000'000);
-  CHECK_THROWS_WITH_AS(estimator.add_capture({1}, {std::nullopt}),
-                       "lag estimator: a capture has 1 release times and 1 exposure starts for 3 cameras",
-                       rv::Error);
+  CHECK_THROWS_WITH_AS(
+      estimator.add_capture({1}, {std::nullopt}),
+      "lag estimator: a capture has 1 release times and 1 exposure starts for 3 cameras",
+      rv::Error);
 }
 
 TEST_CASE("lag: median of even and odd counts, empty") {
@@ -47,8 +51,10 @@ TEST_CASE("lag: median of even and odd counts, empty") {
 
 TEST_CASE("compensation: slowest first, others later by the lag difference, bounded, switchable") {
   const std::vector<std::int64_t> lags{80'000'000, 130'000'000, 60'000'000};
-  CHECK(compensation_delays_ns(lags, 100.0, true) == std::vector<std::int64_t>{50'000'000, 0, 70'000'000});
-  CHECK(compensation_delays_ns(lags, 60.0, true) == std::vector<std::int64_t>{50'000'000, 0, 60'000'000});
+  CHECK(compensation_delays_ns(lags, 100.0, true) ==
+        std::vector<std::int64_t>{50'000'000, 0, 70'000'000});
+  CHECK(compensation_delays_ns(lags, 60.0, true) ==
+        std::vector<std::int64_t>{50'000'000, 0, 60'000'000});
   CHECK(compensation_delays_ns(lags, 0.0, true) == std::vector<std::int64_t>{0, 0, 0});
   CHECK(compensation_delays_ns(lags, 100.0, false) == std::vector<std::int64_t>{0, 0, 0});
   CHECK(compensation_delays_ns({}, 100.0, true).empty());

@@ -43,7 +43,8 @@ std::string error_of(const GpioLinePlan& plan) {
 bool any_gpiochip() {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator("/dev", ec)) {
-    if (entry.path().filename().string().rfind("gpiochip", 0) == 0) return true;
+    if (entry.path().filename().string().rfind("gpiochip", 0) == 0)
+      return true;
   }
   return false;
 }
@@ -63,14 +64,17 @@ TEST_CASE("libgpiod: gpiochip0 (the rig files' chip) where the board has none") 
     return;
   }
   const std::string message = error_of(plan_on("gpiochip0"));
-  CHECK(message.find("cannot open GPIO chip 'gpiochip0' (/dev/gpiochip0): No such file or directory") == 0);
+  CHECK(message.find(
+            "cannot open GPIO chip 'gpiochip0' (/dev/gpiochip0): No such file or directory") == 0);
 }
 
 TEST_CASE("libgpiod: a missing path and a missing label name what was looked for") {
-  CHECK(error_of(plan_on("/dev/rv-no-such-gpiochip")).find(
-            "cannot open GPIO chip '/dev/rv-no-such-gpiochip': No such file or directory") == 0);
+  CHECK(error_of(plan_on("/dev/rv-no-such-gpiochip"))
+            .find("cannot open GPIO chip '/dev/rv-no-such-gpiochip': No such file or directory") ==
+        0);
   const std::string by_label = error_of(plan_on("rv-no-such-label"));
-  CHECK(by_label.find("cannot open GPIO chip labelled 'rv-no-such-label' (searched /dev/gpiochip*)") == 0);
+  CHECK(by_label.find(
+            "cannot open GPIO chip labelled 'rv-no-such-label' (searched /dev/gpiochip*)") == 0);
   CHECK(error_of(plan_on("")) == "cannot open GPIO chip: the rig file's [gpio] chip is empty");
 }
 
@@ -117,7 +121,9 @@ struct GpioSimChip {
     fs::remove(dir / "bank0", ec);
     fs::remove(dir, ec);
   }
-  std::string value(unsigned line) const { return read_text(line_dir / ("sim_gpio" + std::to_string(line)) / "value"); }
+  std::string value(unsigned line) const {
+    return read_text(line_dir / ("sim_gpio" + std::to_string(line)) / "value");
+  }
   void pull(unsigned line, const char* how) const {
     write_text(line_dir / ("sim_gpio" + std::to_string(line)) / "pull", how);
   }
@@ -126,9 +132,12 @@ struct GpioSimChip {
 
 TEST_CASE("libgpiod: drives and reads a gpio-sim chip (root, gpio-sim only)") {
   std::string lacking;
-  if (!any_gpiochip()) lacking += " no /dev/gpiochip*;";
-  if (!fs::is_directory(kGpioSim)) lacking += " no gpio-sim configfs at " + kGpioSim.string() + " (modprobe gpio-sim);";
-  if (::geteuid() != 0) lacking += " not root;";
+  if (!any_gpiochip())
+    lacking += " no /dev/gpiochip*;";
+  if (!fs::is_directory(kGpioSim))
+    lacking += " no gpio-sim configfs at " + kGpioSim.string() + " (modprobe gpio-sim);";
+  if (::geteuid() != 0)
+    lacking += " not root;";
   if (!lacking.empty()) {
     lacking.pop_back();
     MESSAGE("skipped: the gpio-sim test needs a simulated chip, and here there is" << lacking);

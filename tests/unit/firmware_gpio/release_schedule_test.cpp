@@ -30,6 +30,7 @@ TEST_CASE("schedule: offsets count from the earliest delay, negative delays are 
   CHECK(s.steps[0].offset_ns == 0);
   CHECK(plan_release_schedule({}).steps.empty());
   CHECK_THROWS_WITH_AS(plan_release_schedule({0, -1}),
-                       "release schedule: camera 1 has a negative delay (-1 ns); delays count from the first release",
+                       "release schedule: camera 1 has a negative delay (-1 ns); delays count from "
+                       "the first release",
                        rv::Error);
 }

@@ -70,7 +70,8 @@ TEST_CASE("sim gpio: cameras answer the release edge with a sync edge after thei
 
 TEST_CASE("sim gpio: lags are seeded, jittered and never negative") {
   SimulatedGpioOptions options;
-  options.cameras.assign(3, SimulatedCameraTiming{.lag_mean_ms = 1.0, .lag_jitter_ms = 5.0, .fires = true});
+  options.cameras.assign(
+      3, SimulatedCameraTiming{.lag_mean_ms = 1.0, .lag_jitter_ms = 5.0, .fires = true});
   const auto run = [&](std::uint64_t seed) {
     options.seed = seed;
     SimulatedRigGpio gpio(sim_rig(), options);
@@ -79,7 +80,8 @@ TEST_CASE("sim gpio: lags are seeded, jittered and never negative") {
       gpio.set_release({true, true, true});
       gpio.set_release({false, false, false});
     }
-    for (const SimulatedResponse& r : gpio.responses()) lags.push_back(*r.sync_ns - r.release_ns);
+    for (const SimulatedResponse& r : gpio.responses())
+      lags.push_back(*r.sync_ns - r.release_ns);
     return lags;
   };
   const auto a = run(7);
@@ -88,7 +90,8 @@ TEST_CASE("sim gpio: lags are seeded, jittered and never negative") {
   std::size_t clipped = 0;
   for (std::int64_t lag : a) {
     CHECK(lag >= 0);
-    if (lag == 0) ++clipped;
+    if (lag == 0)
+      ++clipped;
   }
   CHECK(clipped > 0);  // mean 1 ms, jitter 5 ms: many draws fall below zero and are clipped
 }
@@ -121,9 +124,18 @@ TEST_CASE("sim gpio: trigger presses are debounced, falling edges only unless bo
   // Two real presses 20 ms apart (the debounce time exactly) are both accepted.
   SimulatedRigGpio gpio3(sim_rig());
   const std::int64_t t2 = gpio3.now_ns() + 1'000;
-  gpio3.inject_edge({.source = EdgeSource::trigger, .camera = 0, .direction = EdgeDirection::falling, .timestamp_ns = t2});
-  gpio3.inject_edge({.source = EdgeSource::trigger, .camera = 0, .direction = EdgeDirection::falling, .timestamp_ns = t2 + 19'999'999});
-  gpio3.inject_edge({.source = EdgeSource::trigger, .camera = 0, .direction = EdgeDirection::falling, .timestamp_ns = t2 + 20'000'000});
+  gpio3.inject_edge({.source = EdgeSource::trigger,
+                     .camera = 0,
+                     .direction = EdgeDirection::falling,
+                     .timestamp_ns = t2});
+  gpio3.inject_edge({.source = EdgeSource::trigger,
+                     .camera = 0,
+                     .direction = EdgeDirection::falling,
+                     .timestamp_ns = t2 + 19'999'999});
+  gpio3.inject_edge({.source = EdgeSource::trigger,
+                     .camera = 0,
+                     .direction = EdgeDirection::falling,
+                     .timestamp_ns = t2 + 20'000'000});
   CHECK(gpio3.wait_edge(0) == std::nullopt);  // nothing has happened yet at 'now'
   const auto e1 = gpio3.wait_edge(1'000'000'000);
   const auto e2 = gpio3.wait_edge(1'000'000'000);

@@ -5,13 +5,20 @@
 using namespace rv::firmware;
 
 namespace {
-SyncObservation at(std::int64_t t_ns) { return SyncObservation{.has_sync_line = true, .exposure_start_ns = t_ns}; }
-SyncObservation missing() { return SyncObservation{.has_sync_line = true, .exposure_start_ns = std::nullopt}; }
-SyncObservation no_line() { return SyncObservation{}; }
+SyncObservation at(std::int64_t t_ns) {
+  return SyncObservation{.has_sync_line = true, .exposure_start_ns = t_ns};
+}
+SyncObservation missing() {
+  return SyncObservation{.has_sync_line = true, .exposure_start_ns = std::nullopt};
+}
+SyncObservation no_line() {
+  return SyncObservation{};
+}
 }  // namespace
 
 TEST_CASE("skew: max minus min over the cameras that reported") {
-  const SkewAssessment a = assess_skew({at(1'010'000'000), at(1'000'000'000), at(1'030'000'000)}, 35.0);
+  const SkewAssessment a =
+      assess_skew({at(1'010'000'000), at(1'000'000'000), at(1'030'000'000)}, 35.0);
   CHECK(a.verdict == SkewVerdict::within_window);
   REQUIRE(a.skew_ns);
   CHECK(*a.skew_ns == 30'000'000);
@@ -41,7 +48,8 @@ TEST_CASE("skew: exactly at the window is within, one nanosecond more is outside
   for (const Row& row : rows) {
     CAPTURE(row.skew_ns);
     CAPTURE(row.window_ms);
-    const SkewAssessment a = assess_skew({at(5'000'000'000), at(5'000'000'000 + row.skew_ns)}, row.window_ms);
+    const SkewAssessment a =
+        assess_skew({at(5'000'000'000), at(5'000'000'000 + row.skew_ns)}, row.window_ms);
     CHECK(a.verdict == row.expected);
     CHECK(a.skew_ns == row.skew_ns);
   }

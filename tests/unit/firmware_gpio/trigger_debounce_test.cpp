@@ -17,7 +17,8 @@ TEST_CASE("debounce: the first edge is accepted, edges inside the window are ign
 TEST_CASE("debounce: ignored edges do not extend the window") {
   auto debouncer = TriggerDebouncer::from_milliseconds(20.0);
   CHECK(debouncer.accept(0));
-  for (std::int64_t t = 1'000'000; t < 20'000'000; t += 1'000'000) CHECK_FALSE(debouncer.accept(t));
+  for (std::int64_t t = 1'000'000; t < 20'000'000; t += 1'000'000)
+    CHECK_FALSE(debouncer.accept(t));
   CHECK(debouncer.accept(20'000'000));
 }
 

@@ -20,8 +20,7 @@ namespace {
 
 const rv::firmware::SimulatedPosition kWarren{
     .latitude_deg = 42.5128, .longitude_deg = -83.0353, .height_m = 155.0};
-const std::int64_t kT0 =
-    sim::unix_ms_of_date(2024, 6, 21) + (14 * 3600 + 23 * 60 + 45) * 1000LL;
+const std::int64_t kT0 = sim::unix_ms_of_date(2024, 6, 21) + (14 * 3600 + 23 * 60 + 45) * 1000LL;
 
 struct Parsed {
   std::vector<sensors::GnssFix> fixes;
@@ -34,7 +33,8 @@ Parsed parse(const std::vector<std::vector<std::string>>& epochs) {
       {.on_fix = [&parsed](const sensors::GnssFix& fix) { parsed.fixes.push_back(fix); }});
   std::int64_t t_ns = 0;
   for (const auto& epoch : epochs)
-    for (const std::string& line : epoch) reader.feed_line(line, t_ns += 1000);
+    for (const std::string& line : epoch)
+      reader.feed_line(line, t_ns += 1000);
   reader.flush();
   parsed.counters = reader.counters();
   return parsed;
@@ -94,7 +94,8 @@ TEST_CASE("an epoch parses into a fix within 5 m of the position, at its UTC sec
 TEST_CASE("a minute of epochs gives 60 fixes one second apart, jittering by about a metre") {
   sim::NmeaReceiverSim receiver(kWarren, {.talker = "GP"});
   std::vector<std::vector<std::string>> epochs;
-  for (int s = 0; s < 60; ++s) epochs.push_back(receiver.epoch(kT0 + s * 1000LL));
+  for (int s = 0; s < 60; ++s)
+    epochs.push_back(receiver.epoch(kT0 + s * 1000LL));
   const Parsed parsed = parse(epochs);
   const auto& fixes = parsed.fixes;
   REQUIRE(fixes.size() == 60);
@@ -106,10 +107,9 @@ TEST_CASE("a minute of epochs gives 60 fixes one second apart, jittering by abou
     REQUIRE(fixes[i].utc_unix_ms);
     CHECK(*fixes[i].utc_unix_ms == kT0 + static_cast<std::int64_t>(i) * 1000);
     latitudes.insert(*fixes[i].latitude_deg);
-    largest_m = std::max(largest_m, rv::test::distance_m(kWarren.latitude_deg,
-                                                         kWarren.longitude_deg,
-                                                         *fixes[i].latitude_deg,
-                                                         *fixes[i].longitude_deg));
+    largest_m =
+        std::max(largest_m, rv::test::distance_m(kWarren.latitude_deg, kWarren.longitude_deg,
+                                                 *fixes[i].latitude_deg, *fixes[i].longitude_deg));
   }
   CHECK(latitudes.size() > 10);  // not a constant stream
   CHECK(largest_m < 5.0);
@@ -147,6 +147,6 @@ TEST_CASE("NMEA formatting: checksum, coordinates, time and date") {
 TEST_CASE("invalid receiver options and positions are one clear error") {
   CHECK_THROWS_WITH_AS(sim::NmeaReceiverSim(kWarren, {.talker = "XX"}),
                        doctest::Contains("talker must be GN or GP"), rv::Error);
-  CHECK_THROWS_WITH_AS(sim::NmeaReceiverSim({.latitude_deg = 95.0}),
-                       doctest::Contains("latitude"), rv::Error);
+  CHECK_THROWS_WITH_AS(sim::NmeaReceiverSim({.latitude_deg = 95.0}), doctest::Contains("latitude"),
+                       rv::Error);
 }

@@ -27,14 +27,16 @@ namespace {
 sim::LineGenerator counting_generator(int& next) {
   return [&next] {
     std::vector<std::string> lines;
-    for (int i = 0; i < 3; ++i) lines.push_back("$GPTXT," + std::to_string(next++));
+    for (int i = 0; i < 3; ++i)
+      lines.push_back("$GPTXT," + std::to_string(next++));
     return lines;
   };
 }
 
 bool numbered_in_order(const std::vector<std::string>& lines, int first) {
   for (std::size_t i = 0; i < lines.size(); ++i)
-    if (lines[i] != "$GPTXT," + std::to_string(first + static_cast<int>(i))) return false;
+    if (lines[i] != "$GPTXT," + std::to_string(first + static_cast<int>(i)))
+      return false;
   return true;
 }
 
@@ -129,7 +131,8 @@ TEST_CASE("without a reader, lines beyond the backlog are dropped and counted, n
   transport::SerialLineSource source(io, rv::test::serial_options((dir / "gnss.tty").string()),
                                      received.on_line(), received.on_status());
   source.start();
-  REQUIRE(rv::test::run_until(io, [&] { return received.lines.size() >= stats.lines_written + 3; }));
+  REQUIRE(
+      rv::test::run_until(io, [&] { return received.lines.size() >= stats.lines_written + 3; }));
   // Whole lines, in order (which ones were kept depends on when the kernel counted them).
   int previous = -1;
   for (const std::string& line : received.lines) {

@@ -28,8 +28,10 @@ std::vector<std::string> log_sentences(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty() && line[0] != '#') lines.push_back(line);
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    if (!line.empty() && line[0] != '#')
+      lines.push_back(line);
   }
   return lines;
 }
@@ -52,13 +54,15 @@ TEST_CASE("bu353s4.log is grouped into one-second epochs, and loops") {
   }
   CHECK(replay.groups()[0] == std::vector<std::string>(expected.begin(), expected.begin() + 3));
   std::size_t lines = 0;
-  for (std::size_t i = 0; i < replay.groups().size(); ++i) lines += replay.next().size();
+  for (std::size_t i = 0; i < replay.groups().size(); ++i)
+    lines += replay.next().size();
   CHECK(lines == expected.size());
   CHECK(replay.loops() == 1);
   CHECK(replay.next() == replay.groups()[0]);  // looping
 
   sim::ReplayFile once(kLog, {.loop = false});
-  for (std::size_t i = 0; i < once.groups().size(); ++i) once.next();
+  for (std::size_t i = 0; i < once.groups().size(); ++i)
+    once.next();
   CHECK(once.next().empty());
 }
 

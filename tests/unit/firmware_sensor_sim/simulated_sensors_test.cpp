@@ -88,8 +88,7 @@ TEST_CASE("rigd --sim's devices: NMEA fixes on gnss.tty and WXT samples on met.t
 }
 
 TEST_CASE("a GNSS log replayed on gnss.tty instead of the generated stream") {
-  const std::filesystem::path log =
-      std::filesystem::path(RV_SHARED_DATA_DIR) / "gnss/bu353s4.log";
+  const std::filesystem::path log = std::filesystem::path(RV_SHARED_DATA_DIR) / "gnss/bu353s4.log";
   if (!std::filesystem::exists(log)) {
     MESSAGE("skipped: " << log << " is absent");
     return;
@@ -138,9 +137,11 @@ TEST_CASE("an NMEA weather log replayed on met.tty, read by the NMEA station par
   REQUIRE(rv::test::run_until(io, [&] { return samples.size() >= 3; }));
   // Wind arrives (MWV), and the empty XDR temperature stays absent rather than becoming 0.
   bool wind = false;
-  for (const auto& m : samples) wind = wind || m.wind_speed_m_s.has_value();
+  for (const auto& m : samples)
+    wind = wind || m.wind_speed_m_s.has_value();
   CHECK(wind);
-  for (const auto& m : samples) CHECK_FALSE(m.air_temperature_c.has_value());  // sent empty
+  for (const auto& m : samples)
+    CHECK_FALSE(m.air_temperature_c.has_value());  // sent empty
   source.stop();
   sensors_sim->stop();
 }

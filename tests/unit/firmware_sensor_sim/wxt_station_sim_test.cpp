@@ -37,7 +37,8 @@ TEST_CASE("a day of composite messages parses with every field present and in ra
   std::string first;
   for (int i = 0; i < 24 * 12; ++i) {  // every 5 minutes for a day
     const std::string line = station.composite_message(kMidsummer + i * 300'000LL);
-    if (first.empty()) first = line;
+    if (first.empty())
+      first = line;
     parser.feed_line(line, i);
   }
   MESSAGE("first message: " << first);
@@ -70,7 +71,8 @@ TEST_CASE("a day of composite messages parses with every field present and in ra
     CHECK(*s.relative_humidity_percent <= 100.0);
     CHECK(*s.pressure_pa >= 100'800.0);
     CHECK(*s.pressure_pa <= 101'800.0);
-    for (const auto& d : {s.wind_direction_deg, s.wind_direction_min_deg, s.wind_direction_max_deg}) {
+    for (const auto& d :
+         {s.wind_direction_deg, s.wind_direction_min_deg, s.wind_direction_max_deg}) {
       CHECK(*d >= 0.0);
       CHECK(*d < 360.0);
     }
@@ -99,7 +101,8 @@ TEST_CASE("the CRC form 0r0...XYZ verifies with the parser's CRC and require_crc
     CHECK(line.rfind("0r0,", 0) == 0);
     const std::string crc = line.substr(line.size() - 3);
     CHECK(crc == sensors::wxt_crc_characters(sensors::wxt_crc16(line.substr(0, line.size() - 3))));
-    if (crc.find('\x7f') != std::string::npos) ++with_del;
+    if (crc.find('\x7f') != std::string::npos)
+      ++with_del;
     parser.feed_line(line, i);
   }
   MESSAGE(with_del << " of 200 CRCs contain DEL (0x7F)");
@@ -120,8 +123,10 @@ TEST_CASE("over a day the temperature is lowest near sunrise and highest mid-aft
     for (std::int64_t t = start; t < start + 86'400'000; t += 300'000) {
       station.composite_message(t);
       const double ta = station.last_state().air_temperature_c;
-      if (ta < coldest) coldest = ta, coldest_ms = t;
-      if (ta > warmest) warmest = ta, warmest_ms = t;
+      if (ta < coldest)
+        coldest = ta, coldest_ms = t;
+      if (ta > warmest)
+        warmest = ta, warmest_ms = t;
     }
     const double sunrise_h = model.sunrise_solar_hour(start);
     const double coldest_h = model.solar_hour(coldest_ms);
@@ -148,7 +153,7 @@ TEST_CASE("over a day the temperature is lowest near sunrise and highest mid-aft
 
 TEST_CASE("humidity falls as the air warms (constant dew point)") {
   sim::WeatherModel model(warren().weather);
-  const auto dawn = model.sample(kMidsummer + 10 * 3'600'000LL);  // ~04:30 solar
+  const auto dawn = model.sample(kMidsummer + 10 * 3'600'000LL);       // ~04:30 solar
   const auto afternoon = model.sample(kMidsummer + 20 * 3'600'000LL);  // ~14:30 solar
   CHECK(afternoon.air_temperature_c > dawn.air_temperature_c + 8.0);
   CHECK(afternoon.relative_humidity_percent < dawn.relative_humidity_percent - 20.0);
@@ -157,6 +162,6 @@ TEST_CASE("humidity falls as the air warms (constant dew point)") {
 TEST_CASE("invalid station options are one clear error") {
   sim::WxtStationSimOptions options;
   options.weather.temperature_amplitude_c = -1.0;
-  CHECK_THROWS_WITH_AS(sim::WxtStationSim{options},
-                       doctest::Contains("temperature_amplitude_c"), rv::Error);
+  CHECK_THROWS_WITH_AS(sim::WxtStationSim{options}, doctest::Contains("temperature_amplitude_c"),
+                       rv::Error);
 }

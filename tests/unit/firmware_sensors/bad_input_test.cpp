@@ -50,8 +50,8 @@ std::string as_if_wrong_baud(std::string_view text) {
 
 struct Nmea {
   std::vector<GnssFix> fixes;
-  NmeaReader reader{NmeaReaderSinks{.on_fix = [this](const GnssFix& f) { fixes.push_back(f); },
-                                    .on_met = {}}};
+  NmeaReader reader{
+      NmeaReaderSinks{.on_fix = [this](const GnssFix& f) { fixes.push_back(f); }, .on_met = {}}};
   LineSplitter splitter{1024};
   std::int64_t t = 0;
   void stream(std::string_view bytes) {
@@ -111,7 +111,8 @@ TEST_CASE("wrong checksums are rejected one by one") {
 }
 
 TEST_CASE("truncated lines are rejected, the line after them decodes") {
-  const std::string gga = "$GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000*7D";
+  const std::string gga =
+      "$GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000*7D";
   Nmea n;
   for (std::size_t cut = 1; cut < gga.size(); ++cut) {
     n.stream(gga.substr(0, cut) + "\r\n");
@@ -145,7 +146,8 @@ TEST_CASE("a 10 kB line is rejected as too long without holding 10 kB") {
   CHECK(wxt.feed_line("0R0," + std::string(10'240, 'x'), 0) == LineOutcome::rejected);
   CHECK(wxt.counters().rejected_for(RejectReason::too_long) == 1);
   GpsdJsonParser gpsd(GpsdJsonSinks{});
-  CHECK(gpsd.feed_line("{\"class\":\"TPV\",\"x\":\"" + std::string(20'000, 'x') + "\"}", 0) == LineOutcome::rejected);
+  CHECK(gpsd.feed_line("{\"class\":\"TPV\",\"x\":\"" + std::string(20'000, 'x') + "\"}", 0) ==
+        LineOutcome::rejected);
   CHECK(gpsd.counters().rejected_for(RejectReason::too_long) == 1);
 }
 
@@ -167,12 +169,14 @@ TEST_CASE("wrong baud rate: the noise of a real log decodes to nothing and is co
   LineSplitter wxt_lines(512);
   wxt_lines.feed(as_if_wrong_baud("0R0,Dx=005D,Sx=2.8M,Ta=23.0C,Ua=30.0P,Pa=1028.2H\r\n"),
                  [&](std::string_view line) { wxt.feed_line(line, 0); });
-  wxt_lines.feed(pseudo_random_bytes(50'000, 7), [&](std::string_view line) { wxt.feed_line(line, 0); });
+  wxt_lines.feed(pseudo_random_bytes(50'000, 7),
+                 [&](std::string_view line) { wxt.feed_line(line, 0); });
   CHECK(wxt.counters().decoded == 0);
 
   GpsdJsonParser gpsd(GpsdJsonSinks{});
   LineSplitter gpsd_lines(16384);
-  gpsd_lines.feed(pseudo_random_bytes(50'000, 9), [&](std::string_view line) { gpsd.feed_line(line, 0); });
+  gpsd_lines.feed(pseudo_random_bytes(50'000, 9),
+                  [&](std::string_view line) { gpsd.feed_line(line, 0); });
   CHECK(gpsd.counters().decoded == 0);
   const ParseCounters& c = gpsd.counters();
   CHECK(c.lines == c.blank_lines + c.decoded + c.ignored + c.rejected_total());

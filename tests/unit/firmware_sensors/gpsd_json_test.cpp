@@ -22,21 +22,25 @@ struct Collector {
 
 TEST_CASE("gpsd TPV with SKY and GST attached") {
   Collector c;
-  CHECK(c.parser.feed_line(R"({"class":"VERSION","release":"3.22","rev":"3.22","proto_major":3,"proto_minor":14})", 0) ==
-        LineOutcome::ignored);
   CHECK(c.parser.feed_line(
-            R"({"class":"SKY","device":"/dev/ttyACM0","hdop":1.24,"pdop":1.99,"vdop":1.61,"satellites":[)"
-            R"({"PRN":23,"el":6,"az":84,"ss":0,"used":false},{"PRN":8,"el":66,"az":189,"ss":44,"used":true},)"
-            R"({"PRN":29,"el":13,"az":273,"ss":0,"used":true}]})",
-            1000) == LineOutcome::decoded);
-  CHECK(c.parser.feed_line(
-            R"({"class":"GST","device":"/dev/ttyACM0","time":"2019-09-10T14:58:16.000Z","rms":2.1,"major":3.0,"minor":1.5,"orient":45.0,"lat":1.6,"lon":1.2,"alt":2.5})",
-            1500) == LineOutcome::decoded);
-  CHECK(c.parser.feed_line(
-            R"({"class":"TPV","device":"/dev/ttyACM0","mode":3,"status":2,"time":"2019-09-10T14:58:16.000Z",)"
-            R"("ept":0.005,"lat":46.498293369,"lon":7.567411672,"altHAE":1397.9,"altMSL":1343.127,"geoidSep":54.773,)"
-            R"("eph":36.0,"epx":15.319,"epy":17.054,"epv":32.321,"track":10.3788,"speed":0.091,"climb":-0.085})",
-            2000) == LineOutcome::decoded);
+            R"({"class":"VERSION","release":"3.22","rev":"3.22","proto_major":3,"proto_minor":14})",
+            0) == LineOutcome::ignored);
+  CHECK(
+      c.parser.feed_line(
+          R"({"class":"SKY","device":"/dev/ttyACM0","hdop":1.24,"pdop":1.99,"vdop":1.61,"satellites":[)"
+          R"({"PRN":23,"el":6,"az":84,"ss":0,"used":false},{"PRN":8,"el":66,"az":189,"ss":44,"used":true},)"
+          R"({"PRN":29,"el":13,"az":273,"ss":0,"used":true}]})",
+          1000) == LineOutcome::decoded);
+  CHECK(
+      c.parser.feed_line(
+          R"({"class":"GST","device":"/dev/ttyACM0","time":"2019-09-10T14:58:16.000Z","rms":2.1,"major":3.0,"minor":1.5,"orient":45.0,"lat":1.6,"lon":1.2,"alt":2.5})",
+          1500) == LineOutcome::decoded);
+  CHECK(
+      c.parser.feed_line(
+          R"({"class":"TPV","device":"/dev/ttyACM0","mode":3,"status":2,"time":"2019-09-10T14:58:16.000Z",)"
+          R"("ept":0.005,"lat":46.498293369,"lon":7.567411672,"altHAE":1397.9,"altMSL":1343.127,"geoidSep":54.773,)"
+          R"("eph":36.0,"epx":15.319,"epy":17.054,"epv":32.321,"track":10.3788,"speed":0.091,"climb":-0.085})",
+          2000) == LineOutcome::decoded);
   REQUIRE(c.fixes.size() == 1);
   const GnssFix& f = c.fixes[0];
   CHECK(f.source == SensorSource::gpsd);
@@ -68,7 +72,9 @@ TEST_CASE("gpsd TPV: older alt member, 2D fix, no fix, stale SKY") {
   c.parser.feed_line(R"({"class":"SKY","nSat":12,"uSat":7,"hdop":0.9})", 0);
   c.parser.feed_line(R"({"class":"TPV","mode":3,"lat":1.0,"lon":2.0,"alt":100.0})", 1'000'000'000);
   c.parser.feed_line(R"({"class":"TPV","mode":2,"lat":1.0,"lon":2.0,"alt":100.0})", 2'000'000'000);
-  c.parser.feed_line(R"({"class":"TPV","mode":1,"lat":1.0,"lon":2.0,"time":"2019-09-10T14:58:16.5Z"})", 9'000'000'000);
+  c.parser.feed_line(
+      R"({"class":"TPV","mode":1,"lat":1.0,"lon":2.0,"time":"2019-09-10T14:58:16.5Z"})",
+      9'000'000'000);
   REQUIRE(c.fixes.size() == 3);
   CHECK(*c.fixes[0].altitude_msl_m == doctest::Approx(100.0));
   CHECK(*c.fixes[0].satellites_in_view == 12);
@@ -96,12 +102,14 @@ TEST_CASE(
 
 TEST_CASE("gpsd PPS and TOFF give the offset of the system clock") {
   Collector c;
-  CHECK(c.parser.feed_line(
-            R"({"class":"PPS","device":"/dev/pps0","real_sec":1568127496,"real_nsec":0,"clock_sec":1568127496,"clock_nsec":1250,"precision":-20,"shm":"NTP2"})",
-            5) == LineOutcome::decoded);
-  CHECK(c.parser.feed_line(
-            R"({"class":"TOFF","device":"/dev/ttyACM0","real_sec":1568127497,"real_nsec":0,"clock_sec":1568127496,"clock_nsec":999000000})",
-            6) == LineOutcome::decoded);
+  CHECK(
+      c.parser.feed_line(
+          R"({"class":"PPS","device":"/dev/pps0","real_sec":1568127496,"real_nsec":0,"clock_sec":1568127496,"clock_nsec":1250,"precision":-20,"shm":"NTP2"})",
+          5) == LineOutcome::decoded);
+  CHECK(
+      c.parser.feed_line(
+          R"({"class":"TOFF","device":"/dev/ttyACM0","real_sec":1568127497,"real_nsec":0,"clock_sec":1568127496,"clock_nsec":999000000})",
+          6) == LineOutcome::decoded);
   REQUIRE(c.pps.size() == 2);
   CHECK(c.pps[0].kind == TimeOffsetKind::pps);
   CHECK(c.pps[0].offset_ns == -1250);
@@ -122,11 +130,12 @@ TEST_CASE("gpsd malformed lines are rejected and counted, never thrown") {
       {R"({"class":"TPV","mode":"3"})", RejectReason::malformed_json},
       {R"({"class":"TPV","lat":"north"})", RejectReason::malformed_json},
       {R"({"class":"TPV","mode":3,"time":"yesterday"})", RejectReason::bad_field},
-      {R"({"class":"PPS","real_sec":1.5,"real_nsec":0,"clock_sec":1,"clock_nsec":0})", RejectReason::bad_field},
+      {R"({"class":"PPS","real_sec":1.5,"real_nsec":0,"clock_sec":1,"clock_nsec":0})",
+       RejectReason::bad_field},
       {R"({"class":"PPS","real_sec":1})", RejectReason::bad_field},
       {R"({"class":"SKY","hdop":[1]})", RejectReason::malformed_json},
       {std::string(20000, '{'), RejectReason::too_long},
-      {std::string(10000, '[') , RejectReason::malformed_json},
+      {std::string(10000, '['), RejectReason::malformed_json},
       {std::string("{\"class\":\"TPV\"\xff}"), RejectReason::malformed_json},
   };
   for (const auto& [line, reason] : bad) {

@@ -60,11 +60,16 @@ TEST_CASE("GGA decoding: fields, quality meanings, bad fields") {
     int field;
   };
   const std::vector<Case> bad = {
-      {"GPGGA,030719.000,3747.0873,S,17518.8938,E,9,08,1.1,59.9,M,23.7,M,,", RejectReason::bad_field, 6},
-      {"GPGGA,030719.000,3747.0873,X,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,", RejectReason::bad_field, 2},
-      {"GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,F,23.7,M,,", RejectReason::bad_field, 10},
-      {"GPGGA,030779.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,", RejectReason::bad_field, 1},
-      {"GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,5x.9,M,23.7,M,,", RejectReason::bad_field, 9},
+      {"GPGGA,030719.000,3747.0873,S,17518.8938,E,9,08,1.1,59.9,M,23.7,M,,",
+       RejectReason::bad_field, 6},
+      {"GPGGA,030719.000,3747.0873,X,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,",
+       RejectReason::bad_field, 2},
+      {"GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,F,23.7,M,,",
+       RejectReason::bad_field, 10},
+      {"GPGGA,030779.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,",
+       RejectReason::bad_field, 1},
+      {"GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,5x.9,M,23.7,M,,",
+       RejectReason::bad_field, 9},
       {"GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08", RejectReason::truncated, 7},
   };
   for (const Case& c : bad) {
@@ -85,8 +90,8 @@ TEST_CASE("RMC decoding: status, mode indicator, knots to m/s, date") {
   CHECK(*rmc.course_deg == doctest::Approx(181.39));
   CHECK((rmc.date->year == 2014 && rmc.date->month == 12 && rmc.date->day == 31));
 
-  const auto differential = std::get<RmcSentence>(decode_rmc(
-      frame("$GPRMC,132820.60,A,4134.49821229,N,09345.03351845,W,3.252,92.308,180320,11.5985,E,D*1A")));
+  const auto differential = std::get<RmcSentence>(decode_rmc(frame(
+      "$GPRMC,132820.60,A,4134.49821229,N,09345.03351845,W,3.252,92.308,180320,11.5985,E,D*1A")));
   CHECK(differential.quality == FixQuality::dgps);
 
   const auto invalid = std::get<RmcSentence>(
@@ -94,28 +99,31 @@ TEST_CASE("RMC decoding: status, mode indicator, knots to m/s, date") {
   CHECK_FALSE(invalid.valid);
   CHECK(invalid.quality == FixQuality::none);
 
-  const auto not_valid_mode = std::get<RmcSentence>(
-      decode_rmc(frame(with_checksum("GPRMC,030719.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,N"))));
+  const auto not_valid_mode = std::get<RmcSentence>(decode_rmc(
+      frame(with_checksum("GPRMC,030719.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,N"))));
   CHECK_FALSE(not_valid_mode.valid);
 
-  CHECK(std::holds_alternative<Rejection>(
-      decode_rmc(frame(with_checksum("GPRMC,030719.000,X,3747.0873,S,17518.8938,E,0.69,181.39,311214")))));
-  CHECK(std::holds_alternative<Rejection>(
-      decode_rmc(frame(with_checksum("GPRMC,030719.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,Q")))));
+  CHECK(std::holds_alternative<Rejection>(decode_rmc(
+      frame(with_checksum("GPRMC,030719.000,X,3747.0873,S,17518.8938,E,0.69,181.39,311214")))));
+  CHECK(std::holds_alternative<Rejection>(decode_rmc(
+      frame(with_checksum("GPRMC,030719.000,A,3747.0873,S,17518.8938,E,0.69,181.39,311214,,,Q")))));
 }
 
 TEST_CASE("GSA, GSV, ZDA and GST decoding") {
-  const auto gsa = std::get<GsaSentence>(decode_gsa(frame("$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*33")));
+  const auto gsa = std::get<GsaSentence>(
+      decode_gsa(frame("$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*33")));
   CHECK(gsa.mode == FixMode::fix_3d);
   CHECK(gsa.satellites_used == 8);
   CHECK(*gsa.pdop == doctest::Approx(1.8));
   CHECK(*gsa.hdop == doctest::Approx(1.1));
   CHECK(*gsa.vdop == doctest::Approx(1.5));
-  const auto no_fix = std::get<GsaSentence>(decode_gsa(frame("$GPGSA,A,1,,,,,,,,,,,,,50.0,50.0,50.0*05")));
+  const auto no_fix =
+      std::get<GsaSentence>(decode_gsa(frame("$GPGSA,A,1,,,,,,,,,,,,,50.0,50.0,50.0*05")));
   CHECK(no_fix.mode == FixMode::no_fix);
   CHECK(no_fix.satellites_used == 0);
 
-  const auto gsv = std::get<GsvSentence>(decode_gsv(frame("$GPGSV,3,3,12,11,12,132,04,08,38,008,,02,35,348,,03,14,091,*73")));
+  const auto gsv = std::get<GsvSentence>(
+      decode_gsv(frame("$GPGSV,3,3,12,11,12,132,04,08,38,008,,02,35,348,,03,14,091,*73")));
   CHECK(gsv.message_count == 3);
   CHECK(gsv.message_number == 3);
   CHECK(gsv.satellites_in_view == 12);
@@ -124,10 +132,12 @@ TEST_CASE("GSA, GSV, ZDA and GST decoding") {
   const auto zda = std::get<ZdaSentence>(decode_zda(frame("$INZDA,194104,16,09,2006,-05,00*73")));
   CHECK(*zda.time_of_day_ms == (19 * 3600 + 41 * 60 + 4) * 1000);
   CHECK((zda.date->year == 2006 && zda.date->month == 9 && zda.date->day == 16));
-  CHECK(std::holds_alternative<Rejection>(decode_zda(frame(with_checksum("GPZDA,194104,31,09,2006,00,00")))));
+  CHECK(std::holds_alternative<Rejection>(
+      decode_zda(frame(with_checksum("GPZDA,194104,31,09,2006,00,00")))));
 
   // GST as documented in NMEA 0183 v4.11 (values of a u-blox receiver).
-  const auto gst = std::get<GstSentence>(decode_gst(frame(with_checksum("GPGST,082356.00,1.8,,,,1.7,1.3,2.2"))));
+  const auto gst =
+      std::get<GstSentence>(decode_gst(frame(with_checksum("GPGST,082356.00,1.8,,,,1.7,1.3,2.2"))));
   CHECK(*gst.range_rms_m == doctest::Approx(1.8));
   CHECK_FALSE(gst.major_m);
   CHECK(*gst.latitude_sigma_m == doctest::Approx(1.7));
@@ -157,7 +167,7 @@ TEST_CASE("epoch rule: sentences of one time merge, a new time emits the previou
   CHECK(fix.quality == FixQuality::gps);
   CHECK(fix.mode == FixMode::fix_3d);
   CHECK(*fix.satellites_used == 7);
-  CHECK(*fix.satellites_in_view == 8 + 3);  // GP + GL
+  CHECK(*fix.satellites_in_view == 8 + 3);   // GP + GL
   CHECK(*fix.hdop == doctest::Approx(1.2));  // GGA's HDOP
   CHECK(*fix.pdop == doctest::Approx(1.62));
   CHECK(*fix.vdop == doctest::Approx(0.95));
@@ -210,9 +220,11 @@ TEST_CASE("no-fix epochs keep the time but drop stale positions") {
 TEST_CASE("a rejected sentence leaves the epoch untouched and is counted") {
   Collector c;
   c.feed("GPGGA,120000.00,5129.0623,N,00632.2911,E,1,07,1.2,29.7,M,47.4,M,,", 0);
-  CHECK(c.feed("GPGGA,120001.00,5129.0623,Q,00632.2911,E,1,07,1.2,29.7,M,47.4,M,,", 1) == LineOutcome::rejected);
+  CHECK(c.feed("GPGGA,120001.00,5129.0623,Q,00632.2911,E,1,07,1.2,29.7,M,47.4,M,,", 1) ==
+        LineOutcome::rejected);
   CHECK(c.fixes.empty());
   CHECK(c.reader.counters().rejected_for(RejectReason::bad_field) == 1);
   REQUIRE(c.reader.last_rejection());
-  CHECK(describe(*c.reader.last_rejection()) == "bad field (field 2): GGA field 2: expected ddmm.mmmm and N/S, got '5129.0623'");
+  CHECK(describe(*c.reader.last_rejection()) ==
+        "bad field (field 2): GGA field 2: expected ddmm.mmmm and N/S, got '5129.0623'");
 }

@@ -14,7 +14,8 @@ namespace {
 
 std::optional<RejectReason> reason_of(std::string_view line, NmeaFramingOptions options = {}) {
   const NmeaFramingResult result = parse_nmea_sentence(line, options);
-  if (const auto* rejection = std::get_if<Rejection>(&result)) return rejection->reason;
+  if (const auto* rejection = std::get_if<Rejection>(&result))
+    return rejection->reason;
   return std::nullopt;
 }
 
@@ -28,8 +29,8 @@ std::string framed(std::string_view body) {
 }  // namespace
 
 TEST_CASE("NMEA framing splits talker, type and fields of a real GGA") {
-  const auto result =
-      parse_nmea_sentence("$GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000*7D\r\n");
+  const auto result = parse_nmea_sentence(
+      "$GPGGA,030719.000,3747.0873,S,17518.8938,E,1,08,1.1,59.9,M,23.7,M,,0000*7D\r\n");
   REQUIRE(std::holds_alternative<NmeaSentence>(result));
   const auto& s = std::get<NmeaSentence>(result);
   CHECK(s.talker == "GP");
@@ -62,11 +63,16 @@ TEST_CASE("NMEA framing rejects each kind of bad line with its reason") {
   const std::vector<Case> cases = {
       {"valid", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*33", std::nullopt},
       {"lower-case hex checksum", "$PGRME,1.7,M,2.4,M,3.0,M*2d", std::nullopt},
-      {"wrong checksum", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*34", RejectReason::bad_checksum},
-      {"non-hex checksum", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*G3", RejectReason::bad_checksum},
-      {"checksum with 3 digits", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*333", RejectReason::bad_checksum},
-      {"checksum cut off", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*3", RejectReason::truncated},
-      {"no checksum", "$GPGGA,012530.562,4131.7353,N,09336.8150,W,0,00,50.", RejectReason::missing_checksum},
+      {"wrong checksum", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*34",
+       RejectReason::bad_checksum},
+      {"non-hex checksum", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*G3",
+       RejectReason::bad_checksum},
+      {"checksum with 3 digits", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*333",
+       RejectReason::bad_checksum},
+      {"checksum cut off", "$GPGSA,A,3,17,28,06,01,30,20,26,13,,,,,1.8,1.1,1.5*3",
+       RejectReason::truncated},
+      {"no checksum", "$GPGGA,012530.562,4131.7353,N,09336.8150,W,0,00,50.",
+       RejectReason::missing_checksum},
       {"no dollar", "GPGSA,A,3*33", RejectReason::bad_framing},
       {"empty address", framed(",A"), RejectReason::bad_framing},
       {"short address", framed("GPGS,A"), RejectReason::bad_framing},
@@ -150,7 +156,7 @@ TEST_CASE("NMEA field decoders") {
   CHECK_FALSE(parse_coordinate("3767.0", "N", true, degrees));     // 67 minutes
   CHECK_FALSE(parse_coordinate("9100.0", "N", true, degrees));     // 91 degrees
   CHECK_FALSE(parse_coordinate("18100.0", "W", false, degrees));
-  CHECK_FALSE(parse_coordinate("47.0", "N", true, degrees));       // no degree digits
+  CHECK_FALSE(parse_coordinate("47.0", "N", true, degrees));  // no degree digits
 
   std::optional<CivilDate> date;
   CHECK(parse_ddmmyy("311214", date));
@@ -165,9 +171,10 @@ TEST_CASE("UTC conversions agree with known epochs") {
   CHECK(days_from_civil(CivilDate{.year = 1970, .month = 1, .day = 1}) == 0);
   CHECK(days_from_civil(CivilDate{.year = 2000, .month = 3, .day = 1}) == 11017);
   // 2014-12-31T03:07:19Z = 1419995239 s (date -u -d @1419995239).
-  CHECK(unix_ms_from_utc(CivilDate{.year = 2014, .month = 12, .day = 31}, (3 * 3600 + 7 * 60 + 19) * 1000) ==
-        1'419'995'239'000);
-  const CivilDate back = civil_from_days(days_from_civil(CivilDate{.year = 2024, .month = 2, .day = 29}));
+  CHECK(unix_ms_from_utc(CivilDate{.year = 2014, .month = 12, .day = 31},
+                         (3 * 3600 + 7 * 60 + 19) * 1000) == 1'419'995'239'000);
+  const CivilDate back =
+      civil_from_days(days_from_civil(CivilDate{.year = 2024, .month = 2, .day = 29}));
   CHECK((back.year == 2024 && back.month == 2 && back.day == 29));
   CHECK(parse_iso8601_utc_ms("2014-12-31T03:07:19.250Z") == 1'419'995'239'250);
   CHECK(parse_iso8601_utc_ms("2014-12-31T03:07:19Z") == 1'419'995'239'000);

@@ -79,7 +79,8 @@ TEST_CASE("MTW: water temperature, empty value counted") {
 }
 
 TEST_CASE("MDA: composite meteorological sentence") {
-  auto r = decode("WIMDA,29.9125,I,1.0130,B,21.5,C,15.2,C,55.0,,12.1,C,180.0,T,178.5,M,5.0,N,2.6,M");
+  auto r =
+      decode("WIMDA,29.9125,I,1.0130,B,21.5,C,15.2,C,55.0,,12.1,C,180.0,T,178.5,M,5.0,N,2.6,M");
   REQUIRE(r.sample);
   const MetSample& m = *r.sample;
   CHECK(*m.pressure_pa == doctest::Approx(101300.0));  // bar preferred over inHg

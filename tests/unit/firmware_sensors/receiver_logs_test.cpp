@@ -32,7 +32,9 @@ void replay_log(const std::string& log, Replayed& out) {
   CHECK(c.lines == c.blank_lines + c.decoded + c.ignored + c.rejected_total());
 }
 
-double degrees(int whole, double minutes) { return whole + minutes / 60.0; }
+double degrees(int whole, double minutes) {
+  return whole + minutes / 60.0;
+}
 
 }  // namespace
 
@@ -93,8 +95,9 @@ TEST_CASE("nmea-fuzzy-cases.log (Trimble RTK): every sentence parsed, times exac
                               13282760, 13282780, 13282990, 13390000, 13390010, 13390070, 13390090};
   for (std::size_t i = 0; i < 14; ++i) {
     const int hhmmss = centiseconds[i] / 100;
-    const int expected_ms = ((hhmmss / 10000) * 3600 + (hhmmss / 100 % 100) * 60 + hhmmss % 100) * 1000 +
-                            (centiseconds[i] % 100) * 10;
+    const int expected_ms =
+        ((hhmmss / 10000) * 3600 + (hhmmss / 100 % 100) * 60 + hhmmss % 100) * 1000 +
+        (centiseconds[i] % 100) * 10;
     CAPTURE(i);
     CHECK(*r.fixes[i].utc_time_of_day_ms == expected_ms);
     CHECK(*r.fixes[i].utc_unix_ms == 1'584'489'600'000 + expected_ms);  // 2020-03-18
@@ -193,7 +196,8 @@ TEST_CASE("humminbird-M37.log: water temperature, IN talker, time going backward
   // The log notes "Time goes backward 194124 to 194111": both epochs are still emitted.
   int backwards = 0;
   for (std::size_t i = 1; i < r.fixes.size(); ++i) {
-    if (*r.fixes[i].utc_unix_ms < *r.fixes[i - 1].utc_unix_ms) ++backwards;
+    if (*r.fixes[i].utc_unix_ms < *r.fixes[i - 1].utc_unix_ms)
+      ++backwards;
   }
   CHECK(backwards == 1);
 }

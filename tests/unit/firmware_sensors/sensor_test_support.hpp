@@ -18,7 +18,8 @@ namespace rv::firmware::sensors::test {
 inline std::optional<std::string> read_gnss_log(const std::string& name) {
   const std::string path = std::string(RV_SHARED_DATA_DIR) + "/gnss/" + name;
   std::ifstream file(path, std::ios::binary);
-  if (!file) return std::nullopt;
+  if (!file)
+    return std::nullopt;
   std::ostringstream text;
   text << file.rdbuf();
   return text.str();
@@ -32,7 +33,8 @@ void replay(std::string_view log, Feed&& feed) {
   rv::firmware::transport::LineSplitter splitter(4096);
   std::int64_t monotonic_ns = 0;
   splitter.feed(log, [&](std::string_view line) {
-    if (!line.empty() && line.front() == '#') return;
+    if (!line.empty() && line.front() == '#')
+      return;
     monotonic_ns += line_interval_ns;
     feed(line, monotonic_ns);
   });

@@ -32,21 +32,34 @@ struct Case {
 
 TEST_CASE("WXT messages from the manual decode into SI values") {
   const std::vector<Case> cases = {
-      {"wind, automatic mode", "0R1,Dm=027D,Sm=0.1M", 1,
+      {"wind, automatic mode",
+       "0R1,Dm=027D,Sm=0.1M",
+       1,
        {{&MetSample::wind_direction_deg, 27.0}, {&MetSample::wind_speed_m_s, 0.1}}},
-      {"PTU in Fahrenheit", "0R2,Ta=74.6F,Ua=14.7P,Pa=1012.9H", 2,
+      {"PTU in Fahrenheit",
+       "0R2,Ta=74.6F,Ua=14.7P,Pa=1012.9H",
+       2,
        {{&MetSample::air_temperature_c, (74.6 - 32.0) * 5.0 / 9.0},
         {&MetSample::relative_humidity_percent, 14.7},
         {&MetSample::pressure_pa, 101290.0}}},
-      {"precipitation", "0R3,Rc=0.10M,Rd=2380s,Ri=0.0M,Hc=0.0M,Hd=0s,Hi=0.0M", 3,
+      {"precipitation",
+       "0R3,Rc=0.10M,Rd=2380s,Ri=0.0M,Hc=0.0M,Hd=0s,Hi=0.0M",
+       3,
        {{&MetSample::rain_accumulation_mm, 0.10},
         {&MetSample::rain_duration_s, 2380.0},
         {&MetSample::rain_intensity_mm_h, 0.0}},
-       0, 3},
-      {"supervisor with information field", "0R5,Th=76.1F,Vh=11.5N,Vs=11.5V,Vr=3.510V,Id=HEL___", 5,
-       {{&MetSample::heating_temperature_c, (76.1 - 32.0) * 5.0 / 9.0}, {&MetSample::supply_voltage_v, 11.5}},
-       0, 3},
-      {"automatic composite", "0R0,Dx=005D,Sx=2.8M,Ta=23.0C,Ua=30.0P,Pa=1028.2H,Hd=0.00M,Rd=10s,Th=23.6C", 0,
+       0,
+       3},
+      {"supervisor with information field",
+       "0R5,Th=76.1F,Vh=11.5N,Vs=11.5V,Vr=3.510V,Id=HEL___",
+       5,
+       {{&MetSample::heating_temperature_c, (76.1 - 32.0) * 5.0 / 9.0},
+        {&MetSample::supply_voltage_v, 11.5}},
+       0,
+       3},
+      {"automatic composite",
+       "0R0,Dx=005D,Sx=2.8M,Ta=23.0C,Ua=30.0P,Pa=1028.2H,Hd=0.00M,Rd=10s,Th=23.6C",
+       0,
        {{&MetSample::wind_direction_max_deg, 5.0},
         {&MetSample::wind_speed_max_m_s, 2.8},
         {&MetSample::air_temperature_c, 23.0},
@@ -54,24 +67,43 @@ TEST_CASE("WXT messages from the manual decode into SI values") {
         {&MetSample::pressure_pa, 102820.0},
         {&MetSample::rain_duration_s, 10.0},
         {&MetSample::heating_temperature_c, 23.6}},
-       0, 1},
-      {"composite with rain in inches", "0R0,Dx=009D,Sx=0.2M,Ta=23.3C,Ua=37.5P,Pa=996.8H,Rc=0.010I,Vs=12.0V,Vh=0.0N", 0,
-       {{&MetSample::rain_accumulation_mm, 0.254}, {&MetSample::supply_voltage_v, 12.0}}, 0, 1},
+       0,
+       1},
+      {"composite with rain in inches",
+       "0R0,Dx=009D,Sx=0.2M,Ta=23.3C,Ua=37.5P,Pa=996.8H,Rc=0.010I,Vs=12.0V,Vh=0.0N",
+       0,
+       {{&MetSample::rain_accumulation_mm, 0.254}, {&MetSample::supply_voltage_v, 12.0}},
+       0,
+       1},
       {"composite on address P (NOAA WXT520 log)",
-       "PR0,Dm=012D,Sn=12.3M,Sm=12.8M,Sx=13.2M,Ta=25.9C,Ua=76.2P,Pa=1010.7H,Rc=1.13M,Ri=0.0M", 0,
+       "PR0,Dm=012D,Sn=12.3M,Sm=12.8M,Sx=13.2M,Ta=25.9C,Ua=76.2P,Pa=1010.7H,Rc=1.13M,Ri=0.0M",
+       0,
        {{&MetSample::wind_direction_deg, 12.0},
         {&MetSample::wind_speed_min_m_s, 12.3},
         {&MetSample::wind_speed_m_s, 12.8},
         {&MetSample::wind_speed_max_m_s, 13.2},
         {&MetSample::rain_accumulation_mm, 1.13}}},
-      {"wind with CRC", "0r1,Sn=0.1M,Sm=0.1M,Sx=0.1MGOG", 1,
+      {"wind with CRC",
+       "0r1,Sn=0.1M,Sm=0.1M,Sx=0.1MGOG",
+       1,
        {{&MetSample::wind_speed_min_m_s, 0.1}, {&MetSample::wind_speed_m_s, 0.1}}},
-      {"PTU with CRC", "0r2,Ta=22.7C,Ua=55.5P,Pa=1004.7H@Fn", 2,
+      {"PTU with CRC",
+       "0r2,Ta=22.7C,Ua=55.5P,Pa=1004.7H@Fn",
+       2,
        {{&MetSample::air_temperature_c, 22.7}, {&MetSample::pressure_pa, 100470.0}}},
-      {"rain with CRC", "0r3,Rc=0.00M,Rd=0s,Ri=0.0MIlm", 3, {{&MetSample::rain_accumulation_mm, 0.0}}},
-      {"supervisor with CRC and an invalid heating voltage", "0r5,Th=25.0C,Vh=10.6#,Vs=10.8V,Vr=3.369VO]T", 5,
-       {{&MetSample::heating_temperature_c, 25.0}, {&MetSample::supply_voltage_v, 10.8}}, 1, 1},
-      {"full wind (WXT530 example, without its CRC)", "0R1,Dn=236D,Dm=283D,Dx=031D,Sn=0.0M,Sm=1.0M,Sx=2.2M", 1,
+      {"rain with CRC",
+       "0r3,Rc=0.00M,Rd=0s,Ri=0.0MIlm",
+       3,
+       {{&MetSample::rain_accumulation_mm, 0.0}}},
+      {"supervisor with CRC and an invalid heating voltage",
+       "0r5,Th=25.0C,Vh=10.6#,Vs=10.8V,Vr=3.369VO]T",
+       5,
+       {{&MetSample::heating_temperature_c, 25.0}, {&MetSample::supply_voltage_v, 10.8}},
+       1,
+       1},
+      {"full wind (WXT530 example, without its CRC)",
+       "0R1,Dn=236D,Dm=283D,Dx=031D,Sn=0.0M,Sm=1.0M,Sx=2.2M",
+       1,
        {{&MetSample::wind_direction_min_deg, 236.0},
         {&MetSample::wind_direction_deg, 283.0},
         {&MetSample::wind_direction_max_deg, 31.0},
@@ -81,8 +113,14 @@ TEST_CASE("WXT messages from the manual decode into SI values") {
       {"partial message: one field", "0R2,Pa=1013.2H", 2, {{&MetSample::pressure_pa, 101320.0}}},
       {"wind speed in km/h", "0R1,Sm=36.0K", 1, {{&MetSample::wind_speed_m_s, 10.0}}},
       {"wind speed in mph", "0R1,Sm=10.0S", 1, {{&MetSample::wind_speed_m_s, 4.4704}}},
-      {"wind speed in knots", "0R1,Sm=10.0N", 1, {{&MetSample::wind_speed_m_s, 10.0 * 1852.0 / 3600.0}}},
-      {"pressure in Pa, bar, mmHg, inHg", "0R2,Pa=101325P", 2, {{&MetSample::pressure_pa, 101325.0}}},
+      {"wind speed in knots",
+       "0R1,Sm=10.0N",
+       1,
+       {{&MetSample::wind_speed_m_s, 10.0 * 1852.0 / 3600.0}}},
+      {"pressure in Pa, bar, mmHg, inHg",
+       "0R2,Pa=101325P",
+       2,
+       {{&MetSample::pressure_pa, 101325.0}}},
       {"pressure in bar", "0R2,Pa=1.01325B", 2, {{&MetSample::pressure_pa, 101325.0}}},
       {"pressure in mmHg", "0R2,Pa=760.0M", 2, {{&MetSample::pressure_pa, 760.0 * 133.322387415}}},
       {"pressure in inHg", "0R2,Pa=29.92I", 2, {{&MetSample::pressure_pa, 29.92 * 3386.388640341}}},
@@ -92,7 +130,8 @@ TEST_CASE("WXT messages from the manual decode into SI values") {
   for (const Case& c : cases) {
     CAPTURE(std::string(c.name));
     const WxtDecoded decoded = decode_wxt_line(c.line, 7);
-    if (decoded.decode.rejection) MESSAGE(describe(*decoded.decode.rejection));
+    if (decoded.decode.rejection)
+      MESSAGE(describe(*decoded.decode.rejection));
     REQUIRE_FALSE(decoded.decode.rejection);
     CHECK(decoded.message == c.message);
     CHECK(decoded.decode.invalid_values == c.invalid);
@@ -124,7 +163,8 @@ TEST_CASE("WXT CRC: the manual's examples verify and a changed byte fails") {
   // The WXT530 guide's full-wind example "0r1,Dn=236D,...,Sx=2.2MLFj" does not verify with the
   // algorithm that verifies every other example (its CRC would be J\Y): an example edited
   // after it was captured, so it is rejected like any corrupted line.
-  CHECK(wxt_crc_characters(wxt_crc16("0r1,Dn=236D,Dm=283D,Dx=031D,Sn=0.0M,Sm=1.0M,Sx=2.2M")) == "J\\Y");
+  CHECK(wxt_crc_characters(wxt_crc16("0r1,Dn=236D,Dm=283D,Dx=031D,Sn=0.0M,Sm=1.0M,Sx=2.2M")) ==
+        "J\\Y");
   const WxtDecoded corrupted = decode_wxt_line("0r2,Ta=22.8C,Ua=55.5P,Pa=1004.7H@Fn", 0);
   REQUIRE(corrupted.decode.rejection);
   CHECK(corrupted.decode.rejection->reason == RejectReason::bad_checksum);
@@ -137,11 +177,11 @@ TEST_CASE("WXT rejections and ignored lines") {
     int field;
   };
   const std::vector<Reject> rejects = {
-      {"0R2,Ta=23.0K", RejectReason::bad_field, 1},            // no such temperature unit
+      {"0R2,Ta=23.0K", RejectReason::bad_field, 1},  // no such temperature unit
       {"0R1,Sm=1.2M,Dm=027X", RejectReason::bad_field, 2},
       {"0R2,Ta=23.0C,Ua=30.0P,Pa=10", RejectReason::truncated, 3},  // cut-off last field
       {"0R0,Dx=005D,Sx=2.", RejectReason::truncated, 2},
-      {"0R2,Ta=23.0,Ua=30.0P", RejectReason::bad_field, 1},    // unit missing mid-message
+      {"0R2,Ta=23.0,Ua=30.0P", RejectReason::bad_field, 1},  // unit missing mid-message
       {"0R2,Ta=abcC", RejectReason::bad_field, 1},
       {"0R2,,Ta=23.0C", RejectReason::bad_field, 1},
       {"0R2,Temp=23.0C", RejectReason::bad_field, 1},
@@ -162,14 +202,18 @@ TEST_CASE("WXT rejections and ignored lines") {
     CHECK(decoded.decode.rejection->field == r.field);
   }
   CHECK(decode_wxt_line("0TX,Start-up", 0).ignored);
-  CHECK(decode_wxt_line("0XU,A=0,M=A,T=0,C=2,I=0,B=19200,D=8,P=N,S=1,L=25,N=WXT520,V=1.00", 0).ignored);
+  CHECK(decode_wxt_line("0XU,A=0,M=A,T=0,C=2,I=0,B=19200,D=8,P=N,S=1,L=25,N=WXT520,V=1.00", 0)
+            .ignored);
   CHECK(decode_wxt_line("0R0", 0).message == 0);  // composite with every parameter deselected
 
-  const WxtParserOptions strict{.max_line_bytes = 512, .address = '1', .require_crc = true,
+  const WxtParserOptions strict{.max_line_bytes = 512,
+                                .address = '1',
+                                .require_crc = true,
                                 .solar_radiation_scale_w_m2 = std::nullopt};
   CHECK(decode_wxt_line("0r1,Sn=0.1M,Sm=0.1M,Sx=0.1MGOG", 0, strict).decode.rejection->reason ==
         RejectReason::bad_framing);  // other address
-  CHECK(decode_wxt_line("1R1,Sm=0.1M", 0, strict).decode.rejection->reason == RejectReason::missing_checksum);
+  CHECK(decode_wxt_line("1R1,Sm=0.1M", 0, strict).decode.rejection->reason ==
+        RejectReason::missing_checksum);
 }
 
 TEST_CASE("WXT pyranometer channel: Sr becomes irradiance only when scaled") {
@@ -186,12 +230,17 @@ TEST_CASE("WXT pyranometer channel: Sr becomes irradiance only when scaled") {
 TEST_CASE("WXT parser counts a stream line by line") {
   std::vector<MetSample> samples;
   WxtParser parser([&](const MetSample& m) { samples.push_back(m); });
-  const std::vector<std::string> stream = {"0R1,Dm=027D,Sm=0.1M",   "0R2,Ta=74.6F,Ua=14.7P,Pa=1012.9H",
-                                           "",                      "0TX,Start-up",
-                                           "0R2,Ta=23.0C,Ua=30.",   "0r2,Ta=22.7C,Ua=55.5P,Pa=1004.7H@Fx",
-                                           "0R1,Dm=#D,Sm=#M",       std::string(600, 'x')};
+  const std::vector<std::string> stream = {"0R1,Dm=027D,Sm=0.1M",
+                                           "0R2,Ta=74.6F,Ua=14.7P,Pa=1012.9H",
+                                           "",
+                                           "0TX,Start-up",
+                                           "0R2,Ta=23.0C,Ua=30.",
+                                           "0r2,Ta=22.7C,Ua=55.5P,Pa=1004.7H@Fx",
+                                           "0R1,Dm=#D,Sm=#M",
+                                           std::string(600, 'x')};
   std::int64_t t = 0;
-  for (const std::string& line : stream) parser.feed_line(line, t += 1'000'000'000);
+  for (const std::string& line : stream)
+    parser.feed_line(line, t += 1'000'000'000);
   const ParseCounters& c = parser.counters();
   CHECK(c.lines == 8);
   CHECK(c.blank_lines == 1);

@@ -190,7 +190,8 @@ TEST_CASE("export: gnss.csv has every documented column and the stored values") 
   const auto utm = rv::firmware::geodesy::utm_of(*fix.latitude_deg, *fix.longitude_deg);
   CHECK(cell(gnss, 0, "utm_zone") == utm.designator);
   CHECK(number(gnss, 0, "utm_easting_m") == utm.easting_m);
-  CHECK(cell(gnss, 0, "mgrs") == rv::firmware::geodesy::mgrs_of(*fix.latitude_deg, *fix.longitude_deg));
+  CHECK(cell(gnss, 0, "mgrs") ==
+        rv::firmware::geodesy::mgrs_of(*fix.latitude_deg, *fix.longitude_deg));
   // The fix without a position: empty cells, never 0 or NaN.
   CHECK(cell(gnss, 2, "source") == "nmea");
   for (const char* column :

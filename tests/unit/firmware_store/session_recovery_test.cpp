@@ -52,7 +52,8 @@ TEST_CASE_FIXTURE(Fixture, "recovery: capture.json durable but the row not marke
   CHECK(st::database_problems(s.database_path()).empty());
 }
 
-TEST_CASE_FIXTURE(Fixture, "recovery: files kept but no capture.json -> incomplete, reason logged") {
+TEST_CASE_FIXTURE(Fixture,
+                  "recovery: files kept but no capture.json -> incomplete, reason logged") {
   fw::CaptureId id = 0;
   {
     auto s = fw::Session::open(session_dir);

@@ -52,14 +52,14 @@ class FakeGpsd {
 
   void accept_next() {
     acceptor_.async_accept([this](const boost::system::error_code& error, tcp::socket socket) {
-      if (error) return;
+      if (error)
+        return;
       ++sessions;
       auto session = std::make_shared<Session>(std::move(socket));
       session->out = std::string(kBanner) + "\r\n";
-      asio::async_write(session->socket, asio::buffer(session->out),
-                        [this, session](const boost::system::error_code&, std::size_t) {
-                          read_watch(session);
-                        });
+      asio::async_write(
+          session->socket, asio::buffer(session->out),
+          [this, session](const boost::system::error_code&, std::size_t) { read_watch(session); });
       accept_next();
     });
   }
@@ -68,13 +68,15 @@ class FakeGpsd {
     asio::async_read_until(
         session->socket, session->in, ';',
         [this, session](const boost::system::error_code& error, std::size_t bytes) {
-          if (error) return;
-          std::string command(asio::buffers_begin(session->in.data()),
-                              asio::buffers_begin(session->in.data()) +
-                                  static_cast<std::ptrdiff_t>(bytes));
+          if (error)
+            return;
+          std::string command(
+              asio::buffers_begin(session->in.data()),
+              asio::buffers_begin(session->in.data()) + static_cast<std::ptrdiff_t>(bytes));
           watch_commands.push_back(command);
           session->out.clear();
-          for (int i = 0; i < reports_per_session; ++i) session->out += std::string(kTpv) + "\r\n";
+          for (int i = 0; i < reports_per_session; ++i)
+            session->out += std::string(kTpv) + "\r\n";
           asio::async_write(session->socket, asio::buffer(session->out),
                             [session](const boost::system::error_code&, std::size_t) {
                               boost::system::error_code ignored;
@@ -114,7 +116,8 @@ TEST_CASE("gpsd: WATCH goes out after the banner, every JSON line arrives, a dro
   CHECK(gpsd.watch_commands[0] == transport::kGpsdWatchCommand);
   REQUIRE(lines.size() >= 8);
   CHECK(lines[0] == kBanner);
-  for (int i = 1; i <= 3; ++i) CHECK(lines[static_cast<std::size_t>(i)] == kTpv);
+  for (int i = 1; i <= 3; ++i)
+    CHECK(lines[static_cast<std::size_t>(i)] == kTpv);
   CHECK(lines[4] == kBanner);  // the second session
   const auto stats = source.stats();
   CHECK(stats.connects >= 2);

@@ -38,15 +38,16 @@ class GpsfakeProcess {
   // Empty if gpsfake and gpsd are installed, else why the test must be skipped.
   static std::string missing_tools() {
     for (const char* tool : {kGpsfake, kGpsd})
-      if (::access(tool, X_OK) != 0) return std::string(tool) + " is not installed";
+      if (::access(tool, X_OK) != 0)
+        return std::string(tool) + " is not installed";
     return {};
   }
 
   // Replays `log` in a loop, one sentence every `cycle_s` seconds, on 127.0.0.1:`port`.
   GpsfakeProcess(const std::filesystem::path& log, std::uint16_t port,
                  const std::filesystem::path& temp_dir, double cycle_s = 0.02) {
-    std::vector<std::string> args = {kGpsfake, "-q", "-c", std::to_string(cycle_s), "-P",
-                                     std::to_string(port), log.string()};
+    std::vector<std::string> args = {
+        kGpsfake, "-q", "-c", std::to_string(cycle_s), "-P", std::to_string(port), log.string()};
     std::vector<std::string> env;
     for (char** entry = environ; *entry != nullptr; ++entry) {
       const std::string variable = *entry;
@@ -54,12 +55,14 @@ class GpsfakeProcess {
         env.push_back(variable);
     }
     env.push_back("PATH=/usr/sbin:/usr/bin:/sbin:/bin");  // gpsfake looks gpsd up on PATH
-    env.push_back("TMPDIR=" + temp_dir.string());        // its control socket goes there
+    env.push_back("TMPDIR=" + temp_dir.string());         // its control socket goes there
     std::vector<char*> argv;
-    for (auto& arg : args) argv.push_back(arg.data());
+    for (auto& arg : args)
+      argv.push_back(arg.data());
     argv.push_back(nullptr);
     std::vector<char*> envp;
-    for (auto& entry : env) envp.push_back(entry.data());
+    for (auto& entry : env)
+      envp.push_back(entry.data());
     envp.push_back(nullptr);
 
     ::posix_spawn_file_actions_t actions;
@@ -70,15 +73,17 @@ class GpsfakeProcess {
     ::posix_spawnattr_init(&attributes);
     ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
     ::posix_spawnattr_setpgroup(&attributes, 0);  // its own group: gpsd joins it
-    const int failed = ::posix_spawn(&pid_, kGpsfake, &actions, &attributes, argv.data(),
-                                     envp.data());
+    const int failed =
+        ::posix_spawn(&pid_, kGpsfake, &actions, &attributes, argv.data(), envp.data());
     ::posix_spawn_file_actions_destroy(&actions);
     ::posix_spawnattr_destroy(&attributes);
-    if (failed != 0) pid_ = -1;
+    if (failed != 0)
+      pid_ = -1;
   }
 
   ~GpsfakeProcess() {
-    if (pid_ <= 0 || exited_) return;
+    if (pid_ <= 0 || exited_)
+      return;
     ::kill(-pid_, SIGTERM);  // gpsfake and the gpsd it started, by their group id
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (::waitpid(pid_, nullptr, WNOHANG) == 0) {

@@ -19,8 +19,7 @@
 namespace transport = rv::firmware::transport;
 
 TEST_CASE("gpsd through gpsfake: TPV reports of bu353s4.log arrive with the log's position") {
-  const std::filesystem::path log =
-      std::filesystem::path(RV_SHARED_DATA_DIR) / "gnss/bu353s4.log";
+  const std::filesystem::path log = std::filesystem::path(RV_SHARED_DATA_DIR) / "gnss/bu353s4.log";
   if (!std::filesystem::exists(log)) {
     MESSAGE("skipped: " << log << " is absent");
     return;

@@ -38,7 +38,8 @@ TEST_CASE("line endings LF, CRLF and bare CR all end a line, in any chunking") {
       {"bare CR (some WXT settings)", "0R1,Dn=1\r0R2,Ta=2\r", {"0R1,Dn=1", "0R2,Ta=2"}},
       {"blank lines skipped", "\r\n\r\na\n\n\nb\r\n", {"a", "b"}},
       {"unfinished last line held back", "a\nb", {"a"}},
-      {"NUL and 8-bit bytes passed through", std::string("x\0\xff\x80y\n", 6),
+      {"NUL and 8-bit bytes passed through",
+       std::string("x\0\xff\x80y\n", 6),
        {std::string("x\0\xff\x80y", 5)}},
   };
   for (const Case& c : cases) {

@@ -34,7 +34,8 @@ class PtyPair {
   }
   ~PtyPair() {
     close_master();
-    if (slave_ >= 0) ::close(slave_);
+    if (slave_ >= 0)
+      ::close(slave_);
   }
   PtyPair(const PtyPair&) = delete;
   PtyPair& operator=(const PtyPair&) = delete;
@@ -44,7 +45,8 @@ class PtyPair {
 
   // The device goes away: readers of the slave get EIO (or end of file).
   void close_master() {
-    if (master_ >= 0) ::close(master_);
+    if (master_ >= 0)
+      ::close(master_);
     master_ = -1;
   }
 
@@ -67,7 +69,8 @@ inline bool run_until(boost::asio::io_context& io, const std::function<bool()>& 
                       std::chrono::milliseconds timeout = std::chrono::milliseconds(1500)) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
+    if (std::chrono::steady_clock::now() >= deadline)
+      return false;
     io.restart();
     io.run_for(std::chrono::milliseconds(2));
   }
@@ -85,8 +88,10 @@ inline bool write_all(boost::asio::io_context& io, const PtyPair& pty, std::stri
       bytes.remove_prefix(static_cast<std::size_t>(written));
       continue;
     }
-    if (written < 0 && errno != EAGAIN && errno != EINTR) return false;
-    if (std::chrono::steady_clock::now() >= deadline) return false;
+    if (written < 0 && errno != EAGAIN && errno != EINTR)
+      return false;
+    if (std::chrono::steady_clock::now() >= deadline)
+      return false;
     io.restart();
     io.run_for(std::chrono::milliseconds(2));
   }

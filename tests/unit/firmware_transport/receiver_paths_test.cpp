@@ -39,22 +39,23 @@ TEST_CASE("receiver log: the serial path and the gpsd path give the same fixes")
   // (a) The serial path.
   std::map<std::int64_t, sensors::GnssFix> by_serial;
   sensors::NmeaReader nmea({[&](const sensors::GnssFix& fix) {
-                              if (fix.utc_unix_ms && fix.has_position()) by_serial[*fix.utc_unix_ms] = fix;
+                              if (fix.utc_unix_ms && fix.has_position())
+                                by_serial[*fix.utc_unix_ms] = fix;
                             },
                             {}});
   rv::test::PtyPair pty;
   transport::SerialLineOptions serial_options;
   serial_options.device = pty.slave_path();
-  transport::SerialLineSource serial(io, serial_options, [&](std::string_view line, std::int64_t t) {
-    nmea.feed_line(line, t);
-  });
+  transport::SerialLineSource serial(
+      io, serial_options, [&](std::string_view line, std::int64_t t) { nmea.feed_line(line, t); });
   serial.start();
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();
   REQUIRE(rv::test::run_until(io, [&] { return serial.stats().connects == 1; }));
   REQUIRE(rv::test::write_all(io, pty, text.str()));
-  rv::test::run_until(io, [&] { return false; }, std::chrono::milliseconds(200));
+  rv::test::run_until(
+      io, [&] { return false; }, std::chrono::milliseconds(200));
   nmea.flush();
   REQUIRE(by_serial.size() >= 20);
 
@@ -76,8 +77,9 @@ TEST_CASE("receiver log: the serial path and the gpsd path give the same fixes")
   });
   gpsd.start();
   std::string why;
-  rv::test::run_until(io, [&] { return by_gpsd.size() >= 8 || gpsfake.exited(why); },
-                      std::chrono::milliseconds(10000));
+  rv::test::run_until(
+      io, [&] { return by_gpsd.size() >= 8 || gpsfake.exited(why); },
+      std::chrono::milliseconds(10000));
   if (by_gpsd.empty() && gpsfake.exited(why)) {
     MESSAGE("skipped: gpsfake did not start a gpsd: " << why);
     return;
@@ -112,7 +114,8 @@ TEST_CASE("receiver log: the serial path and the gpsd path give the same fixes")
     // gpsd's first report of a replay is made from whatever part of the first epoch it had
     // seen when gpsfake's pacing let it report (seen once under ASan: it matched no serial
     // fix); every later one must be one of ours.
-    if (utc_ms != by_gpsd.begin()->first) CHECK(found);
+    if (utc_ms != by_gpsd.begin()->first)
+      CHECK(found);
     matched += found ? 1 : 0;
   }
   const std::int64_t shift_s = (by_gpsd.begin()->first - by_serial.begin()->first) / 1000;

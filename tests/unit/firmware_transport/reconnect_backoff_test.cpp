@@ -11,7 +11,8 @@ using rv::firmware::transport::ReconnectBackoff;
 TEST_CASE("backoff doubles from the initial delay up to the cap, and reset starts over") {
   ReconnectBackoff backoff;  // 250 ms, x2, 5 s
   std::vector<long> delays;
-  for (int i = 0; i < 8; ++i) delays.push_back(static_cast<long>(backoff.next_delay_ms()));
+  for (int i = 0; i < 8; ++i)
+    delays.push_back(static_cast<long>(backoff.next_delay_ms()));
   CHECK(delays == std::vector<long>{250, 500, 1000, 2000, 4000, 5000, 5000, 5000});
   backoff.reset();
   CHECK(backoff.next_delay_ms() == 250);

@@ -62,8 +62,10 @@ std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) lines.push_back(line);
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    if (!line.empty())
+      lines.push_back(line);
   }
   return lines;
 }
@@ -81,7 +83,8 @@ TEST_CASE("the real bu353s4.log arrives through a pty line for line, in order (L
   for (const std::string ending : {"\n", "\r\n"}) {
     CAPTURE(ending.size());
     std::string stream;
-    for (const std::string& line : expected) stream += line + ending;
+    for (const std::string& line : expected)
+      stream += line + ending;
 
     boost::asio::io_context io;
     rv::test::PtyPair pty;
@@ -119,8 +122,8 @@ TEST_CASE("a 10 kB line is discarded and counted without losing the line after i
                                      received.on_status());
   source.start();
   REQUIRE(rv::test::run_until(io, [&] { return received.state() == LinkState::connected; }));
-  const std::string stream = "$GPGGA,before\r\n" + std::string(10'000, 'x') +
-                             "\r\n$GPRMC,after*00\r\n";
+  const std::string stream =
+      "$GPGGA,before\r\n" + std::string(10'000, 'x') + "\r\n$GPRMC,after*00\r\n";
   REQUIRE(rv::test::write_all(io, pty, stream));
   REQUIRE(rv::test::run_until(io, [&] { return received.lines.size() >= 2; }));
   io.restart();

@@ -48,12 +48,15 @@ TEST_CASE("10 million triangles: the tank builds a RayScene and traces 1000 rays
   int hits = 0, outward = 0;
   for (int i = 0; i < 1000; ++i) {
     const double z = 0.2 + 0.8 * uniform(), phi = 6.283185307179586 * uniform();
-    const Vec3 o = aim + Vec3{std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z} * 15.0;
+    const Vec3 o =
+        aim +
+        Vec3{std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z} * 15.0;
     const Vec3 d = normalized(aim - o);
     const RayHit h = scene.intersect(o, d, 0.0, INFINITY);
     hits += h.hit;
     outward += h.hit && dot(h.geometric_normal, d) < 0.0;
-    if (h.hit) CHECK(scene.occluded(o, d, 0.0, h.t + 1e-3));
+    if (h.hit)
+      CHECK(scene.occluded(o, d, 0.0, h.t + 1e-3));
   }
   CHECK(hits == 1000);
   CHECK(outward == 1000);

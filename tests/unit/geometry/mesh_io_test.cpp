@@ -69,7 +69,8 @@ TEST_CASE("OBJ: usemtl materials, vt texture coordinates, and (v, vt) pairs join
 
 TEST_CASE("OBJ: usemtl names are kept without a material library, and no vt means no texcoords") {
   const rv::test::TempDir dir("geometry-obj-nomtl");
-  write_text(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nusemtl green\nf 1 2 3\nusemtl tan\nf 1 3 4\n");
+  write_text(dir / "tri.obj",
+             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nusemtl green\nf 1 2 3\nusemtl tan\nf 1 3 4\n");
   const Mesh m = load_mesh(dir / "tri.obj");
   CHECK(m.materials == std::vector<std::string>{"green", "tan"});
   CHECK(m.triangle_material == std::vector<std::uint32_t>{0, 1});
@@ -79,11 +80,13 @@ TEST_CASE("OBJ: usemtl names are kept without a material library, and no vt mean
 
 Mesh two_material_mesh(bool with_uv) {
   Mesh m;
-  m.positions_m = {{0.0F, 0.0F, 0.0F}, {1.5F, -0.25F, 1e-7F}, {0.1F, 2.0F, 3.0F}, {-4.0F, 0.3F, 2.5F}};
+  m.positions_m = {
+      {0.0F, 0.0F, 0.0F}, {1.5F, -0.25F, 1e-7F}, {0.1F, 2.0F, 3.0F}, {-4.0F, 0.3F, 2.5F}};
   m.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 3, 2}};
   m.triangle_material = {1, 0, 1};
   m.materials = {"hull", "olive drab 34087"};
-  if (with_uv) m.texcoords = {{0.0F, 0.0F}, {1.0F, 0.125F}, {0.3F, 0.7F}, {-0.5F, 2.0F}};
+  if (with_uv)
+    m.texcoords = {{0.0F, 0.0F}, {1.0F, 0.125F}, {0.3F, 0.7F}, {-0.5F, 2.0F}};
   return m;
 }
 
@@ -110,10 +113,12 @@ TEST_CASE("binary PLY writer refuses invalid meshes and unwritable material name
   const rv::test::TempDir dir("geometry-ply-bad");
   Mesh m = two_material_mesh(true);
   m.materials[1] = "two\nlines";
-  CHECK(error_of([&] { write_ply_binary(dir / "m.ply", m); }).find("material") != std::string::npos);
+  CHECK(error_of([&] { write_ply_binary(dir / "m.ply", m); }).find("material") !=
+        std::string::npos);
   m = two_material_mesh(true);
   m.triangles[2][1] = 9;
-  CHECK(error_of([&] { write_ply_binary(dir / "m.ply", m); }).find("out of range") != std::string::npos);
+  CHECK(error_of([&] { write_ply_binary(dir / "m.ply", m); }).find("out of range") !=
+        std::string::npos);
   CHECK(rv::test::entries(dir).empty());
 }
 
@@ -128,10 +133,11 @@ TEST_CASE("a truncated RenderView PLY is an error naming the file") {
 
 TEST_CASE("ASCII PLY through assimp: a quad face triangulated, vertices kept as indexed") {
   const rv::test::TempDir dir("geometry-ply-ascii");
-  write_text(dir / "quad.ply",
-             "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-             "0 0 0\n2 0 0\n2 1 0\n0 1 0\n4 0 1 2 3\n");
+  write_text(
+      dir / "quad.ply",
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n2 0 0\n2 1 0\n0 1 0\n4 0 1 2 3\n");
   const Mesh m = load_mesh(dir / "quad.ply");
   CHECK(m.triangle_count() == 2);
   CHECK(m.positions_m.size() == 4);
@@ -158,7 +164,8 @@ TEST_CASE("binary PLY from elsewhere (no RenderView marker) goes through assimp"
   CHECK(triangle_area_m2(m, 0) == 1.0);  // exact: legs 1 m and 2 m
 }
 
-TEST_CASE("glTF: node transform applied, then (+y up, +z front, +x left) into (x fwd, y left, z up)") {
+TEST_CASE(
+    "glTF: node transform applied, then (+y up, +z front, +x left) into (x fwd, y left, z up)") {
   const rv::test::TempDir dir("geometry-gltf");
   // One triangle (0,0,0), (1,0,0), (0,1,0) in glTF coordinates with TEXCOORD_0 (0,0), (1,0),
   // (0,1) and uint16 indices 0 1 2, in one base64 buffer (36 + 24 + 8 bytes), under a node
@@ -205,10 +212,11 @@ TEST_CASE("loading errors name the file") {
   check_error(dir / "model.stl", "unknown mesh format");
   write_text(dir / "empty.obj", "");
   check_error(dir / "empty.obj", "empty");
-  write_text(dir / "nan.ply",
-             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-             "0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n");
+  write_text(
+      dir / "nan.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n");
   check_error(dir / "nan.ply", "non-finite");
   write_text(dir / "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   check_error(dir / "range.obj", "index out of range");
@@ -227,10 +235,13 @@ TEST_CASE("loading errors name the file") {
 
 TEST_CASE("texcoord_at refuses meshes without texture coordinates and bad triangles") {
   Mesh m = two_material_mesh(false);
-  CHECK(error_of([&] { (void)texcoord_at(m, 0, 0.1F, 0.1F); }).find("texture") != std::string::npos);
+  CHECK(error_of([&] { (void)texcoord_at(m, 0, 0.1F, 0.1F); }).find("texture") !=
+        std::string::npos);
   m = two_material_mesh(true);
-  CHECK(error_of([&] { (void)texcoord_at(m, 3, 0.1F, 0.1F); }).find("out of range") != std::string::npos);
-  CHECK(error_of([&] { (void)texcoord_at(m, 0, NAN, 0.1F); }).find("non-finite") != std::string::npos);
+  CHECK(error_of([&] { (void)texcoord_at(m, 3, 0.1F, 0.1F); }).find("out of range") !=
+        std::string::npos);
+  CHECK(error_of([&] { (void)texcoord_at(m, 0, NAN, 0.1F); }).find("non-finite") !=
+        std::string::npos);
   const auto uv = texcoord_at(m, 2, 1.0F, 0.0F);  // vertex 1 of triangle {1, 3, 2} is vertex 3
   CHECK(uv == std::array<float, 2>{-0.5F, 2.0F});
 }

@@ -62,8 +62,8 @@ TEST_CASE("closest hit: t, barycentrics, triangle and normal of a known triangle
 TEST_CASE("misses, and t_far / t_near bound both queries") {
   const Mesh m = two_planes();
   const RayScene scene(m);
-  CHECK_FALSE(scene.intersect({0, 0.2, 0.2}, {-1, 0, 0}, 0.0, INFINITY).hit);    // pointing away
-  CHECK_FALSE(scene.intersect({0, 0, 8}, {1, 0, 0}, 0.0, INFINITY).hit);         // above both
+  CHECK_FALSE(scene.intersect({0, 0.2, 0.2}, {-1, 0, 0}, 0.0, INFINITY).hit);  // pointing away
+  CHECK_FALSE(scene.intersect({0, 0, 8}, {1, 0, 0}, 0.0, INFINITY).hit);       // above both
   CHECK_FALSE(scene.occluded({0, 0, 8}, {1, 0, 0}, 0.0, INFINITY));
   // A at t = 1.7 m from x = 0: t_far 1.69 stops short of it, 1.71 reaches it.
   const Vec3 o{0, 0.2, 0.2}, d{1, 0, 0};
@@ -90,7 +90,8 @@ TEST_CASE("degenerate triangles are counted and never hit") {
   CHECK(scene.degenerate_triangle_count() == 2);
   // Through the degenerate pair (x = 1) onto A (inside y + z < 1) or, outside A, onto B;
   // points well inside the triangles, away from edges.
-  for (const Vec3 o : {Vec3{0, 0.2, 0.2}, Vec3{0, 0.1, 0.6}, Vec3{0, 0.6, 0.6}, Vec3{0, -0.5, -0.5}}) {
+  for (const Vec3 o :
+       {Vec3{0, 0.2, 0.2}, Vec3{0, 0.1, 0.6}, Vec3{0, 0.6, 0.6}, Vec3{0, -0.5, -0.5}}) {
     const RayHit h = scene.intersect(o, {1, 0, 0}, 0.0, INFINITY);
     CAPTURE(o.y);
     CAPTURE(o.z);
@@ -116,7 +117,8 @@ TEST_CASE("invalid rays and meshes are errors") {
   const RayScene scene(m);
   CHECK_THROWS_AS((void)scene.intersect({0, 0, 0}, {1, 1, 0}, 0.0, 1.0), rv::Error);   // not unit
   CHECK_THROWS_AS((void)scene.occluded({NAN, 0, 0}, {1, 0, 0}, 0.0, 1.0), rv::Error);  // NaN origin
-  CHECK_THROWS_AS((void)scene.occluded({0, 0, 0}, {1, 0, 0}, 2.0, 1.0), rv::Error);    // t_far < t_near
+  CHECK_THROWS_AS((void)scene.occluded({0, 0, 0}, {1, 0, 0}, 2.0, 1.0),
+                  rv::Error);  // t_far < t_near
   Mesh bad = two_planes();
   bad.positions_m[0][1] = NAN;
   CHECK_THROWS_AS(RayScene{bad}, rv::Error);
@@ -132,14 +134,17 @@ TEST_CASE("the tank from outside: every first hit is on an outward face, every o
   int hits = 0;
   for (int i = 0; i < 2000; ++i) {
     const double z = 2.0 * uniform() - 1.0, phi = 6.283185307179586 * uniform();
-    const Vec3 o = centre + Vec3{std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z} * 12.0;
+    const Vec3 o =
+        centre +
+        Vec3{std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z} * 12.0;
     const Vec3 target{b.lower_m.x + uniform() * (b.upper_m.x - b.lower_m.x),
                       b.lower_m.y + uniform() * (b.upper_m.y - b.lower_m.y),
                       b.lower_m.z + uniform() * (b.upper_m.z - b.lower_m.z)};
     const Vec3 d = normalized(target - o);
     const RayHit h = scene.intersect(o, d, 0.0, INFINITY);
     CHECK(h.hit == scene.occluded(o, d, 0.0, INFINITY));
-    if (!h.hit) continue;
+    if (!h.hit)
+      continue;
     ++hits;
     CHECK(dot(h.geometric_normal, d) < 0.0);
     CHECK(std::abs(norm(h.geometric_normal) - 1.0) < 1e-12);

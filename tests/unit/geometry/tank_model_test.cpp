@@ -28,8 +28,14 @@ double polygon_area(const std::vector<std::array<double, 2>>& p) {
 // generator's code): prisms are profile area × length, the turret a frustum
 // h/3 (A1 + A2 + sqrt(A1 A2)) with A2 = s² A1, octagons of circumradius r are 2√2 r².
 double tank_volume_by_hand_m3() {
-  const double hull = polygon_area({{-3.30, 0.45}, {3.05, 0.45}, {3.75, 0.95}, {2.35, 1.55}, {-3.55, 1.55}, {-3.70, 1.05}}) * 2.30;
-  const double track = polygon_area({{-3.05, 0.0}, {3.05, 0.0}, {3.60, 0.55}, {3.35, 0.95}, {-3.45, 0.95}, {-3.65, 0.55}}) * 0.60;
+  const double hull =
+      polygon_area(
+          {{-3.30, 0.45}, {3.05, 0.45}, {3.75, 0.95}, {2.35, 1.55}, {-3.55, 1.55}, {-3.70, 1.05}}) *
+      2.30;
+  const double track =
+      polygon_area(
+          {{-3.05, 0.0}, {3.05, 0.0}, {3.60, 0.55}, {3.35, 0.95}, {-3.45, 0.95}, {-3.65, 0.55}}) *
+      0.60;
   const double octagon_area_per_r2 = 2.0 * std::sqrt(2.0);
   const double wheel = octagon_area_per_r2 * 0.34 * 0.34 * 0.08;
   const double turret_base = 3.10 * 2.40 - 2.0 * 0.45 * 0.45;
@@ -39,7 +45,8 @@ double tank_volume_by_hand_m3() {
   return hull + 2.0 * track + 12.0 * wheel + turret + barrel;
 }
 
-TEST_CASE("the tank is closed and outward-wound, with the hand-computed volume, at every subdivision") {
+TEST_CASE(
+    "the tank is closed and outward-wound, with the hand-computed volume, at every subdivision") {
   const double expected = tank_volume_by_hand_m3();
   // Plausibility: 29.9 m³ by hand; a real MBT's envelope (e.g. 7.9 m × 3.7 m × 2.4 m hull and
   // turret, about half-filled) is 25-40 m³.
@@ -71,7 +78,7 @@ TEST_CASE("tank size, materials and texture space") {
     }
   // The documented extents (exact up to float rounding of the vertices, 1e-6 m).
   CHECK(lo[0] == doctest::Approx(-3.70).epsilon(1e-6));
-  CHECK(hi[0] == doctest::Approx(5.60).epsilon(1e-6));   // gun muzzle
+  CHECK(hi[0] == doctest::Approx(5.60).epsilon(1e-6));  // gun muzzle
   CHECK(lo[1] == doctest::Approx(-1.80).epsilon(1e-6));
   CHECK(hi[1] == doctest::Approx(1.80).epsilon(1e-6));
   CHECK(lo[2] == doctest::Approx(0.0).epsilon(1e-6));
@@ -79,9 +86,10 @@ TEST_CASE("tank size, materials and texture space") {
   CHECK(m.materials == std::vector<std::string>{"hull", "track", "barrel"});
   // Every material is used; the tracks and wheels hold the most quads (12 wheels × 14).
   std::array<std::size_t, 3> per{};
-  for (const std::uint32_t k : m.triangle_material) ++per[k];
-  CHECK(per[0] == 24 * 8);    // hull 10 quads + turret 14, × 2 n² = 8 triangles each
-  CHECK(per[1] == 188 * 8);   // 2 tracks × 10 + 12 wheels × 14
+  for (const std::uint32_t k : m.triangle_material)
+    ++per[k];
+  CHECK(per[0] == 24 * 8);   // hull 10 quads + turret 14, × 2 n² = 8 triangles each
+  CHECK(per[1] == 188 * 8);  // 2 tracks × 10 + 12 wheels × 14
   CHECK(per[2] == 14 * 8);
   // Texture space: coordinate / 12.8 m + 0.5, so the whole vehicle lies inside one tile.
   REQUIRE(m.texcoords.size() == m.positions_m.size());
@@ -93,7 +101,8 @@ TEST_CASE("tank size, materials and texture space") {
   }
 }
 
-TEST_CASE("triangle count grows as subdivisions squared, and tank_subdivisions_for picks the smallest") {
+TEST_CASE(
+    "triangle count grows as subdivisions squared, and tank_subdivisions_for picks the smallest") {
   CHECK(tank_triangle_count(1) == 452);
   CHECK(tank_triangle_count(10) == 45200);
   CHECK(make_tank_model({.subdivisions = 3}).triangle_count() == 9 * 452);
@@ -101,7 +110,8 @@ TEST_CASE("triangle count grows as subdivisions squared, and tank_subdivisions_f
     const std::size_t n = tank_subdivisions_for(want);
     CAPTURE(want);
     CHECK(tank_triangle_count(n) >= want);
-    if (n > 1) CHECK(tank_triangle_count(n - 1) < want);
+    if (n > 1)
+      CHECK(tank_triangle_count(n - 1) < want);
   }
   CHECK(tank_subdivisions_for(1'000'000) == 48);
   CHECK_THROWS_AS(make_tank_model({.subdivisions = 0}), rv::Error);
@@ -123,7 +133,8 @@ TEST_CASE("camouflage map: three colours in the designed proportions, reproducib
   int equal_same = 0, equal_other = 0, neighbours_equal = 0;
   for (std::size_t y = 0; y < 256; ++y)
     for (std::size_t x = 0; x < 256; ++x) {
-      const float s = (static_cast<float>(x) + 0.5F) / 256.0F, t = (static_cast<float>(y) + 0.5F) / 256.0F;
+      const float s = (static_cast<float>(x) + 0.5F) / 256.0F,
+                  t = (static_cast<float>(y) + 0.5F) / 256.0F;
       equal_same += a.index_at(s, t) == same.index_at(s, t);
       equal_other += a.index_at(s, t) == other.index_at(s, t);
       neighbours_equal += a.index_at(s, t) == a.index_at(s + 1.0F / 256.0F, t);

@@ -51,9 +51,11 @@ RadianceImage sample_image() {
 }
 
 bool bit_identical(const std::vector<float>& a, const std::vector<float>& b) {
-  if (a.size() != b.size()) return false;
+  if (a.size() != b.size())
+    return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::bit_cast<std::uint32_t>(a[i]) != std::bit_cast<std::uint32_t>(b[i])) return false;
+    if (std::bit_cast<std::uint32_t>(a[i]) != std::bit_cast<std::uint32_t>(b[i]))
+      return false;
   }
   return true;
 }
@@ -62,11 +64,12 @@ bool bit_identical(const std::vector<float>& a, const std::vector<float>& b) {
 // given string attributes plus the format version when `version` is non-zero.
 void write_raw_exr(const fs::path& path, const std::vector<std::string>& floats,
                    const std::vector<std::string>& uints,
-                   const std::vector<std::pair<std::string, std::string>>& strings,
-                   int version) {
+                   const std::vector<std::pair<std::string, std::string>>& strings, int version) {
   Imf::Header header(2, 2);
-  if (version != 0) header.insert("renderview.format_version", Imf::IntAttribute(version));
-  for (const auto& [name, value] : strings) header.insert(name, Imf::StringAttribute(value));
+  if (version != 0)
+    header.insert("renderview.format_version", Imf::IntAttribute(version));
+  for (const auto& [name, value] : strings)
+    header.insert(name, Imf::StringAttribute(value));
   std::vector<float> float_data(4, 0.5F);
   std::vector<std::uint32_t> uint_data(4, 0);
   Imf::FrameBuffer frame;
@@ -133,8 +136,7 @@ TEST_CASE("a band listed in renderview.bands without its channel is an error nam
     CHECK(error.context().expected.find("FLOAT") != std::string::npos);
     MESSAGE(std::string(error.what()));
   }
-  CHECK_THROWS_WITH_AS((void)rv::image::read_exr_header(path), doctest::Contains("'B'"),
-                       rv::Error);
+  CHECK_THROWS_WITH_AS((void)rv::image::read_exr_header(path), doctest::Contains("'B'"), rv::Error);
 }
 
 TEST_CASE("a RenderView EXR without a mask channel is an error naming the mask") {
@@ -208,8 +210,8 @@ TEST_CASE("a failed EXR write leaves no temporary file and keeps an earlier file
     const auto before = fs::file_size(dir / "sky.exr");
     auto image = sample_image();
     image.plane("b550").pop_back();
-    CHECK_THROWS_WITH_AS(rv::image::write_exr(dir / "sky.exr", image),
-                         doctest::Contains("b550"), rv::Error);
+    CHECK_THROWS_WITH_AS(rv::image::write_exr(dir / "sky.exr", image), doctest::Contains("b550"),
+                         rv::Error);
     CHECK(entries(dir) == std::vector<std::string>{"sky.exr"});
     CHECK(fs::file_size(dir / "sky.exr") == before);
   }

@@ -41,8 +41,8 @@ cv::Mat read_back(const fs::path& path) {
 
 TEST_CASE("a 16-bit sRGB PNG holds the expected code values, B G R in OpenCV order") {
   const auto dir = fresh_dir("preview-srgb");
-  const auto result = rv::image::write_preview(dir / "view.png", four_pixels(),
-                                               {.bands = {}, .exposure = 1.0});
+  const auto result =
+      rv::image::write_preview(dir / "view.png", four_pixels(), {.bands = {}, .exposure = 1.0});
   CHECK(result.bands == std::vector<std::string>{"R", "G", "B"});
   CHECK_FALSE(result.automatic_exposure);
   CHECK(entries(dir) == std::vector<std::string>{"view.png"});
@@ -62,7 +62,8 @@ TEST_CASE("a 16-bit sRGB PNG holds the expected code values, B G R in OpenCV ord
 
 TEST_CASE("a linear TIFF preview of one band is 16-bit grey") {
   const auto dir = fresh_dir("preview-linear");
-  const PreviewOptions options{.bands = {"G"}, .exposure = 2.0, .encoding = PreviewEncoding::linear};
+  const PreviewOptions options{
+      .bands = {"G"}, .exposure = 2.0, .encoding = PreviewEncoding::linear};
   rv::image::write_preview(dir / "grey.tiff", four_pixels(), options);
   const auto picture = read_back(dir / "grey.tiff");
   REQUIRE(picture.type() == CV_16UC1);
@@ -72,7 +73,8 @@ TEST_CASE("a linear TIFF preview of one band is 16-bit grey") {
 TEST_CASE("the automatic exposure maps the 99th percentile of valid pixels to 0.9") {
   const auto dir = fresh_dir("preview-auto");
   RadianceImage image(101, 1, {{.name = "Y"}});
-  for (std::size_t i = 0; i < 100; ++i) image.plane("Y")[i] = static_cast<float>(i + 1);
+  for (std::size_t i = 0; i < 100; ++i)
+    image.plane("Y")[i] = static_cast<float>(i + 1);
   image.plane("Y")[100] = 1e6F;  // a hot pixel, masked saturated: left out of the percentile
   image.saturated_mask()[100] = 1;
   const auto result = rv::image::write_preview(
@@ -86,28 +88,26 @@ TEST_CASE("the automatic exposure maps the 99th percentile of valid pixels to 0.
 }
 
 TEST_CASE("default preview bands follow the rules, and bad choices are errors") {
-  RadianceImage spectral(1, 1, {{.name = "b450", .centre_nm = 450.0},
-                                {.name = "b650", .centre_nm = 650.0},
-                                {.name = "b550", .centre_nm = 550.0}});
-  CHECK(rv::image::preview_bands(spectral, {}) ==
-        std::vector<std::string>{"b650", "b550", "b450"});
+  RadianceImage spectral(1, 1,
+                         {{.name = "b450", .centre_nm = 450.0},
+                          {.name = "b650", .centre_nm = 650.0},
+                          {.name = "b550", .centre_nm = 550.0}});
+  CHECK(rv::image::preview_bands(spectral, {}) == std::vector<std::string>{"b650", "b550", "b450"});
   spectral.add_band({.name = "lwir"});
   CHECK_THROWS_WITH_AS((void)rv::image::preview_bands(spectral, {}),
                        doctest::Contains("b450, b650, b550, lwir"), rv::Error);
   CHECK_THROWS_WITH_AS((void)rv::image::preview_bands(spectral, {.bands = {"b450", "x", "y"}}),
                        doctest::Contains("'x'"), rv::Error);
-  CHECK_THROWS_AS((void)rv::image::preview_bands(spectral, {.bands = {"b450", "b550"}}),
-                  rv::Error);
+  CHECK_THROWS_AS((void)rv::image::preview_bands(spectral, {.bands = {"b450", "b550"}}), rv::Error);
 }
 
 TEST_CASE("a preview with a bad extension or exposure is an error and leaves no file") {
   const auto dir = fresh_dir("preview-bad");
   CHECK_THROWS_WITH_AS(rv::image::write_preview(dir / "view.jpg", four_pixels()),
                        doctest::Contains("view.jpg"), rv::Error);
-  CHECK_THROWS_WITH_AS(rv::image::write_preview(dir / "view.png", four_pixels(),
-                                                {.bands = {}, .exposure = -1.0}),
-                       doctest::Contains("exposure"), rv::Error);
-  CHECK_THROWS_AS(rv::image::write_preview(dir / "missing" / "view.png", four_pixels()),
-                  rv::Error);
+  CHECK_THROWS_WITH_AS(
+      rv::image::write_preview(dir / "view.png", four_pixels(), {.bands = {}, .exposure = -1.0}),
+      doctest::Contains("exposure"), rv::Error);
+  CHECK_THROWS_AS(rv::image::write_preview(dir / "missing" / "view.png", four_pixels()), rv::Error);
   CHECK(entries(dir).empty());
 }

@@ -39,10 +39,10 @@ TEST_CASE("malformed JSON is reported with the file, line and column") {
     int column;
   };
   const Case cases[] = {
-      {"{\n  \"a\": ,\n}\n", 2, 8},   // unexpected ','
-      {"[1,\n2]x", 2, 3},             // trailing garbage
-      {"{\"a\": 1", 1, 8},            // end of input, just past the last character
-      {"", 1, 1},                     // empty file
+      {"{\n  \"a\": ,\n}\n", 2, 8},     // unexpected ','
+      {"[1,\n2]x", 2, 3},               // trailing garbage
+      {"{\"a\": 1", 1, 8},              // end of input, just past the last character
+      {"", 1, 1},                       // empty file
       {"{\n\n   \"b\": tru }", 3, 12},  // bad literal: stops at the space after "tru"
   };
   for (const auto& c : cases) {

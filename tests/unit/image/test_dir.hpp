@@ -9,6 +9,8 @@ namespace rv::image::test {
 using rv::test::entries;
 using rv::test::TempDir;
 
-inline TempDir fresh_dir(const std::string& name) { return TempDir("image-" + name); }
+inline TempDir fresh_dir(const std::string& name) {
+  return TempDir("image-" + name);
+}
 
 }  // namespace rv::image::test

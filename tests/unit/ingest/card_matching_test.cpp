@@ -23,11 +23,14 @@ TEST_CASE("a camera clock hours off UTC, test shots between captures, one image 
   for (int k = 0; k < 12; ++k) {
     const double t = kT0 + 45.0 * k;
     captures.push_back({k + 1, t});
-    if (k == 7) continue;  // this image never reached the card
-    files.push_back({"DSC_" + std::to_string(counter) + ".NEF", std::round(t + offset + jitter(random)), counter});
+    if (k == 7)
+      continue;  // this image never reached the card
+    files.push_back({"DSC_" + std::to_string(counter) + ".NEF",
+                     std::round(t + offset + jitter(random)), counter});
     ++counter;
     if (k % 4 == 1) {  // a test shot 20 s after the capture
-      files.push_back({"DSC_" + std::to_string(counter) + ".NEF", std::round(t + 20 + offset), counter});
+      files.push_back(
+          {"DSC_" + std::to_string(counter) + ".NEF", std::round(t + 20 + offset), counter});
       ++counter;
     }
   }
@@ -48,23 +51,28 @@ TEST_CASE("a camera clock hours off UTC, test shots between captures, one image 
 TEST_CASE("a burst within one second is matched in frame-counter order") {
   // Three captures 0.3 s apart: EXIF gives them the same second, the counter tells them apart.
   const std::vector<CaptureTime> captures = {{1, kT0}, {2, kT0 + 0.3}, {3, kT0 + 0.6}};
-  const std::vector<CardFile> files = {{"c.nef", kT0 + 100, 12}, {"a.nef", kT0 + 100, 10}, {"b.nef", kT0 + 100, 11}};
+  const std::vector<CardFile> files = {
+      {"c.nef", kT0 + 100, 12}, {"a.nef", kT0 + 100, 10}, {"b.nef", kT0 + 100, 11}};
   const CardMatching m = match_card_files(captures, files, 2.0);
   REQUIRE(m.matches.size() == 3);
   CHECK(files[m.matches[0].file].path == "a.nef");
   CHECK(files[m.matches[1].file].path == "b.nef");
   CHECK(files[m.matches[2].file].path == "c.nef");
-  for (const auto& match : m.matches) CHECK_FALSE(match.order_by_name);
+  for (const auto& match : m.matches)
+    CHECK_FALSE(match.order_by_name);
   // Without counters the order rests on the names, and the report says so.
   std::vector<CardFile> bare = files;
-  for (auto& f : bare) f.image_number.reset();
+  for (auto& f : bare)
+    f.image_number.reset();
   const CardMatching n = match_card_files(captures, bare, 2.0);
   REQUIRE(n.matches.size() == 3);
   CHECK(bare[n.matches[0].file].path == "a.nef");
   CHECK(n.matches[0].order_by_name);
 }
 
-TEST_CASE("a frame counter going backwards is reported, no files gives no offset, bad tolerance refused") {
+TEST_CASE(
+    "a frame counter going backwards is reported, no files gives no offset, bad tolerance "
+    "refused") {
   const std::vector<CaptureTime> captures = {{1, kT0}, {2, kT0 + 60}};
   const std::vector<CardFile> files = {{"a.nef", kT0 + 5, 900}, {"b.nef", kT0 + 65, 3}};
   const CardMatching m = match_card_files(captures, files, 2.0);

@@ -21,21 +21,24 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-void write_frame(const fs::path& p, std::size_t w, std::size_t h, float value, const std::string& band = "LWIR") {
+void write_frame(const fs::path& p, std::size_t w, std::size_t h, float value,
+                 const std::string& band = "LWIR") {
   image::RadianceImage img(w, h, {{.name = band, .unit = "W m-2 sr-1"}});
   img.plane(0).assign(w * h, value);
   image::write_exr(p, img);
 }
 
-const char* kImager = "[imager]\nwidth_px = 8\nheight_px = 6\nhorizontal_fov_deg = 40.0\nnoise_sigma = 0.05\n";
+const char* kImager =
+    "[imager]\nwidth_px = 8\nheight_px = 6\nhorizontal_fov_deg = 40.0\nnoise_sigma = 0.05\n";
 
 TEST_CASE("a frame list reads back with its geometry, pointing, band and pixels") {
   const TempDir d;
   write_frame(d.path / "a.exr", 8, 6, 21.5F);
   write_frame(d.path / "b.exr", 8, 6, 22.5F);
-  std::ofstream(d.path / "frames.toml") << kImager
-                                        << "[[frame]]\nfile = \"a.exr\"\nazimuth_deg = 0.0\nelevation_deg = 10.0\n"
-                                           "[[frame]]\nfile = \"b.exr\"\nazimuth_deg = 30\nelevation_deg = 40\nroll_deg = -2.5\n";
+  std::ofstream(d.path / "frames.toml")
+      << kImager
+      << "[[frame]]\nfile = \"a.exr\"\nazimuth_deg = 0.0\nelevation_deg = 10.0\n"
+         "[[frame]]\nfile = \"b.exr\"\nazimuth_deg = 30\nelevation_deg = 40\nroll_deg = -2.5\n";
   const FrameList list = load_frame_list(d.path / "frames.toml");
   REQUIRE(list.frames.size() == 2);
   CHECK(list.band.name == "LWIR");
@@ -61,16 +64,17 @@ TEST_CASE("frame list mistakes are named with file, line and field") {
     }
     return std::string("no error");
   };
-  CHECK(message("[[frame]]\nfile = \"a.exr\"\nazimuth_deg = 0\nelevation_deg = 10\nelevation = 3\n").find("unknown key") !=
-        std::string::npos);
-  CHECK(message("[[frame]]\nfile = \"a.exr\"\nazimuth_deg = 0\nelevation_deg = 100\n").find("elevation_deg") !=
-        std::string::npos);
-  CHECK(message("[[frame]]\nfile = \"small.exr\"\nazimuth_deg = 0\nelevation_deg = 10\n").find("8 x 6") != std::string::npos);
+  CHECK(message("[[frame]]\nfile = \"a.exr\"\nazimuth_deg = 0\nelevation_deg = 10\nelevation = 3\n")
+            .find("unknown key") != std::string::npos);
+  CHECK(message("[[frame]]\nfile = \"a.exr\"\nazimuth_deg = 0\nelevation_deg = 100\n")
+            .find("elevation_deg") != std::string::npos);
+  CHECK(message("[[frame]]\nfile = \"small.exr\"\nazimuth_deg = 0\nelevation_deg = 10\n")
+            .find("8 x 6") != std::string::npos);
   CHECK(message("[[frame]]\nfile = \"a.exr\"\nazimuth_deg = 0\nelevation_deg = 10\n"
                 "[[frame]]\nfile = \"other.exr\"\nazimuth_deg = 0\nelevation_deg = 10\n")
             .find("band differs") != std::string::npos);
-  CHECK(message("[[frame]]\nfile = \"missing.exr\"\nazimuth_deg = 0\nelevation_deg = 10\n").find("missing.exr") !=
-        std::string::npos);
+  CHECK(message("[[frame]]\nfile = \"missing.exr\"\nazimuth_deg = 0\nelevation_deg = 10\n")
+            .find("missing.exr") != std::string::npos);
   CHECK(message("").find("no frames") != std::string::npos);
 }
 

@@ -25,9 +25,12 @@
 namespace {
 
 int write_mode(const std::string& out, std::size_t width, std::size_t height) {
-  rv::raw::RawMosaic mosaic{.width = width, .height = height, .cfa = rv::raw::CfaPattern::rggb,
+  rv::raw::RawMosaic mosaic{.width = width,
+                            .height = height,
+                            .cfa = rv::raw::CfaPattern::rggb,
                             .dn = std::vector<std::uint16_t>(width * height),
-                            .black_level_dn = 256, .white_level_dn = 4095,
+                            .black_level_dn = 256,
+                            .white_level_dn = 4095,
                             .bits_per_sample = 12};
   std::mt19937 random(20260101);
   std::normal_distribution<double> noise(0.0, 12.0);
@@ -59,12 +62,15 @@ int time_mode(const std::string& which, const std::string& file) {
     }
   } else if (which == "isolated") {
     const auto decoded = rv::raw::decode_raw_file_isolated(file);
-    if (decoded.mosaic.dn.empty()) return 1;
+    if (decoded.mosaic.dn.empty())
+      return 1;
   } else {
     const auto decoded = rv::raw::decode_raw_file(file);
-    if (decoded.mosaic.dn.empty()) return 1;
+    if (decoded.mosaic.dn.empty())
+      return 1;
   }
-  std::printf("%.9f\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::printf("%.9f\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return 0;
 }
 
@@ -79,7 +85,8 @@ int main(int argc, char** argv) {
     if (args.size() == 2 && (args[0] == "libraw" || args[0] == "rv" || args[0] == "isolated")) {
       return time_mode(args[0], args[1]);
     }
-    std::cerr << "usage: rv_raw_decode_bench write OUT.dng WIDTH HEIGHT | libraw FILE | rv FILE | isolated FILE\n";
+    std::cerr << "usage: rv_raw_decode_bench write OUT.dng WIDTH HEIGHT | libraw FILE | rv FILE | "
+                 "isolated FILE\n";
     return 2;
   } catch (const std::exception& error) {
     std::cerr << "rv_raw_decode_bench: " << error.what() << '\n';

@@ -16,8 +16,13 @@ using test::TempDir;
 DecodedRaw synthetic(CfaPattern cfa, std::size_t w, std::size_t h,
                      std::array<std::uint16_t, 4> blacks, std::uint16_t white) {
   DecodedRaw raw;
-  raw.mosaic = {.width = w, .height = h, .cfa = cfa, .dn = std::vector<std::uint16_t>(w * h),
-                .black_level_dn = 0, .white_level_dn = white, .bits_per_sample = 12};
+  raw.mosaic = {.width = w,
+                .height = h,
+                .cfa = cfa,
+                .dn = std::vector<std::uint16_t>(w * h),
+                .black_level_dn = 0,
+                .white_level_dn = white,
+                .bits_per_sample = 12};
   raw.metadata.cfa = cfa;
   raw.metadata.black_level_dn = blacks;
   raw.metadata.white_level_dn = white;
@@ -38,16 +43,18 @@ TEST_CASE("planes: R, G1 (red rows), G2 (blue rows), B, each minus its own black
     // Value at each photosite: 1000 x colour + 100 x (row is a red row) + black + x + y.
     std::size_t red_row = 0;
     for (std::size_t i = 0; i < 4; ++i) {
-      if (colors[i] == kCfaRed) red_row = i / 2;
+      if (colors[i] == kCfaRed)
+        red_row = i / 2;
     }
     for (std::size_t y = 0; y < 4; ++y) {
       for (std::size_t x = 0; x < 4; ++x) {
         const std::size_t pos = (y % 2) * 2 + x % 2;
         const int colour = colors[pos];
         const int on_red_row = (y % 2) == red_row ? 1 : 0;
-        set_dn(raw, x, y,
-               static_cast<std::uint16_t>(static_cast<std::size_t>(1000 * colour + 100 * on_red_row) +
-                                          raw.metadata.black_level_dn[pos] + x + y));
+        set_dn(
+            raw, x, y,
+            static_cast<std::uint16_t>(static_cast<std::size_t>(1000 * colour + 100 * on_red_row) +
+                                       raw.metadata.black_level_dn[pos] + x + y));
       }
     }
     const auto img = decoded_raw_to_image(raw, DecodeLayout::planes, "synthetic");
@@ -127,13 +134,15 @@ TEST_CASE("demosaic: bilinear reproduces a uniform field exactly and fills missi
   const auto sat = decoded_raw_to_image(raw, DecodeLayout::demosaic, "synthetic");
   std::size_t count = 0;
   for (std::size_t y = 1; y <= 3; ++y) {
-    for (std::size_t x = 1; x <= 3; ++x) count += sat.saturated_mask()[sat.index(x, y)];
+    for (std::size_t x = 1; x <= 3; ++x)
+      count += sat.saturated_mask()[sat.index(x, y)];
   }
   CHECK(count == 9);
   CHECK(sat.saturated_count() == 9);
   // A horizontal ramp in R is interpolated linearly between R photosites.
   auto ramp = synthetic(CfaPattern::rggb, 6, 2, {0, 0, 0, 0}, 4095);
-  for (std::size_t x = 0; x < 6; x += 2) set_dn(ramp, x, 0, static_cast<std::uint16_t>(10 * x));
+  for (std::size_t x = 0; x < 6; x += 2)
+    set_dn(ramp, x, 0, static_cast<std::uint16_t>(10 * x));
   const auto r = decoded_raw_to_image(ramp, DecodeLayout::demosaic, "synthetic");
   CHECK(r.at(1, 0, "R") == 10.0F);
   CHECK(r.at(3, 0, "R") == 30.0F);

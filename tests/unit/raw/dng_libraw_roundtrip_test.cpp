@@ -78,8 +78,8 @@ TEST_CASE("extreme frames: all zero, all saturated, the smallest LibRaw accepts"
   std::fill(saturated.dn.begin(), saturated.dn.end(), std::uint16_t{4095});
   check_round_trip(saturated, test::make_test_metadata(), dir / "saturated.dng");
 
-  const RawMosaic smallest = test::make_test_mosaic(kMinDngSidePx, kMinDngSidePx,
-                                                    CfaPattern::gbrg, 12, 0, 1);
+  const RawMosaic smallest =
+      test::make_test_mosaic(kMinDngSidePx, kMinDngSidePx, CfaPattern::gbrg, 12, 0, 1);
   check_round_trip(smallest, test::make_test_metadata(), dir / "smallest.dng");
 }
 

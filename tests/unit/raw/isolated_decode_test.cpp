@@ -45,21 +45,22 @@ TEST_CASE("an isolated decode returns the same mosaic and metadata as a direct o
   CHECK(isolated.mosaic.black_level_dn == direct.mosaic.black_level_dn);
   CHECK(isolated.mosaic.white_level_dn == direct.mosaic.white_level_dn);
   CHECK(isolated.mosaic.bits_per_sample == direct.mosaic.bits_per_sample);
-  CHECK(isolated.metadata.white_level_dn == direct.metadata.white_level_dn);  // so saturated(i) agrees
+  CHECK(isolated.metadata.white_level_dn ==
+        direct.metadata.white_level_dn);  // so saturated(i) agrees
   CHECK(raw_metadata_to_json(isolated.metadata) == raw_metadata_to_json(direct.metadata));
 }
 
 TEST_CASE("an isolated refusal keeps the decoder's message and field") {
   const TempDir dir("raw-isolated-refusal");
-  const auto message = isolated_error(
-      (dir / "none.nef").string(), [&] { return decode_raw_file(dir / "none.nef"); }, 30.0);
+  const auto message = isolated_error((dir / "none.nef").string(),
+                                      [&] { return decode_raw_file(dir / "none.nef"); }, 30.0);
   CHECK(message.find("none.nef: cannot open raw file") != std::string::npos);
   const auto field = isolated_error(
       "x.dng",
       []() -> DecodedRaw {
-        throw Error({.file = "x.dng", .field = "iso", .expected = "a finite number >= 0",
-                     .got = "nan"},
-                    "damaged metadata");
+        throw Error(
+            {.file = "x.dng", .field = "iso", .expected = "a finite number >= 0", .got = "nan"},
+            "damaged metadata");
       },
       30.0);
   CHECK(field == "x.dng: field 'iso': damaged metadata: expected a finite number >= 0, got nan");
@@ -110,9 +111,9 @@ TEST_CASE("a real decode with a time limit of about 0 s times out") {
 
 TEST_CASE("the time limit must be a finite positive number") {
   for (const double bad : {0.0, -1.0, std::nan("")}) {
-    CHECK_THROWS_WITH_AS(
-        (void)run_decode_isolated("x", [] { return DecodedRaw{}; }, bad),
-        doctest::Contains("field 'timeout_s'"), Error);
+    CHECK_THROWS_WITH_AS((void)run_decode_isolated(
+                             "x", [] { return DecodedRaw{}; }, bad),
+                         doctest::Contains("field 'timeout_s'"), Error);
   }
 }
 
@@ -142,7 +143,8 @@ TEST_CASE("a batch decodes in several processes, keeps the order, and reports th
   for (const unsigned processes : {1U, 2U, 3U}) {
     const auto decoded = decode_raw_files_isolated(paths, processes);
     REQUIRE(decoded.size() == paths.size());
-    for (std::size_t i = 0; i < paths.size(); ++i) CHECK(decoded[i].mosaic.dn == written[i].dn);
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      CHECK(decoded[i].mosaic.dn == written[i].dn);
   }
   // Two bad files: whatever finishes first, the error names the first one in order.
   {
@@ -150,9 +152,11 @@ TEST_CASE("a batch decodes in several processes, keeps the order, and reports th
     std::ofstream(dir / "f3.dng", std::ios::trunc) << "not one either";
   }
   for (const unsigned processes : {1U, 2U, 4U}) {
-    CHECK_THROWS_WITH_AS((void)decode_raw_files_isolated(paths, processes), doctest::Contains("f1.dng"), Error);
+    CHECK_THROWS_WITH_AS((void)decode_raw_files_isolated(paths, processes),
+                         doctest::Contains("f1.dng"), Error);
   }
-  CHECK_THROWS_WITH_AS((void)decode_raw_files_isolated(paths, 0), doctest::Contains("processes"), Error);
+  CHECK_THROWS_WITH_AS((void)decode_raw_files_isolated(paths, 0), doctest::Contains("processes"),
+                       Error);
 }
 
 }  // namespace

@@ -18,10 +18,10 @@ struct LibRawReadback {
   int unpack_result = -1;
   int error_count = -1;
   unsigned raw_width = 0, raw_height = 0;
-  std::vector<std::uint16_t> raw;    // raw_width * raw_height, row-major
-  std::array<unsigned, 4> black{};   // black + cblack + pattern black at the 2x2 positions
-  unsigned maximum = 0;              // imgdata.color.maximum
-  std::array<int, 4> colors{};       // COLOR() at the 2x2 positions, second green (3) as 1
+  std::vector<std::uint16_t> raw;   // raw_width * raw_height, row-major
+  std::array<unsigned, 4> black{};  // black + cblack + pattern black at the 2x2 positions
+  unsigned maximum = 0;             // imgdata.color.maximum
+  std::array<int, 4> colors{};      // COLOR() at the 2x2 positions, second green (3) as 1
   std::string make, model, serial;
   unsigned dng_version = 0;
   float shutter = 0, iso = 0, aperture = 0, focal_length = 0;
@@ -35,9 +35,11 @@ inline LibRawReadback read_with_libraw(const std::filesystem::path& path) {
   processor->imgdata.params.adjust_maximum_thr = 0.0f;
   LibRawReadback out;
   out.open_result = processor->open_file(path.c_str());
-  if (out.open_result != LIBRAW_SUCCESS) return out;
+  if (out.open_result != LIBRAW_SUCCESS)
+    return out;
   out.unpack_result = processor->unpack();
-  if (out.unpack_result != LIBRAW_SUCCESS) return out;
+  if (out.unpack_result != LIBRAW_SUCCESS)
+    return out;
   out.error_count = processor->error_count();
   const auto& d = processor->imgdata;
   out.raw_width = d.sizes.raw_width;
@@ -74,7 +76,8 @@ inline LibRawReadback read_with_libraw(const std::filesystem::path& path) {
   out.focal_length = d.other.focal_len;
   out.timestamp = d.other.timestamp;
   out.illuminant = d.color.dng_color[0].illuminant;
-  for (std::size_t i = 0; i < 9; ++i) out.color_matrix[i] = d.color.dng_color[0].colormatrix[i / 3][i % 3];
+  for (std::size_t i = 0; i < 9; ++i)
+    out.color_matrix[i] = d.color.dng_color[0].colormatrix[i / 3][i % 3];
   return out;
 }
 

@@ -129,11 +129,13 @@ TEST_CASE("a rig DNG cut short loses its directory and is refused") {
 TEST_CASE("zero rows at the end below a black level above zero are refused as truncation") {
   const TempDir dir("raw-decode-zero-tail");
   auto mosaic = make_test_mosaic(32, 32, CfaPattern::rggb);  // black 256
-  for (std::size_t x = 0; x < mosaic.width; ++x) mosaic.dn[mosaic.index(x, 31)] = 0;
+  for (std::size_t x = 0; x < mosaic.width; ++x)
+    mosaic.dn[mosaic.index(x, 31)] = 0;
   write_dng(dir / "one-row.dng", mosaic, make_test_metadata());
   // One zero row can be real (a dead row): it decodes.
   CHECK(decode_raw_file(dir / "one-row.dng").mosaic.dn == mosaic.dn);
-  for (std::size_t x = 0; x < mosaic.width; ++x) mosaic.dn[mosaic.index(x, 30)] = 0;
+  for (std::size_t x = 0; x < mosaic.width; ++x)
+    mosaic.dn[mosaic.index(x, 30)] = 0;
   write_dng(dir / "two-rows.dng", mosaic, make_test_metadata());
   CHECK(refusal(dir / "two-rows.dng")
             .find("truncated: the last 2 of 32 raw rows are all 0, below the black level 256") !=

@@ -26,12 +26,14 @@ void check_rig_roundtrip(const RawMosaic& written, const DecodedRaw& decoded) {
   CHECK(decoded.mosaic.dn == written.dn);  // bit for bit
   CHECK(decoded.mosaic.black_level_dn == written.black_level_dn);
   CHECK(decoded.mosaic.white_level_dn == written.white_level_dn);
-  for (const auto black : decoded.metadata.black_level_dn) CHECK(black == written.black_level_dn);
+  for (const auto black : decoded.metadata.black_level_dn)
+    CHECK(black == written.black_level_dn);
   CHECK(decoded.metadata.white_level_dn == written.white_level_dn);
   std::size_t mismatched = 0;
   for (std::size_t i = 0; i < written.dn.size(); ++i) {
     const bool expected = written.dn[i] >= written.white_level_dn;
-    if (decoded.saturated(i) != expected) ++mismatched;
+    if (decoded.saturated(i) != expected)
+      ++mismatched;
   }
   CHECK(mismatched == 0);
   CHECK(decoded.data_error_count == 0);
@@ -149,11 +151,13 @@ TEST_CASE("Canon PowerShot S40 CRW: dimensions, levels, CFA and DNs as LibRaw's 
   CHECK(raw.mosaic.at(0, 1) == 109);
   CHECK(raw.mosaic.at(500, 1000) == 100);
   std::uint64_t sum = 0;
-  for (const auto v : raw.mosaic.dn) sum += v;
+  for (const auto v : raw.mosaic.dn)
+    sum += v;
   CHECK(sum == 621089820U);
   const auto stats = cfa_channel_statistics(raw);
   std::size_t saturated = 0;
-  for (const auto& s : stats) saturated += s.saturated;
+  for (const auto& s : stats)
+    saturated += s.saturated;
   CHECK(saturated == 5755);
 }
 
@@ -179,7 +183,8 @@ TEST_CASE("Kodak DC120 KDC: dimensions, levels, CFA and DNs as LibRaw's tools sa
   CHECK(raw.mosaic.at(1, 0) == 230);
   CHECK(raw.mosaic.at(0, 1) == 172);
   std::uint64_t sum = 0;
-  for (const auto v : raw.mosaic.dn) sum += v;
+  for (const auto v : raw.mosaic.dn)
+    sum += v;
   CHECK(sum == 116980900U);
 }
 #endif

@@ -36,13 +36,16 @@ TEST_CASE("identity of a DNG: make, model, serial, camera clock, frame counter, 
 TEST_CASE("identity refusals name the file") {
   const TempDir dir("raw-identity-bad");
   std::ofstream(dir / "text.nef") << "not a raw file at all";
-  CHECK_THROWS_WITH_AS((void)read_raw_identity(dir / "text.nef"), doctest::Contains("text.nef"), Error);
-  CHECK_THROWS_WITH_AS((void)read_raw_identity(dir / "missing.nef"), doctest::Contains("missing.nef"), Error);
+  CHECK_THROWS_WITH_AS((void)read_raw_identity(dir / "text.nef"), doctest::Contains("text.nef"),
+                       Error);
+  CHECK_THROWS_WITH_AS((void)read_raw_identity(dir / "missing.nef"),
+                       doctest::Contains("missing.nef"), Error);
 }
 
 #ifdef RV_SHARED_RAW_DIR
 TEST_CASE("identity of real files: the S40 CRW's camera and clock") {
-  const RawIdentity id = read_raw_identity(std::filesystem::path(RV_SHARED_RAW_DIR) / "canon-powershot-s40.crw");
+  const RawIdentity id =
+      read_raw_identity(std::filesystem::path(RV_SHARED_RAW_DIR) / "canon-powershot-s40.crw");
   CHECK(id.make == "Canon");
   CHECK(id.model.find("S40") != std::string::npos);
   CHECK(id.timestamp_camera_clock);

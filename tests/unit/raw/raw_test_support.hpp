@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "rv/raw/dng_writer.hpp"
-#include "scratch_dir.hpp"
 #include "rv/raw/raw_mosaic.hpp"
+#include "scratch_dir.hpp"
 
 namespace rv::raw::test {
 
@@ -35,9 +35,12 @@ inline std::string read_text(const std::filesystem::path& path) {
 inline RawMosaic make_test_mosaic(std::size_t width, std::size_t height, CfaPattern cfa,
                                   int bits = 12, std::uint16_t black = 256,
                                   std::uint16_t white = 3900, unsigned seed = 1234) {
-  RawMosaic mosaic{.width = width, .height = height, .cfa = cfa,
+  RawMosaic mosaic{.width = width,
+                   .height = height,
+                   .cfa = cfa,
                    .dn = std::vector<std::uint16_t>(width * height),
-                   .black_level_dn = black, .white_level_dn = white,
+                   .black_level_dn = black,
+                   .white_level_dn = white,
                    .bits_per_sample = bits};
   const std::uint32_t max = mosaic.max_dn();
   std::mt19937 random(seed);
@@ -45,11 +48,16 @@ inline RawMosaic make_test_mosaic(std::size_t width, std::size_t height, CfaPatt
   for (std::size_t y = 0; y < height; ++y) {
     for (std::size_t x = 0; x < width; ++x) {
       std::uint32_t value = 0;
-      if (y == 0) value = static_cast<std::uint32_t>(x * max / (width - 1));
-      else if (y == 1) value = 0;
-      else if (y == 2) value = white;
-      else if (y == 3) value = max;
-      else value = any_dn(random);
+      if (y == 0)
+        value = static_cast<std::uint32_t>(x * max / (width - 1));
+      else if (y == 1)
+        value = 0;
+      else if (y == 2)
+        value = white;
+      else if (y == 3)
+        value = max;
+      else
+        value = any_dn(random);
       mosaic.dn[mosaic.index(x, y)] = static_cast<std::uint16_t>(value);
     }
   }
@@ -91,7 +99,8 @@ class StderrCapture {
 
  private:
   void restore() {
-    if (saved_ < 0) return;
+    if (saved_ < 0)
+      return;
     std::fflush(stderr);
     ::dup2(saved_, 2);
     ::close(saved_);

@@ -21,7 +21,8 @@ render::EnvironmentLight random_field(std::size_t height, std::uint64_t seed) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (std::size_t p = 0; p < grid.pixel_count(); ++p) {
     map.plane("R")[p] = static_cast<float>(u(rng));
-    map.plane("G")[p] = static_cast<float>(p % 7 == 0 ? 50.0 * u(rng) : 0.1 * u(rng));  // a spiky field
+    map.plane("G")[p] =
+        static_cast<float>(p % 7 == 0 ? 50.0 * u(rng) : 0.1 * u(rng));  // a spiky field
   }
   return render::EnvironmentLight(map, {"R", "G"});
 }
@@ -34,14 +35,17 @@ TEST_CASE("the blocked-moment irradiance equals the pixel-by-pixel exact sum") {
   std::mt19937_64 rng(8);
   std::normal_distribution<double> g;
   for (int trial = 0; trial < 12; ++trial) {
-    const Vec3 n = trial == 0 ? Vec3{0, 0, 1} : trial == 1 ? Vec3{0, 0, -1} : rv::normalized(Vec3{g(rng), g(rng), g(rng)});
+    const Vec3 n = trial == 0   ? Vec3{0, 0, 1}
+                   : trial == 1 ? Vec3{0, 0, -1}
+                                : rv::normalized(Vec3{g(rng), g(rng), g(rng)});
     double e[2];
     exact.irradiance(n, e);
     double brute[2] = {0, 0};
     for (std::size_t y = 0; y < field.grid().height(); ++y)
       for (std::size_t x = 0; x < field.grid().width(); ++x) {
         const double w = weights.of_pixel(x, y, n);  // the adaptive rule, pixel by pixel
-        for (int b = 0; b < 2; ++b) brute[b] += w * double(field.pixel_radiance(y * field.grid().width() + x)[b]);
+        for (int b = 0; b < 2; ++b)
+          brute[b] += w * double(field.pixel_radiance(y * field.grid().width() + x)[b]);
       }
     // The block moments are the same sums regrouped; the pixels the horizon cuts use an
     // 8-point rule in elevation instead of the adaptive one: measured ~3e-7 of E on a 64-row
@@ -52,7 +56,9 @@ TEST_CASE("the blocked-moment irradiance equals the pixel-by-pixel exact sum") {
   }
 }
 
-TEST_CASE("with the control variate a convex Lambertian body is exact, and a concave one unbiased and quieter") {
+TEST_CASE(
+    "with the control variate a convex Lambertian body is exact, and a concave one unbiased and "
+    "quieter") {
   const double r = 0.6;
   auto box = render::detail::make_owned_scene(
       render::detail::box_mesh({-0.5, -0.5, 0.5}, {0.5, 0.5, 1.5}),
@@ -60,8 +66,10 @@ TEST_CASE("with the control variate a convex Lambertian body is exact, and a con
       std::make_unique<render::EnvironmentLight>(random_field(32, 1)), {"R", "G"},
       {"W m-2 sr-1 nm-1", "W m-2 sr-1 nm-1"});
   const Vec3 eye{0, 8, 1.2}, target{0, 0.5, 1.0};
-  const auto with = render::sampled_radiance(box->scene, eye, rv::normalized(target - eye), 64, 5, true);
-  const auto without = render::sampled_radiance(box->scene, eye, rv::normalized(target - eye), 20000, 5, false);
+  const auto with =
+      render::sampled_radiance(box->scene, eye, rv::normalized(target - eye), 64, 5, true);
+  const auto without =
+      render::sampled_radiance(box->scene, eye, rv::normalized(target - eye), 20000, 5, false);
   REQUIRE(with);
   REQUIRE(without);
   for (int b = 0; b < 2; ++b) {
@@ -83,7 +91,8 @@ TEST_CASE("with the control variate a convex Lambertian body is exact, and a con
   const auto cv = render::sampled_radiance(corner->scene, eye2, d, 20000, 9, true);
   const auto plain = render::sampled_radiance(corner->scene, eye2, d, 20000, 9, false);
   for (std::size_t b = 0; b < 2; ++b) {
-    CHECK(std::abs(cv->mean[b] - plain->mean[b]) <= 4 * std::hypot(cv->standard_error[b], plain->standard_error[b]));
+    CHECK(std::abs(cv->mean[b] - plain->mean[b]) <=
+          4 * std::hypot(cv->standard_error[b], plain->standard_error[b]));
     CHECK(cv->standard_error[b] < plain->standard_error[b]);
   }
 }

@@ -13,7 +13,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 rv::image::RadianceImage gradient_map(std::size_t height) {
   const auto grid = rv::sphere::LatLongGrid::with_height(height);
-  rv::image::RadianceImage map(grid.width(), grid.height(), {{.name = "R"}, {.name = "LWIR", .unit = "W m-2 sr-1"}});
+  rv::image::RadianceImage map(grid.width(), grid.height(),
+                               {{.name = "R"}, {.name = "LWIR", .unit = "W m-2 sr-1"}});
   for (std::size_t y = 0; y < grid.height(); ++y)
     for (std::size_t x = 0; x < grid.width(); ++x) {
       map.plane("R")[y * grid.width() + x] = static_cast<float>(1.0 + double(x) + 10.0 * double(y));
@@ -54,17 +55,20 @@ TEST_CASE("a black field has no samples, and coarsening keeps the field's integr
     for (std::size_t p = 0; p < fine.grid().pixel_count(); ++p)
       a += double(fine.pixel_radiance(p)[b]) * fine.grid().solid_angle_sr(p / fine.grid().width());
     for (std::size_t p = 0; p < coarse.grid().pixel_count(); ++p)
-      c += double(coarse.pixel_radiance(p)[b]) * coarse.grid().solid_angle_sr(p / coarse.grid().width());
+      c += double(coarse.pixel_radiance(p)[b]) *
+           coarse.grid().solid_angle_sr(p / coarse.grid().width());
     CHECK(c == doctest::Approx(a).epsilon(1e-6));  // float storage of the coarse pixels
   }
 }
 
 TEST_CASE("taking the sun disk out of a map removes its irradiance and keeps the sky") {
-  const auto grid = rv::sphere::LatLongGrid::with_height(512);  // 0.35° pixels: the disk spans a few
+  const auto grid =
+      rv::sphere::LatLongGrid::with_height(512);  // 0.35° pixels: the disk spans a few
   rv::image::RadianceImage map(grid.width(), grid.height(), {{.name = "R"}});
-  for (auto& v : map.plane("R")) v = 0.1f;
-  const Vec3 sun_dir{std::sin(50 * kDeg) * std::sin(200 * kDeg), std::sin(50 * kDeg) * std::cos(200 * kDeg),
-                     std::cos(50 * kDeg)};
+  for (auto& v : map.plane("R"))
+    v = 0.1f;
+  const Vec3 sun_dir{std::sin(50 * kDeg) * std::sin(200 * kDeg),
+                     std::sin(50 * kDeg) * std::cos(200 * kDeg), std::cos(50 * kDeg)};
   const rv::render::SunDisk sun{sun_dir, 0.2666 * kDeg, {1.0e4}};
   // Paint the disk (the same subsampling in reverse), then take it out.
   rv::render::SunDisk negative = sun;
@@ -73,14 +77,16 @@ TEST_CASE("taking the sun disk out of a map removes its irradiance and keeps the
   rv::render::remove_sun_disk(painted, {"R"}, negative);
   double painted_irradiance = 0;
   for (std::size_t p = 0; p < grid.pixel_count(); ++p)
-    painted_irradiance += (double(painted.plane("R")[p]) - 0.1) * grid.solid_angle_sr(p / grid.width());
+    painted_irradiance +=
+        (double(painted.plane("R")[p]) - 0.1) * grid.solid_angle_sr(p / grid.width());
   // Subsample cells of 1/32 of the disk radius: the disk's area is found to ~0.5 %.
   CHECK(painted_irradiance == doctest::Approx(1.0e4 * sun.solid_angle_sr()).epsilon(0.02));
   const auto removal = rv::render::remove_sun_disk(painted, {"R"}, sun);
   CHECK(removal.pixels_touched > 0);
   CHECK(removal.pixels_clamped == 0);
   CHECK(removal.removed_normal_irradiance[0] == doctest::Approx(painted_irradiance).epsilon(1e-5));
-  for (std::size_t p = 0; p < grid.pixel_count(); ++p) REQUIRE(painted.plane("R")[p] == doctest::Approx(0.1).epsilon(1e-3));
+  for (std::size_t p = 0; p < grid.pixel_count(); ++p)
+    REQUIRE(painted.plane("R")[p] == doctest::Approx(0.1).epsilon(1e-3));
 }
 
 TEST_CASE("uniform cone samples stay inside the sun and 1 − cos stays exact for tiny angles") {
@@ -88,7 +94,8 @@ TEST_CASE("uniform cone samples stay inside the sun and 1 − cos stays exact fo
   const rv::render::SunDisk sun{axis, 0.2666 * kDeg, {1.0}};
   rv::render::RandomStream random(9, 9, 9);
   for (int i = 0; i < 2000; ++i) {
-    const Vec3 d = rv::render::sample_uniform_cone(axis, sun.one_minus_cos_radius(), random.uniform(), random.uniform());
+    const Vec3 d = rv::render::sample_uniform_cone(axis, sun.one_minus_cos_radius(),
+                                                   random.uniform(), random.uniform());
     CHECK(rv::norm(d) == doctest::Approx(1.0).epsilon(1e-12));
     CHECK(std::acos(std::min(1.0, rv::dot(d, axis))) <= 0.2666 * kDeg * (1 + 1e-6));
   }

@@ -31,12 +31,13 @@ Vec3 from_zenith_azimuth(double zenith_deg, double azimuth_deg) {
 }
 
 // A horizontal facet lit by the sun alone (the map black), with the given coating.
-std::unique_ptr<render::detail::OwnedScene> sun_only_facet(std::unique_ptr<rv::brdf::Brdf> coating, const Vec3& sun_dir,
+std::unique_ptr<render::detail::OwnedScene> sun_only_facet(std::unique_ptr<rv::brdf::Brdf> coating,
+                                                           const Vec3& sun_dir,
                                                            double sun_radiance) {
   auto owned = render::detail::make_owned_scene(
       render::detail::facet_mesh({0, 0, 0}, {0, 0, 1}, 4.0), std::move(coating),
-      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(8, {0.0})), {"R"},
-      {"W m-2 sr-1 nm-1"});
+      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(8, {0.0})),
+      {"R"}, {"W m-2 sr-1 nm-1"});
   owned->scene.groups.front().sun = render::SunDisk{sun_dir, 0.2666 * kDeg, {sun_radiance}};
   return owned;
 }
@@ -45,8 +46,8 @@ struct Comparison {
   double reference, sampled, sigma;
 };
 
-Comparison compare(const render::detail::OwnedScene& owned, const Vec3& eye, const Vec3& target, std::size_t samples,
-                   std::size_t rings) {
+Comparison compare(const render::detail::OwnedScene& owned, const Vec3& eye, const Vec3& target,
+                   std::size_t samples, std::size_t rings) {
   render::RenderSettings settings;
   settings.mode = render::RenderMode::reference;
   settings.reference_sun_rings = rings;
@@ -60,7 +61,9 @@ Comparison compare(const render::detail::OwnedScene& owned, const Vec3& eye, con
 }
 }  // namespace
 
-TEST_CASE("furnace: a diffuse cube in a uniform field renders R·B (reference to 1e-6, sampled within its error)") {
+TEST_CASE(
+    "furnace: a diffuse cube in a uniform field renders R·B (reference to 1e-6, sampled within its "
+    "error)") {
   render::FurnaceOptions options;
   // Under the sanitizers the sampled rows get fewer samples and a correspondingly wider
   // precision target (σ ∝ 1/√N); the reference rows are unchanged.
@@ -80,16 +83,21 @@ TEST_CASE("furnace: a diffuse cube in a uniform field renders R·B (reference to
   CHECK(v.passed);
 }
 
-TEST_CASE("thermal: isothermal renders exactly T; a cold sky lowers apparent temperatures with the coating's sign") {
-  const render::ThermalValidation v = render::validate_thermal({.samples = kSanitized ? 4000 : 20000});
+TEST_CASE(
+    "thermal: isothermal renders exactly T; a cold sky lowers apparent temperatures with the "
+    "coating's sign") {
+  const render::ThermalValidation v =
+      render::validate_thermal({.samples = kSanitized ? 4000 : 20000});
   REQUIRE(v.rows.size() == 14);
   for (const auto& row : v.rows) {
     CAPTURE(row.coating);
     CAPTURE(row.facet);
     CAPTURE(row.physical_k);
     CHECK(std::abs(row.rendered_k - row.predicted_k) <= row.tolerance_k);
-    if (row.facet == "isothermal") CHECK(row.rendered_k == doctest::Approx(row.physical_k).epsilon(1e-5));
-    if (row.facet == "glacis 45°") CHECK(row.rendered_k < row.physical_k);  // the cold sky
+    if (row.facet == "isothermal")
+      CHECK(row.rendered_k == doctest::Approx(row.physical_k).epsilon(1e-5));
+    if (row.facet == "glacis 45°")
+      CHECK(row.rendered_k < row.physical_k);  // the cold sky
   }
   CHECK(v.signs_as_expected);
   CHECK(v.passed);
@@ -97,8 +105,9 @@ TEST_CASE("thermal: isothermal renders exactly T; a cold sky lowers apparent tem
 
 TEST_CASE("stiff: a GGX α = 0.005 lobe lit by the sun disk alone converges to the reference") {
   const Vec3 sun = from_zenith_azimuth(30, 0);
-  auto owned = sun_only_facet(
-      std::make_unique<rv::brdf::MicrofacetGgxBrdf>(rv::brdf::GgxParameters{.alpha = {0.005}, .n = {1.5}}), sun, 2.0e4);
+  auto owned = sun_only_facet(std::make_unique<rv::brdf::MicrofacetGgxBrdf>(
+                                  rv::brdf::GgxParameters{.alpha = {0.005}, .n = {1.5}}),
+                              sun, 2.0e4);
   const std::size_t samples = kSanitized ? 4000 : 40000;
   // On the highlight, and 0.4° and 1.5° off it (the lobe's flank and tail).
   for (const double offset_deg : {0.0, 0.4, 1.5}) {
@@ -114,24 +123,29 @@ TEST_CASE("stiff: a GGX α = 0.005 lobe lit by the sun disk alone converges to t
     std::vector<double> means;
     double sigma_sum = 0;
     for (std::uint64_t seed = 0; seed < 8; ++seed) {
-      const auto r = render::sampled_radiance(owned->scene, view * 20.0, -view, samples / 8, 100 + seed);
+      const auto r =
+          render::sampled_radiance(owned->scene, view * 20.0, -view, samples / 8, 100 + seed);
       means.push_back(r->mean.front());
       sigma_sum += r->standard_error.front();
     }
     double mean = 0, var = 0;
-    for (double m : means) mean += m / 8;
-    for (double m : means) var += (m - mean) * (m - mean) / 7;
+    for (double m : means)
+      mean += m / 8;
+    for (double m : means)
+      var += (m - mean) * (m - mean) / 7;
     const double ratio = std::sqrt(var) / (sigma_sum / 8);
     CHECK(ratio > 0.3);
     CHECK(ratio < 2.5);  // 7 degrees of freedom: a 99.9 % interval of s/σ is about [0.3, 2.0]
   }
 }
 
-TEST_CASE("stiff: a Sandford–Robertson lobe with a very small e, sun only, converges to the reference") {
+TEST_CASE(
+    "stiff: a Sandford–Robertson lobe with a very small e, sun only, converges to the reference") {
   const Vec3 sun = from_zenith_azimuth(45, 90);
-  auto owned = sun_only_facet(std::make_unique<rv::brdf::SandfordRobertsonBrdf>(rv::brdf::SandfordRobertsonParameters{
-                                  .rho_d = {0.05}, .epsilon = {0.85}, .b = {0.2}, .e = {1e-4}}),
-                              sun, 2.0e4);
+  auto owned = sun_only_facet(
+      std::make_unique<rv::brdf::SandfordRobertsonBrdf>(rv::brdf::SandfordRobertsonParameters{
+          .rho_d = {0.05}, .epsilon = {0.85}, .b = {0.2}, .e = {1e-4}}),
+      sun, 2.0e4);
   for (const double offset_deg : {0.0, 1.0}) {
     CAPTURE(offset_deg);
     const Vec3 view = from_zenith_azimuth(45 + offset_deg, 270);
@@ -144,7 +158,8 @@ TEST_CASE("stiff: a Sandford–Robertson lobe with a very small e, sun only, con
 TEST_CASE("stiff: the sun on the horizon, half of its disk below a horizontal facet") {
   const double elevation_deg = 0.1;  // less than the disk's 0.27° radius
   const Vec3 sun = from_zenith_azimuth(90 - elevation_deg, 120);
-  auto owned = sun_only_facet(std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{0.5}), sun, 1.0e4);
+  auto owned = sun_only_facet(std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{0.5}),
+                              sun, 1.0e4);
   // Independent answer: (R/π) L ∫_disk max(0, sin e) dω on a fine grid of the disk in its own
   // polar coordinates (2000 × 2000 cells).
   const double radius = 0.2666 * kDeg;
@@ -155,7 +170,8 @@ TEST_CASE("stiff: the sun on the horizon, half of its disk below a horizontal fa
     for (int j = 0; j < n; ++j) {
       const double phi = 2 * std::numbers::pi * (j + 0.5) / n;
       const double e = elevation_deg * kDeg + r * std::sin(phi);  // small-angle: elevation offset
-      integral += std::max(0.0, std::sin(e)) * std::sin(r) * (radius / n) * (2 * std::numbers::pi / n);
+      integral +=
+          std::max(0.0, std::sin(e)) * std::sin(r) * (radius / n) * (2 * std::numbers::pi / n);
     }
   }
   const double expected = 0.5 / std::numbers::pi * 1.0e4 * integral;
@@ -179,8 +195,8 @@ TEST_CASE("degenerate triangles are counted, never hit, and leave no NaN in the 
   mesh.triangle_material.resize(mesh.triangles.size(), 0);
   auto owned = render::detail::make_owned_scene(
       std::move(mesh), std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{0.4}),
-      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})), {"R"},
-      {"W m-2 sr-1 nm-1"});
+      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})),
+      {"R"}, {"W m-2 sr-1 nm-1"});
   CHECK(owned->rays->degenerate_triangle_count() == 2);
   const render::PinholeCamera camera({3, -3, 2.5}, {0, 0, 1}, {0, 0, 1}, 40, 24, 24);
   render::RenderSettings settings;
@@ -195,10 +211,12 @@ TEST_CASE("degenerate triangles are counted, never hit, and leave no NaN in the 
 TEST_CASE("the image does not depend on the thread count, and the convergence record is honest") {
   auto owned = render::detail::make_owned_scene(
       render::detail::box_mesh({-0.5, -0.5, 0.5}, {0.5, 0.5, 1.5}),
-      std::make_unique<rv::brdf::MicrofacetGgxBrdf>(rv::brdf::GgxParameters{.alpha = {0.3}, .n = {1.5}, .rho_d = {0.3}}),
-      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})), {"R"},
-      {"W m-2 sr-1 nm-1"});
-  owned->scene.groups.front().sun = render::SunDisk{from_zenith_azimuth(40, 200), 0.2666 * kDeg, {3000.0}};
+      std::make_unique<rv::brdf::MicrofacetGgxBrdf>(
+          rv::brdf::GgxParameters{.alpha = {0.3}, .n = {1.5}, .rho_d = {0.3}}),
+      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})),
+      {"R"}, {"W m-2 sr-1 nm-1"});
+  owned->scene.groups.front().sun =
+      render::SunDisk{from_zenith_azimuth(40, 200), 0.2666 * kDeg, {3000.0}};
   const render::PinholeCamera camera({3, -3, 2.5}, {0, 0, 1}, {0, 0, 1}, 40, 20, 20);
   render::RenderSettings settings;
   settings.max_spp = 16;
@@ -237,13 +255,16 @@ TEST_CASE("the stated error matches the scatter of independent seeds within ±20
   CHECK(v.passed);
 }
 
-TEST_CASE("no negative radiance: pixel means the control variate pushed below zero are clamped and counted") {
+TEST_CASE(
+    "no negative radiance: pixel means the control variate pushed below zero are clamped and "
+    "counted") {
   // A floor against a wall, Lambertian, in a uniform field, at 2 spp: the exact unoccluded
   // term minus a two-sample estimate of the light the wall blocks goes negative in some pixels.
   auto owned = render::detail::make_owned_scene(
-      render::detail::corner_mesh(), std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{0.8}),
-      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})), {"R"},
-      {"W m-2 sr-1 nm-1"});
+      render::detail::corner_mesh(),
+      std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{0.8}),
+      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {1.0})),
+      {"R"}, {"W m-2 sr-1 nm-1"});
   const render::PinholeCamera camera({0, -3, 3}, {0, 0.5, 0}, {0, 0, 1}, 50, 64, 64);
   render::RenderSettings settings;
   settings.max_spp = 2;
@@ -262,14 +283,16 @@ TEST_CASE("interreflection adds light in a concave corner and never more than th
   const double r = 0.8, field = 1.0;
   auto owned = render::detail::make_owned_scene(
       std::move(floor), std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{r}),
-      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {field})), {"R"},
-      {"W m-2 sr-1 nm-1"});
+      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(16, {field})),
+      {"R"}, {"W m-2 sr-1 nm-1"});
   const Vec3 target{0, 0.8, 0};  // on the floor, 0.2 m from the wall
   const Vec3 eye{0, -3, 3};
   const std::size_t samples = kSanitized ? 4000 : 40000;
-  const auto off = render::sampled_radiance(owned->scene, eye, rv::normalized(target - eye), samples, 3);
+  const auto off =
+      render::sampled_radiance(owned->scene, eye, rv::normalized(target - eye), samples, 3);
   owned->scene.interreflection = true;
-  const auto on = render::sampled_radiance(owned->scene, eye, rv::normalized(target - eye), samples, 3);
+  const auto on =
+      render::sampled_radiance(owned->scene, eye, rv::normalized(target - eye), samples, 3);
   REQUIRE(off);
   REQUIRE(on);
   // Without the bounce the wall only blocks the field: L < R·B.
@@ -281,20 +304,25 @@ TEST_CASE("interreflection adds light in a concave corner and never more than th
 }
 
 TEST_CASE("a 10-million-triangle vehicle loads and renders (release builds only)") {
-  if (kSanitized) return;  // minutes under the sanitizers; the geometry suite covers the BVH there
-  auto mesh = rv::geometry::make_tank_model({.subdivisions = rv::geometry::tank_subdivisions_for(10'000'000)});
+  if (kSanitized)
+    return;  // minutes under the sanitizers; the geometry suite covers the BVH there
+  auto mesh = rv::geometry::make_tank_model(
+      {.subdivisions = rv::geometry::tank_subdivisions_for(10'000'000)});
   REQUIRE(mesh.triangle_count() >= 10'000'000);
   auto owned = render::detail::make_owned_scene(
       std::move(mesh), std::make_unique<rv::brdf::LambertianBrdf>(std::vector<double>{0.3}),
-      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(32, {0.05})), {"R"},
-      {"W m-2 sr-1 nm-1"});
-  owned->scene.groups.front().sun = render::SunDisk{from_zenith_azimuth(40, 120), 0.2666 * kDeg, {2.0e4}};
+      std::make_unique<render::EnvironmentLight>(render::EnvironmentLight::uniform(32, {0.05})),
+      {"R"}, {"W m-2 sr-1 nm-1"});
+  owned->scene.groups.front().sun =
+      render::SunDisk{from_zenith_azimuth(40, 120), 0.2666 * kDeg, {2.0e4}};
   const render::PinholeCamera camera({-14, -24, 5}, {0, 0, 1.1}, {0, 0, 1}, 20, 32, 32);
   render::RenderSettings settings;
   settings.max_spp = 2;
   const auto result = render::render(owned->scene, camera, settings);
   double covered = 0;
-  for (const float c : result.image.extra_plane("coverage")) covered += double(c);
+  for (const float c : result.image.extra_plane("coverage"))
+    covered += double(c);
   CHECK(covered > 50);  // the tank fills a good part of the frame
-  for (const float v : result.image.plane(std::size_t{0})) REQUIRE(std::isfinite(v));
+  for (const float v : result.image.plane(std::size_t{0}))
+    REQUIRE(std::isfinite(v));
 }

@@ -19,9 +19,12 @@ Vec3 random_unit(std::mt19937_64& rng) {
 
 // Independent check: midpoint rule on a fine grid equal in (azimuth, sin e), i.e. equal in
 // solid angle, of max(0, n·d).
-double brute_force(const rv::sphere::LatLongGrid& grid, std::size_t x, std::size_t y, const Vec3& n, int k) {
-  const double a0 = 2 * kPi * double(x) / double(grid.width()), a1 = 2 * kPi * double(x + 1) / double(grid.width());
-  const double s0 = std::sin(grid.elevation_bottom_rad(y)), s1 = std::sin(grid.elevation_top_rad(y));
+double brute_force(const rv::sphere::LatLongGrid& grid, std::size_t x, std::size_t y, const Vec3& n,
+                   int k) {
+  const double a0 = 2 * kPi * double(x) / double(grid.width()),
+               a1 = 2 * kPi * double(x + 1) / double(grid.width());
+  const double s0 = std::sin(grid.elevation_bottom_rad(y)),
+               s1 = std::sin(grid.elevation_top_rad(y));
   const double cell = (a1 - a0) * (s1 - s0) / double(k) / double(k);
   double sum = 0;
   for (int i = 0; i < k; ++i) {
@@ -50,7 +53,8 @@ TEST_CASE("positive part of a sinusoid integrates exactly") {
     }
     sum *= (a1 - a0) / n;
     // The midpoint rule's error on a kinked integrand of this size is below 1e-8.
-    CHECK(rv::render::positive_sinusoid_integral(p, q, c, a0, a1) == doctest::Approx(sum).epsilon(1e-7));
+    CHECK(rv::render::positive_sinusoid_integral(p, q, c, a0, a1) ==
+          doctest::Approx(sum).epsilon(1e-7));
   }
 }
 
@@ -62,7 +66,8 @@ TEST_CASE("projected solid angles of all pixels sum to pi for any normal") {
       const Vec3 n = trial == 0 ? Vec3{0, 0, 1} : trial == 1 ? Vec3{1, 0, 0} : random_unit(rng);
       double total = 0;
       for (std::size_t y = 0; y < height; ++y)
-        for (std::size_t x = 0; x < 2 * height; ++x) total += weights.of_pixel(x, y, n);
+        for (std::size_t x = 0; x < 2 * height; ++x)
+          total += weights.of_pixel(x, y, n);
       // ∫ max(0, n·d) dΩ = π; the clipped pixels are integrated to 1e-12 relative.
       CHECK(total == doctest::Approx(kPi).epsilon(1e-10));
     }
@@ -76,13 +81,15 @@ TEST_CASE("a pixel cut by the horizon matches a brute-force integral") {
   int straddling = 0;
   for (std::size_t y = 0; y < grid.height(); ++y)
     for (std::size_t x = 0; x < grid.width(); ++x) {
-      if (!weights.straddles(y * grid.width() + x, n)) continue;
+      if (!weights.straddles(y * grid.width() + x, n))
+        continue;
       ++straddling;
       const double exact = weights.of_pixel(x, y, n);
       // 800 × 800 midpoint cells: the cells the horizon cuts carry the error, ~ 800 cells of
       // (1/800)² of the pixel each with an error of a fraction of their own size.
       CHECK(std::abs(exact - brute_force(grid, x, y, n, 800)) <= 2e-6 * grid.solid_angle_sr(y));
-      if (straddling > 6) return;
+      if (straddling > 6)
+        return;
     }
   CHECK(straddling > 0);
 }

@@ -25,7 +25,8 @@ namespace render = rv::render;
 struct TempDir {
   fs::path path;
   TempDir() {
-    path = fs::temp_directory_path() / ("rv-render-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
+    path = fs::temp_directory_path() /
+           ("rv-render-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -83,25 +84,29 @@ TEST_CASE("scene files: unknown keys, conflicting and missing values are errors 
     return message_of([&] { render::read_scene_file(write(dir.path, "s.toml", text)); });
   };
   CHECK(bad(std::string(kScene) + "colour = 3\n").find("colour") != std::string::npos);
-  CHECK(bad(std::string(kScene) + "[bands]\nvisble = [\"R\"]\n").find("visble") != std::string::npos);
+  CHECK(bad(std::string(kScene) + "[bands]\nvisble = [\"R\"]\n").find("visble") !=
+        std::string::npos);
   std::string both = kScene;
   both.replace(both.find("builtin = \"tank\""), 16, "builtin = \"tank\"\nmesh = \"x.obj\"");
   CHECK(bad(both).find("builtin") != std::string::npos);
   std::string no_camera = kScene;
   no_camera.erase(no_camera.find("[camera]"));
   CHECK(bad(no_camera).find("camera") != std::string::npos);
-  CHECK(bad(std::string(kScene) + "[bands.lwir]\nlower_um = 8\nupper_um = 12\n").find("sky_map") != std::string::npos);
+  CHECK(bad(std::string(kScene) + "[bands.lwir]\nlower_um = 8\nupper_um = 12\n").find("sky_map") !=
+        std::string::npos);
   std::string fov = kScene;
   fov.replace(fov.find("fov_deg = 14"), 12, "fov_deg = 190");
   CHECK(bad(fov).find("camera.fov_deg") != std::string::npos);
 }
 
-TEST_CASE("[render] target_error or time_s without spp lift the sample cap, as on the command line") {
+TEST_CASE(
+    "[render] target_error or time_s without spp lift the sample cap, as on the command line") {
   TempDir dir;
   std::string base = kScene;
   base.erase(base.find("[render]"));
   const auto settings = [&](const std::string& render) {
-    return render::read_scene_file(write(dir.path, "s.toml", base + "[render]\n" + render)).settings;
+    return render::read_scene_file(write(dir.path, "s.toml", base + "[render]\n" + render))
+        .settings;
   };
   CHECK(settings("").max_spp == 64);
   CHECK(settings("target_error = 0.02\n").max_spp == render::kLiftedSampleCap);
@@ -118,12 +123,14 @@ TEST_CASE("the plan lists what is computed and what is left out, and loads nothi
   const auto j = planned->plan().to_json();
   CHECK(j["bands"] == nlohmann::json({"R", "G", "B"}));
   std::set<std::string> left;
-  for (const auto& e : j["left_out"]) left.insert(e["stage"].get<std::string>());
+  for (const auto& e : j["left_out"])
+    left.insert(e["stage"].get<std::string>());
   CHECK(left.count("LWIR band") == 1);
   CHECK(left.count("thermal emission") == 1);
   CHECK(left.count("interreflection") == 1);
   std::set<std::string> computed;
-  for (const auto& e : j["computed"]) computed.insert(e["stage"].get<std::string>());
+  for (const auto& e : j["computed"])
+    computed.insert(e["stage"].get<std::string>());
   CHECK(computed.count("sun disk") == 1);
   CHECK(computed.count("ground hemisphere") == 1);
   CHECK_THROWS_AS(planned->scene(), rv::Error);
@@ -139,7 +146,8 @@ sky_temperature_k = 240
 ground_temperature_k = 290
 )"));
   std::string with_temps = kScene;
-  with_temps.replace(with_temps.find("[camera]"), 8, "[vehicle.temperature_k]\nhull = 300\ntrack = 310\nbarrel = 305\n[camera]");
+  with_temps.replace(with_temps.find("[camera]"), 8,
+                     "[vehicle.temperature_k]\nhull = 300\ntrack = 310\nbarrel = 305\n[camera]");
   const auto lwir_t = render::read_scene_file(write(dir.path, "t.toml", with_temps + R"(
 [bands]
 visible = []
@@ -154,8 +162,10 @@ sky_temperature_k = 240
   CHECK(plan_t.bands == std::vector<std::string>{"LWIR"});
   bool emission = false, sun_left = false, lwir_sun_left = false;
   for (const auto& e : plan_t.entries) {
-    if (e.stage == "thermal emission") emission = e.computed;
-    if (e.stage == "sun disk") sun_left = !e.computed;
+    if (e.stage == "thermal emission")
+      emission = e.computed;
+    if (e.stage == "sun disk")
+      sun_left = !e.computed;
     if (e.stage == "sun disk (LWIR)")
       lwir_sun_left = !e.computed && e.reason.find("not modelled") != std::string::npos;
   }
@@ -201,12 +211,17 @@ TEST_CASE(
   CHECK(srgb["white_facet_radiance"]["G"].get<double>() == doctest::Approx(white).epsilon(0.02));
 }
 
-TEST_CASE("a scene renders from a bundle and writes radiance, sRGB, LWIR temperature and the convergence report") {
+TEST_CASE(
+    "a scene renders from a bundle and writes radiance, sRGB, LWIR temperature and the convergence "
+    "report") {
   TempDir dir;
   rv::test::write_test_bundle(dir.path / "bundle");
   std::string text = kScene;
-  text.replace(text.find("[camera]"), 8, "[vehicle.temperature_k]\nhull = 300\ntrack = 310\nbarrel = 305\n[camera]");
-  text += "[bands.lwir]\nlower_um = 8\nupper_um = 12\nsky_temperature_k = 240\nground_temperature_k = 290\n";
+  text.replace(text.find("[camera]"), 8,
+               "[vehicle.temperature_k]\nhull = 300\ntrack = 310\nbarrel = 305\n[camera]");
+  text +=
+      "[bands.lwir]\nlower_um = 8\nupper_um = 12\nsky_temperature_k = 240\nground_temperature_k = "
+      "290\n";
   const auto description = render::read_scene_file(write(dir.path, "s.toml", text));
   const auto loaded = render::LoadedScene::load(description, false);
   CHECK(loaded->plan().bands == std::vector<std::string>{"R", "G", "B", "LWIR"});
@@ -219,8 +234,9 @@ TEST_CASE("a scene renders from a bundle and writes radiance, sRGB, LWIR tempera
   const fs::path out = dir.path / "out";
   render::prepare_output_dir(out);
   const auto files = render::write_render_outputs(out, *loaded, result);
-  for (const char* f : {"render.exr", "render.png", "apparent-temperature.exr", "apparent-temperature.png",
-                        "convergence.json", "convergence.csv", "convergence.png", "render.json"})
+  for (const char* f :
+       {"render.exr", "render.png", "apparent-temperature.exr", "apparent-temperature.png",
+        "convergence.json", "convergence.csv", "convergence.png", "render.json"})
     CHECK_MESSAGE(fs::exists(out / f), f);
   const auto exr = rv::image::read_exr(out / "render.exr");
   CHECK(exr.has_extra_plane("coverage"));
@@ -235,7 +251,9 @@ TEST_CASE("a scene renders from a bundle and writes radiance, sRGB, LWIR tempera
   CHECK_THROWS_AS(render::prepare_output_dir(out), rv::Error);
 }
 
-TEST_CASE("hyperspectral bands render like camera bands, and the colour calibration feeds the sRGB picture") {
+TEST_CASE(
+    "hyperspectral bands render like camera bands, and the colour calibration feeds the sRGB "
+    "picture") {
   TempDir dir;
   rv::test::TestBundleOptions hyper;
   hyper.bands = {"b450", "b550", "b650", "b750"};
@@ -262,7 +280,8 @@ spp = 2
 )"));
   const auto loaded = render::LoadedScene::load(description, false);
   CHECK(loaded->plan().bands == std::vector<std::string>{"b450", "b550", "b650", "b750"});
-  CHECK(loaded->plan().to_text().find("the rendered bands are not R, G and B") != std::string::npos);
+  CHECK(loaded->plan().to_text().find("the rendered bands are not R, G and B") !=
+        std::string::npos);
   const auto result = render::render(loaded->scene(), loaded->camera(), description.settings);
   const fs::path out = dir.path / "out";
   render::prepare_output_dir(out);
@@ -271,23 +290,27 @@ spp = 2
   const auto exr = rv::image::read_exr(out / "render.exr");
   CHECK(exr.band_names() == std::vector<std::string>{"b450", "b550", "b650", "b750"});
   double sum = 0;
-  for (const float v : exr.plane("b650")) sum += double(v);
+  for (const float v : exr.plane("b650"))
+    sum += double(v);
   CHECK(sum > 0);
 
   // R, G, B with a colour calibration whose matrix is the sRGB primaries' (so that the
   // calibrated picture equals the plain R, G, B picture at exposure 1).
   TempDir rgb;
   rv::test::write_test_bundle(rgb.path / "bundle");
-  std::ofstream(rgb.path / "colour.json") << R"({"schema": "rv.calib.colour/1", "models": [{"name": "linear", "model": "linear-3x3",
+  std::ofstream(rgb.path / "colour.json")
+      << R"({"schema": "rv.calib.colour/1", "models": [{"name": "linear", "model": "linear-3x3",
     "input_scale": 1.0, "matrix": [[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]]}]})";
   const auto with_colour = render::read_scene_file(
       write(rgb.path, "c.toml", std::string("colour_calibration = \"colour.json\"\n") + kScene));
   const auto loaded_rgb = render::LoadedScene::load(with_colour, false);
   bool planned = false;
   for (const auto& e : loaded_rgb->plan().entries)
-    if (e.stage == "sRGB through the colour calibration") planned = e.computed;
+    if (e.stage == "sRGB through the colour calibration")
+      planned = e.computed;
   CHECK(planned);
-  const auto rgb_result = render::render(loaded_rgb->scene(), loaded_rgb->camera(), with_colour.settings);
+  const auto rgb_result =
+      render::render(loaded_rgb->scene(), loaded_rgb->camera(), with_colour.settings);
   const auto files = render::write_render_outputs_staged(rgb.path / "out", *loaded_rgb, rgb_result);
   CHECK(fs::exists(rgb.path / "out" / "render.png"));
   CHECK(files.summary["files"]["srgb"]["colour_calibration"].is_string());

@@ -17,12 +17,14 @@ void write_test_bundle(const std::filesystem::path& dir, const TestBundleOptions
   const auto grid = sphere::LatLongGrid::with_height(o.height);
   const std::vector<std::string>& names = o.bands;
   std::vector<image::BandInfo> bands;
-  for (const auto& n : names) bands.push_back({.name = n});
+  for (const auto& n : names)
+    bands.push_back({.name = n});
   image::RadianceImage map = sphere::make_sphere_map(grid, bands);
   for (std::size_t p = 0; p < grid.pixel_count(); ++p) {
     sphere::set_pixel(map, p, sphere::Provenance::measured);
     const bool sky = p / grid.width() < grid.height() / 2;
-    for (const auto& n : names) map.plane(n)[p] = static_cast<float>(sky ? o.sky_radiance : o.ground_radiance);
+    for (const auto& n : names)
+      map.plane(n)[p] = static_cast<float>(sky ? o.sky_radiance : o.ground_radiance);
   }
   const double deg = std::numbers::pi / 180.0;
   const double z = o.sun_zenith_deg * deg, a = o.sun_azimuth_deg * deg;
@@ -34,11 +36,14 @@ void write_test_bundle(const std::filesystem::path& dir, const TestBundleOptions
     render::SunDisk disk{sun_dir, 0.2666 * deg, std::vector<double>(names.size(), -o.sun_radiance)};
     image::RadianceImage negative = map;
     for (const auto& n : names)
-      for (auto& v : negative.plane(n)) v = 0.0f;
+      for (auto& v : negative.plane(n))
+        v = 0.0f;
     render::remove_sun_disk(negative, names, disk);  // adds the disk share: −(−L) · fraction
     for (const auto& n : names)
-      for (std::size_t p = 0; p < grid.pixel_count(); ++p) map.plane(n)[p] += negative.plane(n)[p];
-    for (const auto& n : names) sun_bands[n] = {{"mean_radiance", o.sun_radiance}};
+      for (std::size_t p = 0; p < grid.pixel_count(); ++p)
+        map.plane(n)[p] += negative.plane(n)[p];
+    for (const auto& n : names)
+      sun_bands[n] = {{"mean_radiance", o.sun_radiance}};
   }
   image::write_exr(dir / "sky.exr", map);
 
@@ -54,13 +59,16 @@ void write_test_bundle(const std::filesystem::path& dir, const TestBundleOptions
     const double c = o.band_centres_nm.at(b);
     const nlohmann::json response = {{"wavelength_nm", {c - 50.0, c - 49.0, c + 49.0, c + 50.0}},
                                      {"response", {0.0, 1.0, 1.0, 0.0}}};
-    j["bands"].push_back({{"name", names[b]}, {"unit", "W m-2 sr-1 nm-1"}, {"spectral_response", response}});
+    j["bands"].push_back(
+        {{"name", names[b]}, {"unit", "W m-2 sr-1 nm-1"}, {"spectral_response", response}});
   }
   if (o.filled_sun)
-    j["closure"] = {{"sky_fill", {{"sun", {{"angular_radius_deg", 0.2666}, {"bands", sun_bands}}}}}};
+    j["closure"] = {
+        {"sky_fill", {{"sun", {{"angular_radius_deg", 0.2666}, {"bands", sun_bands}}}}}};
   if (o.at_range) {
     const std::size_t w = o.at_range_width, h = o.at_range_height;
-    image::RadianceImage frame(w, h, {{.name = "R"}, {.name = "G1"}, {.name = "G2"}, {.name = "B"}});
+    image::RadianceImage frame(w, h,
+                               {{.name = "R"}, {.name = "G1"}, {.name = "G2"}, {.name = "B"}});
     // The camera's axes (as rv::composite::AtRangeView builds them) and its rays through the
     // image: focal length fx / 2 in image pixels, principal point at the centre.
     const double az = o.at_range_azimuth_deg * deg, dep = o.at_range_depression_deg * deg;
@@ -70,18 +78,26 @@ void write_test_bundle(const std::filesystem::path& dir, const TestBundleOptions
     const double f = 0.5 * o.at_range_fx_photosites;
     for (std::size_t y = 0; y < h; ++y)
       for (std::size_t x = 0; x < w; ++x) {
-        const Vec3 d = forward + right * ((double(x) + 0.5 - 0.5 * double(w)) / f) + down * ((double(y) + 0.5 - 0.5 * double(h)) / f);
+        const Vec3 d = forward + right * ((double(x) + 0.5 - 0.5 * double(w)) / f) +
+                       down * ((double(y) + 0.5 - 0.5 * double(h)) / f);
         const float v = static_cast<float>(d.z < 0 ? o.terrain_radiance : o.sky_radiance);
-        for (std::size_t b = 0; b < 4; ++b) frame.plane(b)[y * w + x] = v;
+        for (std::size_t b = 0; b < 4; ++b)
+          frame.plane(b)[y * w + x] = v;
       }
     image::write_exr(dir / "at-range.exr", frame);
-    nlohmann::json cam{{"schema", "rv.camera/1"}, {"width_px", 2 * w}, {"height_px", 2 * h},
-                       {"fx_px", o.at_range_fx_photosites}, {"fy_px", o.at_range_fx_photosites},
-                       {"cx_px", double(w) - 0.5}, {"cy_px", double(h) - 0.5}};
+    nlohmann::json cam{{"schema", "rv.camera/1"},
+                       {"width_px", 2 * w},
+                       {"height_px", 2 * h},
+                       {"fx_px", o.at_range_fx_photosites},
+                       {"fy_px", o.at_range_fx_photosites},
+                       {"cx_px", double(w) - 0.5},
+                       {"cy_px", double(h) - 0.5}};
     if (o.at_range_noise) {
       nlohmann::json bands_noise;
       for (const char* b : {"R", "G1", "G2", "B"})
-        bands_noise[b] = {{"signal_dn_per_radiance", 40000.0}, {"shot_dn_per_e", 0.1}, {"read_variance_dn2", 1.0},
+        bands_noise[b] = {{"signal_dn_per_radiance", 40000.0},
+                          {"shot_dn_per_e", 0.1},
+                          {"read_variance_dn2", 1.0},
                           {"prnu_rel", 0.0}};
       cam["noise"] = {{"exposure_s", 0.01}, {"bands", bands_noise}};
     } else {

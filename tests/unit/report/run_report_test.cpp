@@ -137,8 +137,9 @@ TEST_CASE("report: run report: the run report shows the numbers of the run's fil
   CHECK(contains(html, "<td>R</td><td>0.3210</td>"));
   // The capture's images: downloaded, found on a card, missing.
   CHECK(contains(html, "<td>sky</td><td>downloaded by rigd</td><td>verified</td>"));
-  CHECK(contains(html, "<td>range</td><td>on its card (on_card)</td><td>matched, residual 0.2500 s</td>"
-                       "<td>/media/D1X/DSC_0007.NEF</td>"));
+  CHECK(contains(html,
+                 "<td>range</td><td>on its card (on_card)</td><td>matched, residual 0.2500 s</td>"
+                 "<td>/media/D1X/DSC_0007.NEF</td>"));
   CHECK(contains(html, "<td>missing</td><td>no card file matches</td>"));
   // Timings with their total (1.5 + 2.25 + 0.5 s), details escaped.
   CHECK(contains(html, "<td>sky &amp; ground</td>"));

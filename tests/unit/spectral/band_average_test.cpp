@@ -32,7 +32,8 @@ Table read_table(const std::string& path) {
   std::stringstream header(line);
   std::string cell;
   std::getline(header, cell, ',');
-  while (std::getline(header, cell, ',')) t.names.push_back(cell);
+  while (std::getline(header, cell, ','))
+    t.names.push_back(cell);
   t.columns.resize(t.names.size());
   while (std::getline(in, line)) {
     std::stringstream row(line);
@@ -48,7 +49,8 @@ Table read_table(const std::string& path) {
 
 double lerp_at(const Table& t, std::size_t column, double x) {
   std::size_t i = 0;
-  while (i + 2 < t.wl.size() && t.wl[i + 1] < x) ++i;
+  while (i + 2 < t.wl.size() && t.wl[i + 1] < x)
+    ++i;
   const double f = (x - t.wl[i]) / (t.wl[i + 1] - t.wl[i]);
   return t.columns[column][i] * (1 - f) + t.columns[column][i + 1] * f;
 }
@@ -58,7 +60,8 @@ template <class F>
 double trapezoid(F f, double lo, double hi, double h) {
   const int n = static_cast<int>(std::lround((hi - lo) / h));
   double sum = 0.5 * (f(lo) + f(hi));
-  for (int i = 1; i < n; ++i) sum += f(lo + i * h);
+  for (int i = 1; i < n; ++i)
+    sum += f(lo + i * h);
   return sum * h;
 }
 

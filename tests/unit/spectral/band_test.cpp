@@ -30,7 +30,8 @@ TEST_CASE("hyperspectral triangles are a partition of unity between the end cent
   for (const double wavelength : {400.0, 433.3, 555.5, 699.0}) {
     double sum = 0.0;
     for (const auto& band : hs.bands) {
-      if (band.response.covers(wavelength)) sum += band.response.value_at(wavelength);
+      if (band.response.covers(wavelength))
+        sum += band.response.value_at(wavelength);
     }
     CAPTURE(wavelength);
     CHECK(sum == doctest::Approx(1.0).epsilon(1e-12));
@@ -69,8 +70,7 @@ TEST_CASE("spectrum references pick tables and columns") {
   CHECK(load_spectra("colorchecker-babelcolor").size() == 24);
   CHECK(load_spectrum("colorchecker-ohta/dark_skin").name() == "dark_skin");
   CHECK(load_spectrum("d65").size() == 97);
-  CHECK_THROWS_WITH_AS(load_spectrum("nikon-d70"), doctest::Contains("several spectra"),
-                       rv::Error);
+  CHECK_THROWS_WITH_AS(load_spectrum("nikon-d70"), doctest::Contains("several spectra"), rv::Error);
   CHECK_THROWS_WITH_AS(load_spectrum("nikon-d70/ir"), doctest::Contains("one of r, g, b"),
                        rv::Error);
 }

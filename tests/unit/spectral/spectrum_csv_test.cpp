@@ -22,7 +22,8 @@ fs::path write_temp(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST_CASE("a well-formed table loads every column") {
-  const auto path = write_temp("ok.csv", "# comment\nwavelength_nm,a,b\n400,0.1,1\n410,0.2,2\r\n\n");
+  const auto path =
+      write_temp("ok.csv", "# comment\nwavelength_nm,a,b\n400,0.1,1\n410,0.2,2\r\n\n");
   const auto spectra = rv::spectral::read_spectra_csv(path);
   REQUIRE(spectra.size() == 2);
   CHECK(spectra[0].name() == "a");

@@ -47,7 +47,8 @@ TEST_CASE("products of one to three linear factors integrate exactly") {
   const Spectrum h("h", {400, 401}, {0.0, 1.0});
   const std::array<const Spectrum*, 2> two{&f, &g};
   const std::array<const Spectrum*, 3> three{&f, &g, &h};
-  CHECK(rv::spectral::integrate_product(two, 400, 401) == doctest::Approx(1.0 / 3.0).epsilon(1e-14));
+  CHECK(rv::spectral::integrate_product(two, 400, 401) ==
+        doctest::Approx(1.0 / 3.0).epsilon(1e-14));
   CHECK(rv::spectral::integrate_product(three, 400, 401) == doctest::Approx(0.25).epsilon(1e-14));
 }
 

@@ -34,9 +34,8 @@ TEST_CASE("ColorChecker neutral patches have the luminance factors of their dens
   const Spectrum d65 = load_spectrum("d65");
   // Y of the neutral series: 10^(−D) for the nominal densities 0.05 … 1.5 (the names carry
   // them); the measured charts deviate by a few per cent from nominal.
-  const std::pair<const char*, double> neutrals[] = {{"white_9.5_(.05_D)", 0.05},
-                                                     {"neutral_5_(.70_D)", 0.70},
-                                                     {"black_2_(1.5_D)", 1.5}};
+  const std::pair<const char*, double> neutrals[] = {
+      {"white_9.5_(.05_D)", 0.05}, {"neutral_5_(.70_D)", 0.70}, {"black_2_(1.5_D)", 1.5}};
   for (const auto& [name, density] : neutrals) {
     CAPTURE(name);
     const auto xyz =

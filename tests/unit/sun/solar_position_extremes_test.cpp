@@ -138,7 +138,8 @@ TEST_CASE("a sweep of places and times stays finite and in range") {
         REQUIRE(finite_position(sun));
         CHECK(sun.sunrise_h.has_value() == sun.sunset_h.has_value());
         for (const auto& t : {sun.sunrise_h, sun.transit_h, sun.sunset_h})
-          if (t) CHECK((*t >= 0.0 && *t < 24.0));
+          if (t)
+            CHECK((*t >= 0.0 && *t < 24.0));
       }
     }
   }
@@ -169,9 +170,11 @@ TEST_CASE("sun_direction_enu is the unit vector of zenith and azimuth") {
     const rv::Vec3 d = rv::sun::sun_direction_enu(sun);
     INFO("hour " << hour);
     CHECK(rv::norm(d) == doctest::Approx(1.0).epsilon(1e-14));
-    CHECK(std::acos(d.z) * 180.0 / std::numbers::pi == doctest::Approx(sun.zenith_deg).epsilon(1e-12));
+    CHECK(std::acos(d.z) * 180.0 / std::numbers::pi ==
+          doctest::Approx(sun.zenith_deg).epsilon(1e-12));
     double azimuth = std::atan2(d.x, d.y) * 180.0 / std::numbers::pi;  // eastward from north
-    if (azimuth < 0) azimuth += 360.0;
+    if (azimuth < 0)
+      azimuth += 360.0;
     CHECK(azimuth == doctest::Approx(sun.azimuth_deg).epsilon(1e-12));
   }
   // Morning sun is east (x > 0), afternoon west; at 12:30 local (azimuth 194°) south-south-west.
@@ -208,7 +211,8 @@ TEST_CASE("invalid inputs: each field gives an rv::Error naming it") {
       {"timezone_h", [](SolarPositionInput& in) { in.timezone_h = 18.5; }},
       {"delta_ut1_s", [](SolarPositionInput& in) { in.delta_ut1_s = 1.0; }},
       {"delta_t_s", [](SolarPositionInput& in) { in.delta_t_s = 8000.5; }},
-      {"delta_t_s", [](SolarPositionInput& in) { in.delta_t_s = std::numeric_limits<double>::infinity(); }},
+      {"delta_t_s",
+       [](SolarPositionInput& in) { in.delta_t_s = std::numeric_limits<double>::infinity(); }},
       {"latitude_deg", [](SolarPositionInput& in) { in.latitude_deg = 90.0001; }},
       {"latitude_deg", [nan](SolarPositionInput& in) { in.latitude_deg = nan; }},
       {"longitude_deg", [](SolarPositionInput& in) { in.longitude_deg = -180.5; }},
@@ -252,9 +256,9 @@ TEST_CASE("at the computed sunrise and sunset the geometric elevation is h0' = -
     double latitude_deg, longitude_deg, timezone_h;
     int month;
   };
-  const Place places[] = {{39.742476, -105.1786, -7.0, 10}, {0.0, 0.0, 0.0, 3},
-                          {-33.9, 18.4, 2.0, 6},            {64.8, -147.7, -9.0, 12},
-                          {64.8, -147.7, -9.0, 6},          {51.5, -0.1, 0.0, 9}};
+  const Place places[] = {
+      {39.742476, -105.1786, -7.0, 10}, {0.0, 0.0, 0.0, 3},      {-33.9, 18.4, 2.0, 6},
+      {64.8, -147.7, -9.0, 12},         {64.8, -147.7, -9.0, 6}, {51.5, -0.1, 0.0, 9}};
   for (const Place& p : places) {
     SolarPositionInput in = at(2024, p.month, 15, 12, p.latitude_deg, p.longitude_deg);
     in.timezone_h = p.timezone_h;

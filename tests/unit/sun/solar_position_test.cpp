@@ -101,7 +101,8 @@ TEST_CASE("paper example: equation of time, distance and angular radius") {
   // +16.4); the apparent noon 11:46:04 local at 105.1786° W (mean noon 12:00:42.9 at UTC−7)
   // fixes it to 14.6 minutes to within the transit's own second.
   const double mean_noon_h = 12.0 - (-105.1786 / 15.0 - -7.0);
-  CHECK(sun.equation_of_time_min == doctest::Approx((mean_noon_h - *sun.transit_h) * 60.0).epsilon(2e-3));
+  CHECK(sun.equation_of_time_min ==
+        doctest::Approx((mean_noon_h - *sun.transit_h) * 60.0).epsilon(2e-3));
   // 695,700 km at 0.9965423 AU: 959.63″ × (1/0.9965423)… computed independently here.
   const double expected_deg =
       std::asin(6.957e8 / (0.9965422974 * 1.495978707e11)) * 180.0 / 3.14159265358979323846;
@@ -116,16 +117,24 @@ TEST_CASE("Julian day: the examples of Table A4.1 (Meeus), Julian and Gregorian 
   };
   // Day fractions of the table written as hours and minutes (e.g. 837 April 10.3 = 07:12).
   const Case cases[] = {
-      {2000, 1, 1, 12, 0, 2451545.0},  {1999, 1, 1, 0, 0, 2451179.5},
-      {1987, 1, 27, 0, 0, 2446822.5},  {1987, 6, 19, 12, 0, 2446966.0},
-      {1988, 1, 27, 0, 0, 2447187.5},  {1988, 6, 19, 12, 0, 2447332.0},
-      {1900, 1, 1, 0, 0, 2415020.5},   {1600, 1, 1, 0, 0, 2305447.5},
-      {1600, 12, 31, 0, 0, 2305812.5}, {837, 4, 10, 7, 12, 2026871.8},
-      {-123, 12, 31, 0, 0, 1676496.5}, {-122, 1, 1, 0, 0, 1676497.5},
-      {-1000, 7, 12, 12, 0, 1356001.0}, {-1000, 2, 29, 0, 0, 1355866.5},
+      {2000, 1, 1, 12, 0, 2451545.0},
+      {1999, 1, 1, 0, 0, 2451179.5},
+      {1987, 1, 27, 0, 0, 2446822.5},
+      {1987, 6, 19, 12, 0, 2446966.0},
+      {1988, 1, 27, 0, 0, 2447187.5},
+      {1988, 6, 19, 12, 0, 2447332.0},
+      {1900, 1, 1, 0, 0, 2415020.5},
+      {1600, 1, 1, 0, 0, 2305447.5},
+      {1600, 12, 31, 0, 0, 2305812.5},
+      {837, 4, 10, 7, 12, 2026871.8},
+      {-123, 12, 31, 0, 0, 1676496.5},
+      {-122, 1, 1, 0, 0, 1676497.5},
+      {-1000, 7, 12, 12, 0, 1356001.0},
+      {-1000, 2, 29, 0, 0, 1355866.5},
       {-1001, 8, 17, 21, 36, 1355671.4},
       // The Gregorian reform: Thursday 4 October 1582 (Julian) is followed by Friday 15th.
-      {1582, 10, 4, 0, 0, 2299159.5},  {1582, 10, 15, 0, 0, 2299160.5}};
+      {1582, 10, 4, 0, 0, 2299159.5},
+      {1582, 10, 15, 0, 0, 2299160.5}};
   for (const Case& c : cases) {
     SolarPositionInput in;
     in.year = c.year;
@@ -136,6 +145,7 @@ TEST_CASE("Julian day: the examples of Table A4.1 (Meeus), Julian and Gregorian 
     const auto sun = rv::sun::solar_position(in);
     INFO(c.year << "-" << c.month << "-" << c.day << " " << c.hour << ":" << c.minute);
     CHECK(std::abs(sun.julian_day - c.jd) < 1e-6);  // 0.09 s; the table values are exact
-    CHECK(sun.julian_ephemeris_day - sun.julian_day == doctest::Approx(69.2 / 86400.0).epsilon(1e-6));
+    CHECK(sun.julian_ephemeris_day - sun.julian_day ==
+          doctest::Approx(69.2 / 86400.0).epsilon(1e-6));
   }
 }

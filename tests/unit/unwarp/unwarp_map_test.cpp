@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <utility>
 
 #include "rv/core/error.hpp"
 #include "rv/unwarp/mirror_reflectance.hpp"
@@ -48,7 +49,8 @@ TEST_CASE("the categories tile the sphere and the measured cone has the predicte
   // The measured cone: 2π (cos 5° − cos 102.18°), less the mount's 6° of 360°. Pixels are
   // measured only when all four samples are, so the edges of the cone lose up to one pixel
   // row (0.7°) at each boundary: a few per cent.
-  const double cone = 2 * kPi * (std::cos(5.0 * kPi / 180) - std::cos(102.18 * kPi / 180)) * (1 - 6.0 / 360);
+  const double cone =
+      2 * kPi * (std::cos(5.0 * kPi / 180) - std::cos(102.18 * kPi / 180)) * (1 - 6.0 / 360);
   const double measured = map.solid_angle_sr(MapCategory::measured);
   CHECK(measured < cone);
   CHECK(measured > 0.97 * cone);
@@ -71,7 +73,8 @@ TEST_CASE("a mirror cut by the frame edge is marked outside_frame, not extrapola
   UnwarpMapOptions o;
   o.height = 128;
   auto i = ideal(520.0);  // the rim circle (r ≈ 650 px) no longer fits in 1000 rows
-  const auto map = build_unwarp_map(i, rv::calib::mirror::nominal_orientation(MirrorRole::up), 1200, 1000, o);
+  const auto map =
+      build_unwarp_map(i, rv::calib::mirror::nominal_orientation(MirrorRole::up), 1200, 1000, o);
   CHECK(map.count(MapCategory::outside_frame) > 0);
   double total = 0;
   for (std::size_t c = 0; c < kMapCategoryCount; ++c)
@@ -82,7 +85,8 @@ TEST_CASE("a mirror cut by the frame edge is marked outside_frame, not extrapola
 TEST_CASE("the ground mirror's map covers the lower hemisphere") {
   UnwarpMapOptions o;
   o.height = 128;
-  const auto map = build_unwarp_map(ideal(), rv::calib::mirror::nominal_orientation(MirrorRole::down), 1200, 1000, o);
+  const auto map = build_unwarp_map(
+      ideal(), rv::calib::mirror::nominal_orientation(MirrorRole::down), 1200, 1000, o);
   std::size_t upper = 0, lower = 0;
   for (std::size_t y = 0; y < 128; ++y)
     for (std::size_t x = 0; x < 256; ++x)
@@ -127,15 +131,15 @@ TEST_CASE("bad options are named") {
   UnwarpMapOptions o;
   o.supersample = 9;
   CHECK_THROWS_WITH_AS(build_unwarp_map(ideal(), orientation, 1200, 1000, o),
-                       doctest::Contains("--supersample"), rv::Error);
+                       doctest::Contains("field 'supersample'"), rv::Error);
   o = {};
   o.blind_spot_deg = 120;
   CHECK_THROWS_WITH_AS(build_unwarp_map(ideal(), orientation, 1200, 1000, o),
-                       doctest::Contains("--blind-spot-deg"), rv::Error);
+                       doctest::Contains("field 'blind_spot_deg'"), rv::Error);
   o = {};
   o.frame_mask.assign(10, 0);
-  CHECK_THROWS_WITH_AS(build_unwarp_map(ideal(), orientation, 1200, 1000, o), doctest::Contains("--mask"),
-                       rv::Error);
+  CHECK_THROWS_WITH_AS(build_unwarp_map(ideal(), orientation, 1200, 1000, o),
+                       doctest::Contains("field 'frame_mask'"), rv::Error);
   auto bad = ideal();
   bad.gamma1_px = -1;
   CHECK_THROWS_AS(build_unwarp_map(bad, orientation, 1200, 1000, {}), rv::Error);
@@ -151,8 +155,24 @@ TEST_CASE("the mirror reflectance's angle factor is 1 at normal incidence and fa
   CHECK(fresnel_angle_factor(80.0 * kPi / 180) < f51);
   CHECK(std::isfinite(fresnel_angle_factor(0.5 * kPi)));
   CHECK_THROWS_AS(fresnel_angle_factor(-0.1), rv::Error);
-  CHECK(parse_mirror_reflectance("0.9:0.009", "--mirror-reflectance").r0_rel_sigma == doctest::Approx(0.01));
+  CHECK(parse_mirror_reflectance("0.9:0.009", "--mirror-reflectance").r0_rel_sigma ==
+        doctest::Approx(0.01));
   CHECK_THROWS_WITH_AS(parse_mirror_reflectance("1.2", "--mirror-reflectance"),
                        doctest::Contains("--mirror-reflectance"), rv::Error);
   CHECK_THROWS_AS(parse_mirror_reflectance("abc", "--mirror-reflectance"), rv::Error);
+}
+
+TEST_CASE("the rim's zenith angle from the mirror geometry, against the paraboloid's focus") {
+  // Independently of 2 atan(a/p): the rim point (a, a²/2p) seen from the focus (0, p/2) of
+  // z = r²/(2p), measured from the downward axis the camera looks along: 180° − atan2(a, z − p/2).
+  const std::pair<double, double> geometries[] = {
+      {25.0, 20.0}, {20.0, 20.0}, {10.0, 30.0}, {60.0, 15.0}};
+  for (const auto& [a_mm, p_mm] : geometries) {
+    const double z = a_mm * a_mm / (2 * p_mm);
+    const double expected = 180.0 - std::atan2(a_mm, z - p_mm / 2) * 180.0 / std::numbers::pi;
+    CHECK(rv::unwarp::rim_zenith_deg(a_mm, p_mm) == doctest::Approx(expected).epsilon(1e-12));
+  }
+  CHECK(rv::unwarp::rim_zenith_deg(20.0, 20.0) == doctest::Approx(90.0).epsilon(1e-14));
+  CHECK_THROWS_AS(rv::unwarp::rim_zenith_deg(0.0, 20.0), rv::Error);
+  CHECK_THROWS_AS(rv::unwarp::rim_zenith_deg(25.0, std::nan("")), rv::Error);
 }

@@ -41,7 +41,8 @@ struct CalibratedMirror {
 // The calibration from 12 synthetic boards, and the rotation that best maps its lifted
 // directions onto the tracer's (orthogonal Procrustes with the mirror's reflection:
 // d_world = Q d_unified, det Q = −1, so R = S Qᵀ is proper).
-CalibratedMirror calibrate(bool facing_up, double noise_px, const rv::sim::MirrorMisalignment& misalignment = {}) {
+CalibratedMirror calibrate(bool facing_up, double noise_px,
+                           const rv::sim::MirrorMisalignment& misalignment = {}) {
   CalibratedMirror m;
   m.view = rv::test_support::rig_view(facing_up, misalignment);
   const auto data = rv::test_support::synthetic_views(m.view, 12, 7, noise_px, facing_up);
@@ -52,7 +53,8 @@ CalibratedMirror calibrate(bool facing_up, double noise_px, const rv::sim::Mirro
   Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
   for (int i = 0; i < 40; ++i)
     for (int j = 0; j < 40; ++j) {
-      const double u = (i + 0.5) * rv::test_support::kWidth / 40.0, v = (j + 0.5) * rv::test_support::kHeight / 40.0;
+      const double u = (i + 0.5) * rv::test_support::kWidth / 40.0,
+                   v = (j + 0.5) * rv::test_support::kHeight / 40.0;
       const auto t = tracer.trace(u, v);
       const auto d = rv::calib::mirror::lift(m.calibration.intrinsics, {u - 0.5, v - 0.5});
       if (t.status != rv::sim::TraceStatus::sky_or_ground_ray || !d)
@@ -67,7 +69,8 @@ CalibratedMirror calibrate(bool facing_up, double noise_px, const rv::sim::Mirro
   m.orientation.role = facing_up ? MirrorRole::up : MirrorRole::down;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b)
-      m.orientation.world_to_camera[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = r(a, b);
+      m.orientation.world_to_camera[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+          r(a, b);
   m.orientation.source = "test: Procrustes on the tracer's directions";
   rv::calib::mirror::validate(m.orientation, "test");
   return m;
@@ -77,7 +80,8 @@ UnwarpMap map_for(const CalibratedMirror& m, std::size_t height, int n) {
   UnwarpMapOptions o;
   o.height = height;
   o.supersample = n;
-  return build_unwarp_map(m.calibration.intrinsics, m.orientation, static_cast<int>(rv::test_support::kWidth),
+  return build_unwarp_map(m.calibration.intrinsics, m.orientation,
+                          static_cast<int>(rv::test_support::kWidth),
                           static_cast<int>(rv::test_support::kHeight), o);
 }
 
@@ -96,7 +100,8 @@ DirectionError direction_error(const CalibratedMirror& m, const UnwarpMap& map, 
   for (std::size_t y = 0; y < map.grid.height(); ++y) {
     if ((map.grid.elevation_rad(y) > 0) != upper)
       continue;
-    const double s = 0.5 * (std::sin(map.grid.elevation_top_rad(y)) + std::sin(map.grid.elevation_bottom_rad(y)));
+    const double s = 0.5 * (std::sin(map.grid.elevation_top_rad(y)) +
+                            std::sin(map.grid.elevation_bottom_rad(y)));
     for (std::size_t x = 0; x < cols; ++x) {
       const std::size_t p = y * cols + x;
       if (map.category[p] != 0)
@@ -104,12 +109,14 @@ DirectionError direction_error(const CalibratedMirror& m, const UnwarpMap& map, 
       const double az = 2 * kPi * (static_cast<double>(x) + 0.5) / static_cast<double>(cols);
       const double c = std::sqrt(1 - s * s);
       const Eigen::Vector3d d(c * std::sin(az), c * std::cos(az), s);
-      const auto t = tracer.trace(static_cast<double>(map.sample_u_px[p]) + 0.5, static_cast<double>(map.sample_v_px[p]) + 0.5);
+      const auto t = tracer.trace(static_cast<double>(map.sample_u_px[p]) + 0.5,
+                                  static_cast<double>(map.sample_v_px[p]) + 0.5);
       if (t.status != rv::sim::TraceStatus::sky_or_ground_ray) {
         ++e.not_mirror;
         continue;
       }
-      const Eigen::Vector3d o(t.outgoing.direction.x, t.outgoing.direction.y, t.outgoing.direction.z);
+      const Eigen::Vector3d o(t.outgoing.direction.x, t.outgoing.direction.y,
+                              t.outgoing.direction.z);
       const double a = std::atan2(o.cross(d).norm(), o.dot(d)) / kDeg;
       sum2 += a * a;
       e.max_deg = std::fmax(e.max_deg, a);
@@ -123,9 +130,10 @@ DirectionError direction_error(const CalibratedMirror& m, const UnwarpMap& map, 
 // A radiance image as apply-calib writes it (half resolution, R G1 G2 B of a GBRG frame),
 // every photosite traced through the simulator: L = radiance(world direction) × R_Al(λ, θ),
 // 0 where it sees the camera, the mount or past the rim; Gaussian noise of sigma_rel.
-rv::image::RadianceImage truth_image(const rv::sim::MirrorView& view,
-                                     const std::function<double(const Eigen::Vector3d&, double, double)>& radiance,
-                                     double sigma_rel, std::uint64_t seed) {
+rv::image::RadianceImage truth_image(
+    const rv::sim::MirrorView& view,
+    const std::function<double(const Eigen::Vector3d&, double, double)>& radiance, double sigma_rel,
+    std::uint64_t seed) {
   const std::size_t w = rv::test_support::kWidth / 2, h = rv::test_support::kHeight / 2;
   const char* names[4] = {"R", "G1", "G2", "B"};
   const std::size_t cx[4] = {0, 1, 0, 1}, cy[4] = {1, 1, 0, 0};  // GBRG: G B / R G
@@ -143,12 +151,15 @@ rv::image::RadianceImage truth_image(const rv::sim::MirrorView& view,
     for (std::size_t y = 0; y < h; ++y)
       for (std::size_t x = 0; x < w; ++x) {
         // Photosite (2x + cx, 2y + cy), OpenCV convention; the simulator's centres are at +0.5.
-        const double su = static_cast<double>(2 * x + cx[k]) + 0.5, sv = static_cast<double>(2 * y + cy[k]) + 0.5;
+        const double su = static_cast<double>(2 * x + cx[k]) + 0.5,
+                     sv = static_cast<double>(2 * y + cy[k]) + 0.5;
         const auto t = tracer.trace(su, sv);
         double value = 0;
         if (t.status == rv::sim::TraceStatus::sky_or_ground_ray) {
-          const Eigen::Vector3d d(t.outgoing.direction.x, t.outgoing.direction.y, t.outgoing.direction.z);
-          value = radiance(d, su, sv) * rv::sim::aluminium_reflectance(kChannelNm[k], t.incidence_rad());
+          const Eigen::Vector3d d(t.outgoing.direction.x, t.outgoing.direction.y,
+                                  t.outgoing.direction.z);
+          value = radiance(d, su, sv) *
+                  rv::sim::aluminium_reflectance(kChannelNm[k], t.incidence_rad());
         }
         const double sigma = sigma_rel * value;
         l[y * w + x] = static_cast<float>(value + sigma * noise(random));
@@ -164,8 +175,9 @@ rv::image::RadianceImage truth_image(const rv::sim::MirrorView& view,
 // The same at full resolution with one band "G" (every photosite, 540 nm), sampled 1:1: the
 // layout in which photosites tile the frame, so that box-averaged photosites keep a small
 // source's energy exactly and any loss is the unwarp's.
-rv::image::RadianceImage truth_image_full(const rv::sim::MirrorView& view,
-                                          const std::function<double(const Eigen::Vector3d&, double, double)>& radiance) {
+rv::image::RadianceImage truth_image_full(
+    const rv::sim::MirrorView& view,
+    const std::function<double(const Eigen::Vector3d&, double, double)>& radiance) {
   const std::size_t w = rv::test_support::kWidth, h = rv::test_support::kHeight;
   rv::image::RadianceImage img(w, h, {{.name = "G"}});
   const rv::sim::MirrorTracer tracer(view);
@@ -175,8 +187,10 @@ rv::image::RadianceImage truth_image_full(const rv::sim::MirrorView& view,
       const double su = static_cast<double>(x) + 0.5, sv = static_cast<double>(y) + 0.5;
       const auto t = tracer.trace(su, sv);
       if (t.status == rv::sim::TraceStatus::sky_or_ground_ray) {
-        const Eigen::Vector3d d(t.outgoing.direction.x, t.outgoing.direction.y, t.outgoing.direction.z);
-        l[y * w + x] = static_cast<float>(radiance(d, su, sv) * rv::sim::aluminium_reflectance(540.0, t.incidence_rad()));
+        const Eigen::Vector3d d(t.outgoing.direction.x, t.outgoing.direction.y,
+                                t.outgoing.direction.z);
+        l[y * w + x] = static_cast<float>(radiance(d, su, sv) *
+                                          rv::sim::aluminium_reflectance(540.0, t.incidence_rad()));
       }
     }
   img.set_extra_plane("uncertainty.G");
@@ -197,18 +211,21 @@ std::vector<MirrorReflectance> certificate() {
 
 }  // namespace
 
-TEST_CASE("virtual rig: the unwarped sky's directions are right to 0.05 deg RMS with exact corners") {
+TEST_CASE(
+    "virtual rig: the unwarped sky's directions are right to 0.05 deg RMS with exact corners") {
   const CalibratedMirror m = calibrate(true, 0.0);
   const UnwarpMap map = map_for(m, 256, 1);
   const DirectionError sky = direction_error(m, map, true);
   const DirectionError below = direction_error(m, map, false);
-  MESSAGE(fmt::format("sky: {} pixels, RMS {:.4f} deg, max {:.4f} deg; below the horizon: {} pixels, "
-                      "RMS {:.4f} deg; samples off the mirror: {}",
-                      sky.pixels, sky.rms_deg, sky.max_deg, below.pixels, below.rms_deg,
-                      sky.not_mirror + below.not_mirror));
+  MESSAGE(
+      fmt::format("sky: {} pixels, RMS {:.4f} deg, max {:.4f} deg; below the horizon: {} pixels, "
+                  "RMS {:.4f} deg; samples off the mirror: {}",
+                  sky.pixels, sky.rms_deg, sky.max_deg, below.pixels, below.rms_deg,
+                  sky.not_mirror + below.not_mirror));
   CHECK(sky.pixels > 40000);
   CHECK(sky.rms_deg < 0.05);
-  CHECK(below.rms_deg < 0.10);  // towards the rim the model's bias grows (docs/validation/mirror.md)
+  CHECK(below.rms_deg <
+        0.10);  // towards the rim the model's bias grows (docs/validation/mirror.md)
   // No pixel the map calls measured sees anything but the world (no body, mount or rim).
   CHECK(sky.not_mirror + below.not_mirror == 0);
 }
@@ -216,19 +233,23 @@ TEST_CASE("virtual rig: the unwarped sky's directions are right to 0.05 deg RMS 
 TEST_CASE("virtual rig: with 0.1 px corner noise the direction error follows the calibration's") {
   const CalibratedMirror m = calibrate(true, rv::test_support::kNoisePx);
   const DirectionError sky = direction_error(m, map_for(m, 256, 1), true);
-  MESSAGE(fmt::format("noisy corners: sky RMS {:.4f} deg, max {:.4f} deg", sky.rms_deg, sky.max_deg));
+  MESSAGE(
+      fmt::format("noisy corners: sky RMS {:.4f} deg, max {:.4f} deg", sky.rms_deg, sky.max_deg));
   // The calibration's own sky error with this noise is 0.10° (tests/unit/calib_mirror); the
   // unwarp adds nothing measurable to it.
   CHECK(sky.rms_deg < 0.15);
 }
 
-TEST_CASE("virtual rig: a uniform sky unwarps to a uniform map within its noise, 4 pi accounted for") {
+TEST_CASE(
+    "virtual rig: a uniform sky unwarps to a uniform map within its noise, 4 pi accounted for") {
   const CalibratedMirror m = calibrate(true, 0.0);
   const double l0 = 0.01;  // W m-2 sr-1 nm-1
-  const auto img = truth_image(m.view, [&](const Eigen::Vector3d&, double, double) { return l0; }, 0.01, 3);
+  const auto img = truth_image(
+      m.view, [&](const Eigen::Vector3d&, double, double) { return l0; }, 0.01, 3);
   const UnwarpMap map = map_for(m, 256, 2);
   ResampleSummary summary;
-  const auto sphere = resample_hemisphere(map, img, channel_sampling_of(img, "truth"), certificate(), "truth", 2, &summary);
+  const auto sphere = resample_hemisphere(map, img, channel_sampling_of(img, "truth"),
+                                          certificate(), "truth", 2, &summary);
   REQUIRE_NOTHROW(rv::sphere::check_sphere_map(sphere, "unwarped"));
   CHECK(summary.saturated == 0);
   CHECK(summary.invalid_input == 0);
@@ -265,9 +286,10 @@ TEST_CASE("virtual rig: a uniform sky unwarps to a uniform map within its noise,
     const double mean = all_sum / static_cast<double>(all_n);
     const double scatter = std::sqrt(all_sum2 / static_cast<double>(all_n) - mean * mean) / mean;
     const double stated = sigma_sum / static_cast<double>(all_n) / mean;
-    MESSAGE(fmt::format("{}: scatter {:.4f}, stated uncertainty {:.4f} (relative)", band, scatter, stated));
-    CHECK(scatter < 0.01);      // averaging photosites only reduces the 1 % noise
-    CHECK(stated >= scatter);   // the stated uncertainty is an upper bound
+    MESSAGE(fmt::format("{}: scatter {:.4f}, stated uncertainty {:.4f} (relative)", band, scatter,
+                        stated));
+    CHECK(scatter < 0.01);     // averaging photosites only reduces the 1 % noise
+    CHECK(stated >= scatter);  // the stated uncertainty is an upper bound
   }
   // The provenance and the categories account for the whole sphere.
   const auto stats = rv::sphere::sphere_statistics(sphere);
@@ -275,7 +297,8 @@ TEST_CASE("virtual rig: a uniform sky unwarps to a uniform map within its noise,
   for (double s : stats.solid_angle_sr)
     total += s;
   CHECK(std::abs(total - 4 * kPi) < 1e-6);
-  CHECK(stats.solid_angle_sr[1] == doctest::Approx(map.solid_angle_sr(MapCategory::measured)).epsilon(1e-12));
+  CHECK(stats.solid_angle_sr[1] ==
+        doctest::Approx(map.solid_angle_sr(MapCategory::measured)).epsilon(1e-12));
 }
 
 TEST_CASE("virtual rig: a tiny bright sun keeps its energy wherever it falls on the grid") {
@@ -288,7 +311,8 @@ TEST_CASE("virtual rig: a tiny bright sun keeps its energy wherever it falls on 
     // Sun at elevation 40° + a fraction of an output pixel, azimuth 135° + the same.
     const double pixel = kPi / 1024.0;
     const double el = 40 * kDeg + shift * pixel, az = 135 * kDeg + shift * pixel;
-    const Eigen::Vector3d sun(std::cos(el) * std::sin(az), std::cos(el) * std::cos(az), std::sin(el));
+    const Eigen::Vector3d sun(std::cos(el) * std::sin(az), std::cos(el) * std::cos(az),
+                              std::sin(el));
     const double cos_r = std::cos(radius);
     // Each photosite near the sun is an area average over 12 × 12 traced positions.
     const auto radiance = [&](const Eigen::Vector3d& d, double su, double sv) {
@@ -299,14 +323,16 @@ TEST_CASE("virtual rig: a tiny bright sun keeps its energy wherever it falls on 
         for (int b = 0; b < 12; ++b) {
           const auto t = tracer.trace(su - 0.5 + (a + 0.5) / 12.0, sv - 0.5 + (b + 0.5) / 12.0);
           if (t.status == rv::sim::TraceStatus::sky_or_ground_ray &&
-              Eigen::Vector3d(t.outgoing.direction.x, t.outgoing.direction.y, t.outgoing.direction.z).dot(sun) >= cos_r)
+              Eigen::Vector3d(t.outgoing.direction.x, t.outgoing.direction.y,
+                              t.outgoing.direction.z)
+                      .dot(sun) >= cos_r)
             cover += 1.0 / 144.0;
         }
       return l_sky + cover * (l_sun - l_sky);
     };
     const auto img = truth_image_full(m.view, radiance);
-    const auto sphere =
-        resample_hemisphere(map, img, channel_sampling_of(img, "truth"), {certificate()[1]}, "truth");
+    const auto sphere = resample_hemisphere(map, img, channel_sampling_of(img, "truth"),
+                                            {certificate()[1]}, "truth");
     // ∫ (L − L_sky) dΩ over 2° around the sun against (L_sun − L_sky) Ω_sun.
     double excess = 0, peak = 0;
     const auto& g = sphere.plane("G");
@@ -315,13 +341,14 @@ TEST_CASE("virtual rig: a tiny bright sun keeps its energy wherever it falls on 
         const auto dir = map.grid.direction(x, y);
         if (Eigen::Vector3d(dir[0], dir[1], dir[2]).dot(sun) < std::cos(2 * kDeg))
           continue;
-        REQUIRE(rv::sphere::provenance_at(sphere, y * 2048 + x) == rv::sphere::Provenance::measured);
+        REQUIRE(rv::sphere::provenance_at(sphere, y * 2048 + x) ==
+                rv::sphere::Provenance::measured);
         excess += (static_cast<double>(g[y * 2048 + x]) - l_sky) * map.grid.solid_angle_sr(y);
         peak = std::fmax(peak, static_cast<double>(g[y * 2048 + x]));
       }
     const double ratio = excess / ((l_sun - l_sky) * omega_sun);
-    MESSAGE(fmt::format("sun shifted by {:.2f} px: energy ratio {:.4f}, peak {:.3f} of the disk", shift, ratio,
-                        peak / l_sun));
+    MESSAGE(fmt::format("sun shifted by {:.2f} px: energy ratio {:.4f}, peak {:.3f} of the disk",
+                        shift, ratio, peak / l_sun));
     // Energy kept to 2 %: the photosites' 12 × 12 coverage (±0.5 %), the reflectance's angle
     // factor (< 0.1 %) and the unified model's 0.01° bias at the sun's edge. (Through a CFA
     // channel, which samples only a quarter or half of the frame, a sun two photosites wide
@@ -333,12 +360,15 @@ TEST_CASE("virtual rig: a tiny bright sun keeps its energy wherever it falls on 
 TEST_CASE("virtual rig: sky and ground hemispheres merge into one sphere with an agreeing seam") {
   const CalibratedMirror up = calibrate(true, 0.0), down = calibrate(false, 0.0);
   const double l0 = 0.02;
-  const auto sky_img = truth_image(up.view, [&](const Eigen::Vector3d&, double, double) { return l0; }, 0.005, 11);
-  auto ground_img = truth_image(down.view, [&](const Eigen::Vector3d&, double, double) { return l0; }, 0.005, 12);
+  const auto sky_img = truth_image(
+      up.view, [&](const Eigen::Vector3d&, double, double) { return l0; }, 0.005, 11);
+  auto ground_img = truth_image(
+      down.view, [&](const Eigen::Vector3d&, double, double) { return l0; }, 0.005, 12);
   const UnwarpMap sky_map = map_for(up, 128, 2), ground_map = map_for(down, 128, 2);
-  const auto sky = resample_hemisphere(sky_map, sky_img, channel_sampling_of(sky_img, "sky"), certificate(), "sky");
-  const auto ground =
-      resample_hemisphere(ground_map, ground_img, channel_sampling_of(ground_img, "ground"), certificate(), "ground");
+  const auto sky = resample_hemisphere(sky_map, sky_img, channel_sampling_of(sky_img, "sky"),
+                                       certificate(), "sky");
+  const auto ground = resample_hemisphere(
+      ground_map, ground_img, channel_sampling_of(ground_img, "ground"), certificate(), "ground");
   MergeSummary summary;
   const auto merged = merge_hemispheres(sky, "sky", ground, "ground", {}, &summary);
   REQUIRE_NOTHROW(rv::sphere::check_sphere_map(merged, "merged"));
@@ -367,36 +397,41 @@ TEST_CASE("virtual rig: sky and ground hemispheres merge into one sphere with an
       v *= 1.05F;
     return p;
   }();
-  const auto ground_high =
-      resample_hemisphere(ground_map, ground_img, channel_sampling_of(ground_img, "ground"), certificate(), "ground");
+  const auto ground_high = resample_hemisphere(
+      ground_map, ground_img, channel_sampling_of(ground_img, "ground"), certificate(), "ground");
   merge_hemispheres(sky, "sky", ground_high, "ground", {}, &summary);
   CHECK(summary.agreement[0].mean_relative_difference == doctest::Approx(-0.0488).epsilon(0.05));
 }
 
-TEST_CASE("virtual rig: a saturated sun is left for the fill, inside the blind spot it is nothing") {
+TEST_CASE(
+    "virtual rig: a saturated sun is left for the fill, inside the blind spot it is nothing") {
   const CalibratedMirror m = calibrate(true, 0.0);
   const UnwarpMap map = map_for(m, 256, 2);
-  auto img = truth_image(m.view, [](const Eigen::Vector3d&, double, double) { return 0.01; }, 0.0, 1);
+  auto img = truth_image(
+      m.view, [](const Eigen::Vector3d&, double, double) { return 0.01; }, 0.0, 1);
   // Saturate the photosites around the image of a sun at 80° zenith (near the rim) and of a
   // sun at the zenith (inside the blind spot).
   const auto mark = [&](double el_deg, double az_deg) {
     const double el = el_deg * kDeg, az = az_deg * kDeg;
     const auto px = rv::calib::mirror::project(
-        m.calibration.intrinsics,
-        rv::calib::mirror::world_to_unified(m.orientation, {std::cos(el) * std::sin(az), std::cos(el) * std::cos(az), std::sin(el)}));
+        m.calibration.intrinsics, rv::calib::mirror::world_to_unified(
+                                      m.orientation, {std::cos(el) * std::sin(az),
+                                                      std::cos(el) * std::cos(az), std::sin(el)}));
     REQUIRE(px.has_value());
     for (const char* c : {"R", "G1", "G2", "B"}) {
       auto& s = img.extra_plane(std::string("saturated.") + c);
       for (std::size_t y = 0; y < img.height(); ++y)
         for (std::size_t x = 0; x < img.width(); ++x)
-          if (std::hypot(2.0 * static_cast<double>(x) - px->u_px, 2.0 * static_cast<double>(y) - px->v_px) < 6.0)
+          if (std::hypot(2.0 * static_cast<double>(x) - px->u_px,
+                         2.0 * static_cast<double>(y) - px->v_px) < 6.0)
             s[y * img.width() + x] = 1.0F;
     }
   };
   mark(-9.0, 200.0);  // below the horizon, 99° from the axis: inside the rim's margin
   mark(90.0, 0.0);
   ResampleSummary summary;
-  const auto sphere = resample_hemisphere(map, img, channel_sampling_of(img, "truth"), certificate(), "truth", 2, &summary);
+  const auto sphere = resample_hemisphere(map, img, channel_sampling_of(img, "truth"),
+                                          certificate(), "truth", 2, &summary);
   CHECK(summary.saturated > 0);
   std::size_t saturated_above_85 = 0;
   for (std::size_t y = 0; y < 256; ++y)
@@ -414,21 +449,25 @@ TEST_CASE("virtual rig: a saturated sun is left for the fill, inside the blind s
 TEST_CASE("virtual rig: the nominal orientation is the assembly's (exact corners, level rig)") {
   for (const bool up : {true, false}) {
     const CalibratedMirror m = calibrate(up, 0.0);
-    const auto nominal = rv::calib::mirror::nominal_orientation(up ? MirrorRole::up : MirrorRole::down);
+    const auto nominal =
+        rv::calib::mirror::nominal_orientation(up ? MirrorRole::up : MirrorRole::down);
     // Angle of the rotation R_nominal^T R_measured.
     double trace = 0;
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t k = 0; k < 3; ++k)
         trace += nominal.world_to_camera[k][i] * m.orientation.world_to_camera[k][i];
     const double angle_deg = std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) / kDeg;
-    MESSAGE(fmt::format("{} mirror: measured orientation {:.4f} deg from the nominal", up ? "sky" : "ground", angle_deg));
+    MESSAGE(fmt::format("{} mirror: measured orientation {:.4f} deg from the nominal",
+                        up ? "sky" : "ground", angle_deg));
     CHECK(angle_deg < 0.02);
   }
 }
 
 TEST_CASE("virtual rig: a decentred, tilted mirror (rigs/sim.toml) keeps the nominal orientation") {
-  const rv::sim::MirrorMisalignment sim{.decentre_x_m = 0.30e-3, .decentre_y_m = -0.20e-3,
-                                        .tilt_x_rad = 0.15 * kDeg, .tilt_y_rad = -0.10 * kDeg};
+  const rv::sim::MirrorMisalignment sim{.decentre_x_m = 0.30e-3,
+                                        .decentre_y_m = -0.20e-3,
+                                        .tilt_x_rad = 0.15 * kDeg,
+                                        .tilt_y_rad = -0.10 * kDeg};
   const CalibratedMirror m = calibrate(true, 0.0, sim);
   const auto nominal = rv::calib::mirror::nominal_orientation(MirrorRole::up);
   double trace = 0;
@@ -437,27 +476,32 @@ TEST_CASE("virtual rig: a decentred, tilted mirror (rigs/sim.toml) keeps the nom
       trace += nominal.world_to_camera[k][i] * m.orientation.world_to_camera[k][i];
   const double angle_deg = std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) / kDeg;
   const DirectionError sky = direction_error(m, map_for(m, 256, 1), true);
-  MESSAGE(fmt::format("rigs/sim.toml misalignment: orientation {:.4f} deg from nominal; sky RMS {:.4f} deg",
-                      angle_deg, sky.rms_deg));
+  MESSAGE(fmt::format(
+      "rigs/sim.toml misalignment: orientation {:.4f} deg from nominal; sky RMS {:.4f} deg",
+      angle_deg, sky.rms_deg));
   // The principal point and the distortion terms absorb a decentre and tilt this small: the
   // best orientation stays within 0.04 deg of the nominal one (measured 0.036 deg).
   CHECK(angle_deg < 0.1);
   CHECK(sky.rms_deg < 0.05);
 }
 
-TEST_CASE("virtual rig: a strongly tilted mirror is unwarped with the unified model's known error") {
+TEST_CASE(
+    "virtual rig: a strongly tilted mirror is unwarped with the unified model's known error") {
   // Tilted 2 deg and 1 deg, decentred 1.1 mm: the unified model is 0.075 deg RMS off the
   // exact model for the sky at infinity (docs/reference/mirror-model.md), but calibrated
   // from boards 0.35-0.5 m away it is 0.38 deg off over the sky (measured) while the boards'
   // RMS (0.05 px) looks perfect: the near boards see the tilted, non-central mirror through
   // other viewpoints than the sky does. Such a mirror needs the sun track's refinement (or
   // re-mounting); the map still never calls a pixel off the mirror measured.
-  const rv::sim::MirrorMisalignment tilted{.decentre_x_m = 1.0e-3, .decentre_y_m = 0.5e-3,
-                                           .tilt_x_rad = 2.0 * kDeg, .tilt_y_rad = 1.0 * kDeg};
+  const rv::sim::MirrorMisalignment tilted{.decentre_x_m = 1.0e-3,
+                                           .decentre_y_m = 0.5e-3,
+                                           .tilt_x_rad = 2.0 * kDeg,
+                                           .tilt_y_rad = 1.0 * kDeg};
   const CalibratedMirror m = calibrate(true, 0.0, tilted);
   const DirectionError sky = direction_error(m, map_for(m, 256, 1), true);
-  MESSAGE(fmt::format("tilted mirror: sky RMS {:.4f} deg, max {:.4f} deg, calibration RMS {:.3f} px", sky.rms_deg,
-                      sky.max_deg, m.calibration.rms_px));
+  MESSAGE(
+      fmt::format("tilted mirror: sky RMS {:.4f} deg, max {:.4f} deg, calibration RMS {:.3f} px",
+                  sky.rms_deg, sky.max_deg, m.calibration.rms_px));
   CHECK(sky.rms_deg < 0.5);
   CHECK(sky.rms_deg > 0.1);  // the effect is real: if it vanished the docs would be wrong
   CHECK(sky.not_mirror == 0);

@@ -131,4 +131,24 @@ MirrorOrientation read_mirror_orientation(const std::filesystem::path& file) {
   return mirror_orientation_from_json(j.json(), file.string());
 }
 
+MirrorOrientation orientation_or_nominal(const std::optional<std::filesystem::path>& file,
+                                         std::optional<MirrorRole> role) {
+  if (file) {
+    MirrorOrientation o = read_mirror_orientation(*file);
+    if (role && o.role != *role)
+      throw Error({.file = file->string(),
+                   .field = "role",
+                   .expected = to_string(*role),
+                   .got = to_string(o.role)},
+                  "orientation file for the other mirror");
+    return o;
+  }
+  if (role)
+    return nominal_orientation(*role);
+  throw Error({.field = "orientation",
+               .expected = "an orientation file (rview calib orient) or the mirror's role (up or "
+                           "down) for the nominal one"},
+              "which way does the mirror camera look?");
+}
+
 }  // namespace rv::calib::mirror

@@ -70,7 +70,7 @@ image::RadianceImage apply_radiometric_calibration(const SphereFitResult& cal, c
       (flat->width != m.width || flat->height != m.height || flat->cfa != m.cfa ||
        flat->relative.size() != m.pixel_count() || flat->sigma.size() != m.pixel_count()))
     throw Error(
-        {.file = in.name, .field = "--flat-field", .expected = "the raw frame's size and CFA"},
+        {.file = in.name, .field = "flat_field", .expected = "the raw frame's size and CFA"},
         "flat field does not match the raw frame");
   const double t = in.nominal_exposure_s;
   if (!(t > 0.0) || !std::isfinite(t))

@@ -38,9 +38,8 @@ std::vector<int> data_row_lines(const std::filesystem::path& path) {
 
 SourceCertificate read_source_certificate(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path))
-    throw Error(
-        {.file = path.string(), .field = "--source", .expected = "a source certificate CSV"},
-        "source certificate not found");
+    throw Error({.file = path.string(), .field = "source", .expected = "a source certificate CSV"},
+                "source certificate not found");
   SourceCertificate certificate;
   certificate.file = path;
   // read_spectra_csv checks every cell (empty, NaN, text) and names file, line and column.
@@ -132,7 +131,7 @@ std::vector<spectral::Spectrum> load_camera_response(const std::string& name_or_
   }
   if (curves.size() != 3)
     throw Error({.file = name_or_file,
-                 .field = "--camera-response",
+                 .field = "camera_response",
                  .expected = "three curves r, g, b",
                  .got = std::to_string(curves.size())},
                 "camera response must hold one curve per colour");

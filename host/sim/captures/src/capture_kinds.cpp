@@ -44,15 +44,15 @@ nlohmann::json manifest_header(const char* kind, const VirtualRig& rig,
                                const SimulationSettings& settings) {
   return {{"schema", "rv.sim.manifest/1"},
           {"kind", kind},
-          {"software", std::string("rview ") + build_info::version + " (" +
-                           build_info::git_describe + ")"},
+          {"software",
+           std::string("rview ") + build_info::version + " (" + build_info::git_describe + ")"},
           {"rig", rig.config.source_file.string()},
           {"rig_id", rig.config.id},
           {"seed", settings.seed},
           {"scale", settings.scale},
-          {"time", sun::format_iso8601_local(settings.time,
-                                             settings.time.hour + settings.time.minute / 60.0 +
-                                                 settings.time.second / 3600.0)},
+          {"time", sun::format_iso8601_local(settings.time, settings.time.hour +
+                                                                settings.time.minute / 60.0 +
+                                                                settings.time.second / 3600.0)},
           {"frames", nlohmann::json::array()},
           {"timing_s", nlohmann::json::object()}};
 }
@@ -63,7 +63,8 @@ void write_manifest(const fs::path& out_dir, const nlohmann::json& manifest) {
 
 void scale_camera(PerspectiveCamera& camera, double scale) {
   const auto scaled_size = [scale](std::size_t size) {
-    const auto even = 2 * static_cast<std::size_t>(std::lround(static_cast<double>(size) * scale / 2.0));
+    const auto even =
+        2 * static_cast<std::size_t>(std::lround(static_cast<double>(size) * scale / 2.0));
     return std::max<std::size_t>(even, 22);  // the DNG minimum LibRaw decodes
   };
   const double width_m = static_cast<double>(camera.width_px) * camera.pixel_pitch_m;
@@ -128,7 +129,8 @@ nlohmann::json mirror_view_json(const MirrorView& view) {
 
 sun::SolarPosition solar_position_at(const VirtualRig& rig, const sun::CivilTime& time) {
   if (!rig.config.gnss.position) {
-    throw Error({.file = rig.config.source_file.string(), .field = "sensors.gnss",
+    throw Error({.file = rig.config.source_file.string(),
+                 .field = "sensors.gnss",
                  .expected = "source = \"sim\" with a position (the virtual rig's site)"},
                 "the virtual rig needs the simulated site position");
   }
@@ -142,12 +144,14 @@ sun::SolarPosition solar_position_at(const VirtualRig& rig, const sun::CivilTime
 
 VirtualRig scaled_rig(const VirtualRig& rig, double scale) {
   if (!(scale > 0.0) || scale > 1.0) {
-    throw Error({.field = "--scale", .expected = "a resolution scale in (0, 1]",
+    throw Error({.field = "scale",
+                 .expected = "a resolution scale in (0, 1]",
                  .got = std::to_string(scale)},
                 "invalid scale");
   }
   VirtualRig scaled = rig;
-  for (auto* view : {&scaled.up_view, &scaled.down_view}) scale_camera(view->camera, scale);
+  for (auto* view : {&scaled.up_view, &scaled.down_view})
+    scale_camera(view->camera, scale);
   scale_camera(scaled.range_camera, scale);
   scaled.up.sensor.pixel_pitch_m = scaled.up_view.camera.pixel_pitch_m;
   scaled.down.sensor.pixel_pitch_m = scaled.down_view.camera.pixel_pitch_m;
@@ -171,16 +175,19 @@ WorldConfig world_for_instant(const VirtualRig& rig, const sun::CivilTime& time,
 
 double metered_exposure_s(const std::vector<float>& rate_e_per_s, double full_well_e) {
   std::vector<float> sorted = rate_e_per_s;
-  if (sorted.empty()) return 1.0 / 125.0;
+  if (sorted.empty())
+    return 1.0 / 125.0;
   const auto rank = static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size() - 1));
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(rank), sorted.end());
   const double p99 = static_cast<double>(sorted[rank]);
   // Whole stops from 30 s down to 1/8000 s (rounded marked values as cameras show them).
-  static const double stops[] = {30, 15, 8, 4, 2, 1, 1.0 / 2, 1.0 / 4, 1.0 / 8, 1.0 / 15,
-                                 1.0 / 30, 1.0 / 60, 1.0 / 125, 1.0 / 250, 1.0 / 500,
+  static const double stops[] = {30,         15,         8,          4,         2,
+                                 1,          1.0 / 2,    1.0 / 4,    1.0 / 8,   1.0 / 15,
+                                 1.0 / 30,   1.0 / 60,   1.0 / 125,  1.0 / 250, 1.0 / 500,
                                  1.0 / 1000, 1.0 / 2000, 1.0 / 4000, 1.0 / 8000};
   for (const double t : stops) {
-    if (p99 * t <= 0.7 * full_well_e) return t;
+    if (p99 * t <= 0.7 * full_well_e)
+      return t;
   }
   return stops[std::size(stops) - 1];
 }
@@ -221,18 +228,19 @@ nlohmann::json simulate_capture(const VirtualRig& base_rig, const SimulationSett
             : render_camera_view(rig.range_camera, at_range, view.camera->sensor, options);
     const double render_s = seconds_since(start);
     start = std::chrono::steady_clock::now();
-    const double exposure_s = metered_exposure_s(rates.rate_e_per_s, view.camera->sensor.full_well_e);
-    const RawFrame frame =
-        expose_rates(*view.camera, rates, exposure_s, derived_seed(settings.seed, view.kind),
-                     settings.threads);
+    const double exposure_s =
+        metered_exposure_s(rates.rate_e_per_s, view.camera->sensor.full_well_e);
+    const RawFrame frame = expose_rates(*view.camera, rates, exposure_s,
+                                        derived_seed(settings.seed, view.kind), settings.threads);
     const double expose_s = seconds_since(start);
     start = std::chrono::steady_clock::now();
-    nlohmann::json scene{{"render", stats_json(rates.stats)},
-                         {"optics", view.mirror != nullptr ? mirror_view_json(*view.mirror)
-                                                           : nlohmann::json{{"camera",
-                                                                 camera_geometry_json(rig.range_camera)}}},
-                         {"exposure_metered_s", exposure_s},
-                         {"world", "see manifest.json: world"}};
+    nlohmann::json scene{
+        {"render", stats_json(rates.stats)},
+        {"optics", view.mirror != nullptr
+                       ? mirror_view_json(*view.mirror)
+                       : nlohmann::json{{"camera", camera_geometry_json(rig.range_camera)}}},
+        {"exposure_metered_s", exposure_s},
+        {"world", "see manifest.json: world"}};
     nlohmann::json entry = write_frame(out_dir, {.stem = view.stem,
                                                  .kind = view.kind,
                                                  .camera = view.camera,
@@ -269,10 +277,12 @@ nlohmann::json simulate_sphere(const VirtualRig& base_rig, const SimulationSetti
   const SimulatedCamera& camera = sphere.camera == firmware::CameraRole::up     ? rig.up
                                   : sphere.camera == firmware::CameraRole::down ? rig.down
                                                                                 : rig.range;
-  const PerspectiveCamera& geometry = sphere.camera == firmware::CameraRole::up     ? rig.up_view.camera
-                                      : sphere.camera == firmware::CameraRole::down ? rig.down_view.camera
-                                                                                    : rig.range_camera;
-  manifest["camera"] = {{"id", camera.config.id}, {"role", std::string(firmware::to_string(sphere.camera))}};
+  const PerspectiveCamera& geometry = sphere.camera == firmware::CameraRole::up ? rig.up_view.camera
+                                      : sphere.camera == firmware::CameraRole::down
+                                          ? rig.down_view.camera
+                                          : rig.range_camera;
+  manifest["camera"] = {{"id", camera.config.id},
+                        {"role", std::string(firmware::to_string(sphere.camera))}};
   int index = 0;
   // Previews of the first lit and the first dark frame only: the others look the same.
   bool lit_previewed = false;
@@ -288,30 +298,34 @@ nlohmann::json simulate_sphere(const VirtualRig& base_rig, const SimulationSetti
     nlohmann::json truth{{"source_radiance_at_560nm_w_m2_sr_nm", level},
                          {"source_spectrum", "CIE illuminant A shape (2856 K)"}};
     if (level > 0.0) {
-      truth["source_spectral_radiance"] = {{"wavelength_nm", lamp.wavelengths_nm()},
-                                           {"w_m2_sr_nm", lamp.scaled(level / lamp_560, "W m-2 sr-1 nm-1").values()}};
+      truth["source_spectral_radiance"] = {
+          {"wavelength_nm", lamp.wavelengths_nm()},
+          {"w_m2_sr_nm", lamp.scaled(level / lamp_560, "W m-2 sr-1 nm-1").values()}};
     }
     manifest["frames"].push_back(write_frame(out_dir, {.stem = stem,
-                                                        .kind = kind,
-                                                        .camera = &camera,
-                                                        .frame = &frame,
-                                                        .time = settings.time,
-                                                        .truth = truth,
-                                                        .preview = preview}));
+                                                       .kind = kind,
+                                                       .camera = &camera,
+                                                       .frame = &frame,
+                                                       .time = settings.time,
+                                                       .truth = truth,
+                                                       .preview = preview}));
   };
-  const ElectronRateImage dark{geometry.width_px, geometry.height_px,
+  const ElectronRateImage dark{geometry.width_px,
+                               geometry.height_px,
                                std::vector<float>(geometry.width_px * geometry.height_px, 0.0f),
                                {}};
   for (const double level : sphere.levels_w_m2_sr_nm) {
-    const ElectronRateImage rates = render_uniform_source(
-        lamp.scaled(level / lamp_560, "W m-2 sr-1 nm-1"), camera.sensor, geometry.width_px,
-        geometry.height_px);
+    const ElectronRateImage rates =
+        render_uniform_source(lamp.scaled(level / lamp_560, "W m-2 sr-1 nm-1"), camera.sensor,
+                              geometry.width_px, geometry.height_px);
     for (const double exposure_s : sphere.exposures_s) {
-      for (int k = 0; k < sphere.frames_per_step; ++k) add_frame(rates, exposure_s, "sphere", level);
+      for (int k = 0; k < sphere.frames_per_step; ++k)
+        add_frame(rates, exposure_s, "sphere", level);
     }
   }
   for (const double exposure_s : sphere.exposures_s) {
-    for (int k = 0; k < sphere.frames_per_step; ++k) add_frame(dark, exposure_s, "dark", 0.0);
+    for (int k = 0; k < sphere.frames_per_step; ++k)
+      add_frame(dark, exposure_s, "dark", 0.0);
   }
   manifest["timing_s"]["total"] = seconds_since(total_start);
   write_manifest(out_dir, manifest);
@@ -335,11 +349,11 @@ nlohmann::json simulate_target(const VirtualRig& base_rig, const SimulationSetti
     const SimulatedCamera* camera;
     const MirrorView* view;
   };
-  for (const Assembly& assembly : {Assembly{"sky", &rig.up, &rig.up_view},
-                                   Assembly{"ground", &rig.down, &rig.down_view}}) {
-    const auto poses = chessboard_poses_around_mirror(
-        assembly.view->mirror.apex_position_m, assembly.view->mirror.facing_up, target.poses,
-        derived_seed(settings.seed, assembly.name));
+  for (const Assembly& assembly :
+       {Assembly{"sky", &rig.up, &rig.up_view}, Assembly{"ground", &rig.down, &rig.down_view}}) {
+    const auto poses = chessboard_poses_around_mirror(assembly.view->mirror.apex_position_m,
+                                                      assembly.view->mirror.facing_up, target.poses,
+                                                      derived_seed(settings.seed, assembly.name));
     for (std::size_t k = 0; k < poses.size(); ++k) {
       const ChessboardScene scene(board, poses[k], irradiance);
       const std::string stem = std::string("target-") + assembly.name + "-" + std::to_string(k);
@@ -351,26 +365,27 @@ nlohmann::json simulate_target(const VirtualRig& base_rig, const SimulationSetti
           render_mirror_view(*assembly.view, scene, assembly.camera->sensor, options);
       const double exposure_s =
           metered_exposure_s(rates.rate_e_per_s, assembly.camera->sensor.full_well_e);
-      const RawFrame frame = expose_rates(*assembly.camera, rates, exposure_s,
-                                          derived_seed(settings.seed, stem + "-noise"),
-                                          settings.threads);
+      const RawFrame frame =
+          expose_rates(*assembly.camera, rates, exposure_s,
+                       derived_seed(settings.seed, stem + "-noise"), settings.threads);
       nlohmann::json corners = nlohmann::json::array();
-      for (const Vec3& c : scene.inner_corners_m()) corners.push_back({c.x, c.y, c.z});
-      nlohmann::json truth{{"board",
-                            {{"inner_corners", {board.inner_corners_x, board.inner_corners_y}},
-                             {"square_m", board.square_m},
-                             {"centre_m", {poses[k].centre_m.x, poses[k].centre_m.y,
-                                           poses[k].centre_m.z}},
-                             {"inner_corners_rig_m", corners}}},
-                           {"optics", mirror_view_json(*assembly.view)},
-                           {"render", stats_json(rates.stats)}};
+      for (const Vec3& c : scene.inner_corners_m())
+        corners.push_back({c.x, c.y, c.z});
+      nlohmann::json truth{
+          {"board",
+           {{"inner_corners", {board.inner_corners_x, board.inner_corners_y}},
+            {"square_m", board.square_m},
+            {"centre_m", {poses[k].centre_m.x, poses[k].centre_m.y, poses[k].centre_m.z}},
+            {"inner_corners_rig_m", corners}}},
+          {"optics", mirror_view_json(*assembly.view)},
+          {"render", stats_json(rates.stats)}};
       manifest["frames"].push_back(write_frame(out_dir, {.stem = stem,
-                                                          .kind = "target",
-                                                          .camera = assembly.camera,
-                                                          .frame = &frame,
-                                                          .time = settings.time,
-                                                          .truth = truth,
-                                                          .preview = settings.previews}));
+                                                         .kind = "target",
+                                                         .camera = assembly.camera,
+                                                         .frame = &frame,
+                                                         .time = settings.time,
+                                                         .truth = truth,
+                                                         .preview = settings.previews}));
     }
   }
   manifest["timing_s"]["total"] = seconds_since(total_start);
@@ -385,10 +400,10 @@ nlohmann::json simulate_day(const VirtualRig& base_rig, const SimulationSettings
   const VirtualRig rig = scaled_rig(base_rig, settings.scale);
   nlohmann::json manifest = manifest_header("day", rig, settings);
   if (!(day.interval_min >= 1.0)) {
-    throw Error({.field = "--interval-min", .expected = "at least 1 minute"}, "invalid interval");
+    throw Error({.field = "interval_min", .expected = "at least 1 minute"}, "invalid interval");
   }
   if (!(day.exposure_s >= 0.0 && day.exposure_s <= 30.0)) {
-    throw Error({.field = "--exposure-s", .expected = "0 (metered) or a shutter time up to 30 s"},
+    throw Error({.field = "exposure_s", .expected = "0 (metered) or a shutter time up to 30 s"},
                 "invalid exposure");
   }
   sun::CivilTime midnight = settings.time;
@@ -397,7 +412,7 @@ nlohmann::json simulate_day(const VirtualRig& base_rig, const SimulationSettings
   midnight.second = 0.0;
   const sun::SolarPosition noon = solar_position_at(rig, settings.time);
   if (!noon.sunrise_h || !noon.sunset_h) {
-    throw Error({.field = "--time", .expected = "a day on which the sun rises and sets"},
+    throw Error({.field = "time", .expected = "a day on which the sun rises and sets"},
                 "polar day or night at the simulated site");
   }
   // The rig turned by its attitude error (rig_attitude.hpp); the site and the truth attitude
@@ -426,12 +441,11 @@ nlohmann::json simulate_day(const VirtualRig& base_rig, const SimulationSettings
                           .threads = settings.threads,
                           .incidence_table_size = 19};
     const ElectronRateImage rates = render_mirror_view(sky_view, world, rig.up.sensor, options);
-    const double exposure_s = day.exposure_s > 0.0
-                                  ? day.exposure_s
-                                  : metered_exposure_s(rates.rate_e_per_s, rig.up.sensor.full_well_e);
-    const RawFrame frame = expose_rates(rig.up, rates, exposure_s,
-                                        derived_seed(settings.seed, stem + "-noise"),
-                                        settings.threads);
+    const double exposure_s =
+        day.exposure_s > 0.0 ? day.exposure_s
+                             : metered_exposure_s(rates.rate_e_per_s, rig.up.sensor.full_well_e);
+    const RawFrame frame = expose_rates(
+        rig.up, rates, exposure_s, derived_seed(settings.seed, stem + "-noise"), settings.threads);
     const Vec3 d = world.sun_direction_enu();
     nlohmann::json truth{{"sun",
                           {{"zenith_deg", position.zenith_deg},
@@ -442,12 +456,12 @@ nlohmann::json simulate_day(const VirtualRig& base_rig, const SimulationSettings
                          {"optics", mirror_view_json(sky_view)},
                          {"render", stats_json(rates.stats)}};
     manifest["frames"].push_back(write_frame(out_dir, {.stem = stem,
-                                                        .kind = "day",
-                                                        .camera = &rig.up,
-                                                        .frame = &frame,
-                                                        .time = time,
-                                                        .truth = truth,
-                                                        .preview = settings.previews}));
+                                                       .kind = "day",
+                                                       .camera = &rig.up,
+                                                       .frame = &frame,
+                                                       .time = time,
+                                                       .truth = truth,
+                                                       .preview = settings.previews}));
   }
   manifest["timing_s"]["total"] = seconds_since(total_start);
   write_manifest(out_dir, manifest);

@@ -21,9 +21,9 @@ namespace fs = std::filesystem;
 void write_superpixel_preview(const fs::path& path, const RawFrame& frame) {
   const auto width = static_cast<std::size_t>(frame.width / 2);
   const auto height = static_cast<std::size_t>(frame.height / 2);
-  image::RadianceImage preview(width, height,
-                               {{.name = "R", .unit = "DN"}, {.name = "G", .unit = "DN"},
-                                {.name = "B", .unit = "DN"}});
+  image::RadianceImage preview(
+      width, height,
+      {{.name = "R", .unit = "DN"}, {.name = "G", .unit = "DN"}, {.name = "B", .unit = "DN"}});
   for (std::size_t y = 0; y < height; ++y) {
     for (std::size_t x = 0; x < width; ++x) {
       std::array<double, 3> sum{};
@@ -94,9 +94,10 @@ nlohmann::json write_frame(const fs::path& out_dir, const FrameToWrite& request)
 
   nlohmann::json truth{{"schema", "rv.sim.frame-truth/1"},
                        {"kind", request.kind},
-                       {"camera", {{"id", camera.config.id},
-                                   {"role", firmware::to_string(camera.config.role)},
-                                   {"serial", metadata.serial}}},
+                       {"camera",
+                        {{"id", camera.config.id},
+                         {"role", firmware::to_string(camera.config.role)},
+                         {"serial", metadata.serial}}},
                        {"raw_file", fs::relative(dng, out_dir).string()},
                        {"sensor", truth_json(camera.sensor)},
                        {"frame", truth_json(frame)},

@@ -22,7 +22,8 @@ constexpr std::size_t kMaxComponents = 64;
 // Fresnel reflectance reaches 1 at grazing incidence and can exceed it by rounding there.
 spectral::Spectrum clamped_to_unit(const spectral::Spectrum& s) {
   std::vector<double> values = s.values();
-  for (double& v : values) v = std::clamp(v, 0.0, 1.0);
+  for (double& v : values)
+    v = std::clamp(v, 0.0, 1.0);
   return spectral::Spectrum(s.name(), s.wavelengths_nm(), std::move(values), s.unit(), s.source());
 }
 
@@ -32,7 +33,8 @@ class IncidenceConversionTable {
   template <class Field>
   IncidenceConversionTable(const SensorParams& sensor, const Field& world, std::size_t count,
                            const spectral::Spectrum* fixed_transmittance) {
-    if (count < 2) throw Error({.field = "incidence_table_size", .expected = "at least 2"}, "");
+    if (count < 2)
+      throw Error({.field = "incidence_table_size", .expected = "at least 2"}, "");
     step_rad_ = (std::numbers::pi / 2.0) / static_cast<double>(count - 1);
     components_ = world.component_count();
     const auto& grid = world.wavelengths_nm();
@@ -55,9 +57,10 @@ class IncidenceConversionTable {
 
   // Σ_i w_i K_ci(θ), linear in θ between table angles.
   double electrons_per_s(int channel, std::span<const float> weights, double incidence_rad) const {
-    if (angle_count_ == 1) return dot(0, channel, weights);
-    const double position = std::clamp(incidence_rad / step_rad_, 0.0,
-                                       static_cast<double>(angle_count_ - 1));
+    if (angle_count_ == 1)
+      return dot(0, channel, weights);
+    const double position =
+        std::clamp(incidence_rad / step_rad_, 0.0, static_cast<double>(angle_count_ - 1));
     const auto j = std::min(static_cast<std::size_t>(position), angle_count_ - 2);
     const double t = position - static_cast<double>(j);
     return (1.0 - t) * dot(j, channel, weights) + t * dot(j + 1, channel, weights);
@@ -65,9 +68,11 @@ class IncidenceConversionTable {
 
  private:
   double dot(std::size_t angle, int channel, std::span<const float> weights) const {
-    const double* k = &k_[(angle * kChannelCount + static_cast<std::size_t>(channel)) * components_];
+    const double* k =
+        &k_[(angle * kChannelCount + static_cast<std::size_t>(channel)) * components_];
     double sum = 0.0;
-    for (std::size_t i = 0; i < components_; ++i) sum += k[i] * static_cast<double>(weights[i]);
+    for (std::size_t i = 0; i < components_; ++i)
+      sum += k[i] * static_cast<double>(weights[i]);
     return sum;
   }
   std::vector<double> k_;
@@ -101,19 +106,19 @@ RenderStats run_rows(std::size_t height, unsigned threads, Body body) {
     total.rays_on_mount += p.rays_on_mount;
     total.rays_missed_mirror += p.rays_missed_mirror;
   }
-  total.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return total;
 }
 
 void check_finite(const ElectronRateImage& image, const char* view) {
   for (std::size_t i = 0; i < image.rate_e_per_s.size(); ++i) {
     if (!std::isfinite(image.rate_e_per_s[i]) || image.rate_e_per_s[i] < 0.0f) {
-      throw Error({.field = view, .expected = "finite, non-negative electron rates",
-                   .got = std::to_string(image.rate_e_per_s[i]) + " at pixel (" +
-                          std::to_string(i % image.width) + ", " +
-                          std::to_string(i / image.width) + ")"},
-                  "the renderer produced an invalid value");
+      throw Error(
+          {.field = view,
+           .expected = "finite, non-negative electron rates",
+           .got = std::to_string(image.rate_e_per_s[i]) + " at pixel (" +
+                  std::to_string(i % image.width) + ", " + std::to_string(i / image.width) + ")"},
+          "the renderer produced an invalid value");
     }
   }
 }
@@ -131,23 +136,23 @@ ElectronRateImage render_pixels(std::size_t width, std::size_t height, const Fie
   image.height = height;
   image.rate_e_per_s.assign(width * height, 0.0f);
   const double weight = sampler.sample_weight();
-  image.stats = run_rows(height, options.threads,
-                         [&](std::size_t row_begin, std::size_t row_end, RenderStats& stats) {
-    std::array<float, kMaxComponents> w{};
-    const std::span<float> weights(w.data(), world.component_count());
-    for (std::size_t y = row_begin; y < row_end; ++y) {
-      for (std::size_t x = 0; x < width; ++x) {
-        const int channel = cfa_channel(sensor.cfa, static_cast<int>(x), static_cast<int>(y));
-        double rate = 0.0;
-        for (std::size_t s = 0; s < sampler.samples_per_pixel(); ++s) {
-          const Pixel p = sampler.sample(x, y, s);
-          ++stats.rays;
-          rate += sample_rate(p, channel, weights, stats);
+  image.stats = run_rows(
+      height, options.threads, [&](std::size_t row_begin, std::size_t row_end, RenderStats& stats) {
+        std::array<float, kMaxComponents> w{};
+        const std::span<float> weights(w.data(), world.component_count());
+        for (std::size_t y = row_begin; y < row_end; ++y) {
+          for (std::size_t x = 0; x < width; ++x) {
+            const int channel = cfa_channel(sensor.cfa, static_cast<int>(x), static_cast<int>(y));
+            double rate = 0.0;
+            for (std::size_t s = 0; s < sampler.samples_per_pixel(); ++s) {
+              const Pixel p = sampler.sample(x, y, s);
+              ++stats.rays;
+              rate += sample_rate(p, channel, weights, stats);
+            }
+            image.rate_e_per_s[y * width + x] = static_cast<float>(rate * weight);
+          }
         }
-        image.rate_e_per_s[y * width + x] = static_cast<float>(rate * weight);
-      }
-    }
-  });
+      });
   check_finite(image, view_name);
   return image;
 }
@@ -168,10 +173,18 @@ ElectronRateImage render_mirror_field(const MirrorView& view, const Field& world
             ++stats.rays_to_world;
             world.weights(hit.outgoing.origin_m, hit.outgoing.direction, weights);
             return table.electrons_per_s(channel, weights, hit.incidence_rad());
-          case TraceStatus::outside_rim: ++stats.rays_outside_rim; break;
-          case TraceStatus::occluded_by_camera: ++stats.rays_on_camera; break;
-          case TraceStatus::occluded_by_mount: ++stats.rays_on_mount; break;
-          case TraceStatus::missed_mirror: ++stats.rays_missed_mirror; break;
+          case TraceStatus::outside_rim:
+            ++stats.rays_outside_rim;
+            break;
+          case TraceStatus::occluded_by_camera:
+            ++stats.rays_on_camera;
+            break;
+          case TraceStatus::occluded_by_mount:
+            ++stats.rays_on_mount;
+            break;
+          case TraceStatus::missed_mirror:
+            ++stats.rays_missed_mirror;
+            break;
         }
         return 0.0;  // the black mount plate or camera body
       });
@@ -195,8 +208,8 @@ template <class Field>
 ElectronRateImage render_camera_field(const PerspectiveCamera& camera, const Field& world,
                                       const SensorParams& sensor, const RenderOptions& options) {
   validate(camera);
-  const spectral::Spectrum clear("clear", {world.wavelengths_nm().front(),
-                                           world.wavelengths_nm().back()},
+  const spectral::Spectrum clear("clear",
+                                 {world.wavelengths_nm().front(), world.wavelengths_nm().back()},
                                  {1.0, 1.0}, "1", "built-in");
   const IncidenceConversionTable table(sensor, world, 2, &clear);
   return render_pixels(

@@ -114,8 +114,7 @@ SensorParams sensor_params_for(const firmware::CameraConfig& camera, const std::
   try {
     params.validate();
   } catch (const Error& error) {
-    throw Error({.file = rig_file, .field = "cameras." + camera.id + ".simulation"},
-                error.what());
+    throw Error({.file = rig_file, .field = "cameras." + camera.id + ".simulation"}, error.what());
   }
   return params;
 }

@@ -29,8 +29,8 @@ MirrorView reference_view(double k1, double k2) {
   spec.rim_radius_m = 0.025;
   spec.camera_distance_m = 0.700;
   spec.camera.focal_length_m = rv::sim::focal_length_to_fit_rim_m(
-      spec.rim_radius_m, spec.focal_parameter_m, spec.camera_distance_m,
-      spec.camera.pixel_pitch_m, spec.camera.width_px, spec.camera.height_px, 0.95);
+      spec.rim_radius_m, spec.focal_parameter_m, spec.camera_distance_m, spec.camera.pixel_pitch_m,
+      spec.camera.width_px, spec.camera.height_px, 0.95);
   spec.occluder_radius_m = 0.040;
   spec.occluder_back_m = 0.15;
   spec.mount_arm = rv::sim::CylinderOccluder{{0.0, 0.0, 0.75}, {0.5, 0.0, 0.75}, 0.01};
@@ -53,7 +53,8 @@ void trace_image(benchmark::State& state, const MirrorView& view, TraceFn&& trac
     }
     if (++column == width) {
       column = 0;
-      if (++row == height) row = 0;
+      if (++row == height)
+        row = 0;
     }
   }
   benchmark::DoNotOptimize(sink);

@@ -51,9 +51,9 @@ Complex aluminium_permittivity(double wavelength_nm) {
   const double plasma2 = kPlasmaEnergyEv * kPlasmaEnergyEv;
   Complex epsilon = 1.0 - kDrudeStrength * plasma2 / (omega * Complex(omega, kDrudeDampingEv));
   for (const LorentzTerm& term : kLorentzTerms) {
-    epsilon += term.strength * plasma2 /
-               Complex(term.resonance_ev * term.resonance_ev - omega * omega,
-                       -omega * term.damping_ev);
+    epsilon +=
+        term.strength * plasma2 /
+        Complex(term.resonance_ev * term.resonance_ev - omega * omega, -omega * term.damping_ev);
   }
   return epsilon;
 }
@@ -85,8 +85,8 @@ double aluminium_reflectance(double wavelength_nm, double incidence_rad) {
   return 0.5 * (std::norm(r_s) + std::norm(r_p));
 }
 
-spectral::Spectrum aluminium_reflectance_spectrum(double incidence_rad, double lo_nm,
-                                                  double hi_nm, double step_nm) {
+spectral::Spectrum aluminium_reflectance_spectrum(double incidence_rad, double lo_nm, double hi_nm,
+                                                  double step_nm) {
   check_wavelength(lo_nm);
   check_wavelength(hi_nm);
   const std::vector<double> grid = spectral::uniform_grid_nm(lo_nm, hi_nm, step_nm);

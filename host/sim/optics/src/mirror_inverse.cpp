@@ -27,7 +27,8 @@ class DirectionResidual {
 
   Residual at(double u_px, double v_px) const {
     const TraceResult r = tracer_.trace(u_px, v_px);
-    if (r.status != TraceStatus::sky_or_ground_ray) return {};
+    if (r.status != TraceStatus::sky_or_ground_ray)
+      return {};
     const Vec3& w = r.outgoing.direction;
     const double a = dot(w, e1_);
     const double b = dot(w, e2_);
@@ -51,8 +52,8 @@ std::optional<Pixel> find_pixel_for_direction(const MirrorView& view, Vec3 direc
     throw Error(ErrorContext{.field = "direction", .expected = "a finite non-zero vector"},
                 "cannot search for the image of a direction");
   }
-  if (options.coarse_grid < 2 || options.max_iterations < 1 ||
-      !(options.tolerance_rad > 0.0) || !(options.accept_rad >= options.tolerance_rad)) {
+  if (options.coarse_grid < 2 || options.max_iterations < 1 || !(options.tolerance_rad > 0.0) ||
+      !(options.accept_rad >= options.tolerance_rad)) {
     throw Error(ErrorContext{.field = "DirectionSearchOptions",
                              .expected = "coarse_grid >= 2, max_iterations >= 1, "
                                          "0 < tolerance_rad <= accept_rad"},
@@ -78,7 +79,8 @@ std::optional<Pixel> find_pixel_for_direction(const MirrorView& view, Vec3 direc
       }
     }
   }
-  if (!best_residual.valid) return std::nullopt;
+  if (!best_residual.valid)
+    return std::nullopt;
 
   // Newton on (a, b) = 0 with a central-difference Jacobian and step halving.
   Pixel x = best;
@@ -90,13 +92,15 @@ std::optional<Pixel> find_pixel_for_direction(const MirrorView& view, Vec3 direc
     const Residual um = residual.at(x.u_px - h, x.v_px);
     const Residual vp = residual.at(x.u_px, x.v_px + h);
     const Residual vm = residual.at(x.u_px, x.v_px - h);
-    if (!(up.valid && um.valid && vp.valid && vm.valid)) break;  // at an edge of the image
+    if (!(up.valid && um.valid && vp.valid && vm.valid))
+      break;  // at an edge of the image
     const double j11 = (up.a - um.a) / (2.0 * h);
     const double j12 = (vp.a - vm.a) / (2.0 * h);
     const double j21 = (up.b - um.b) / (2.0 * h);
     const double j22 = (vp.b - vm.b) / (2.0 * h);
     const double det = j11 * j22 - j12 * j21;
-    if (!(std::abs(det) > 0.0) || !std::isfinite(det)) break;
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+      break;
     const double du = -(j22 * fx.a - j12 * fx.b) / det;
     const double dv = -(-j21 * fx.a + j11 * fx.b) / det;
     double step = 1.0;
@@ -111,10 +115,13 @@ std::optional<Pixel> find_pixel_for_direction(const MirrorView& view, Vec3 direc
         break;
       }
     }
-    if (!improved) break;
+    if (!improved)
+      break;
   }
-  if (!(fx.angle <= options.accept_rad)) return std::nullopt;
-  if (!inside_sensor(view.camera, x)) return std::nullopt;
+  if (!(fx.angle <= options.accept_rad))
+    return std::nullopt;
+  if (!inside_sensor(view.camera, x))
+    return std::nullopt;
   return x;
 }
 

@@ -13,18 +13,19 @@ namespace {
 
 constexpr double kUnbounded = std::numeric_limits<double>::max();
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 [[noreturn]] void bad_field(const std::string& field, const char* expected, double got,
                             const char* what) {
-  throw Error(ErrorContext{.field = field, .expected = expected, .got = std::to_string(got)},
-              what);
+  throw Error(ErrorContext{.field = field, .expected = expected, .got = std::to_string(got)}, what);
 }
 
 // The camera centre in the mirror frame, and c = x² + y² − 2 p z (> 0 on the convex side).
 Vec3 camera_in_mirror_frame(const MirrorView& view) {
-  return mirror_to_rig(view.mirror).apply_inverse(view.camera.position_m -
-                                                  view.mirror.apex_position_m);
+  return mirror_to_rig(view.mirror)
+      .apply_inverse(view.camera.position_m - view.mirror.apex_position_m);
 }
 double convex_side_measure(double focal_parameter_m, const Vec3& point_m) {
   return point_m.x * point_m.x + point_m.y * point_m.y - 2.0 * focal_parameter_m * point_m.z;
@@ -54,11 +55,16 @@ const PerspectiveCamera& validated(const PerspectiveCamera& camera) {
 
 const char* to_string(TraceStatus status) {
   switch (status) {
-    case TraceStatus::sky_or_ground_ray: return "sky_or_ground_ray";
-    case TraceStatus::outside_rim: return "outside_rim";
-    case TraceStatus::occluded_by_camera: return "occluded_by_camera";
-    case TraceStatus::occluded_by_mount: return "occluded_by_mount";
-    case TraceStatus::missed_mirror: return "missed_mirror";
+    case TraceStatus::sky_or_ground_ray:
+      return "sky_or_ground_ray";
+    case TraceStatus::outside_rim:
+      return "outside_rim";
+    case TraceStatus::occluded_by_camera:
+      return "occluded_by_camera";
+    case TraceStatus::occluded_by_mount:
+      return "occluded_by_mount";
+    case TraceStatus::missed_mirror:
+      return "missed_mirror";
   }
   return "unknown";
 }
@@ -67,7 +73,8 @@ void validate(const MirrorView& view) {
   validate(view.camera);
   validate(view.mirror);
   validate_occluder_sizes(view);
-  if (view.mount_arm) validate(*view.mount_arm, "mount_arm");
+  if (view.mount_arm)
+    validate(*view.mount_arm, "mount_arm");
   const Vec3 camera_m = camera_in_mirror_frame(view);
   const double c = convex_side_measure(view.mirror.focal_parameter_m, camera_m);
   if (!(std::isfinite(c) && c > 0.0)) {
@@ -89,10 +96,10 @@ MirrorTracer::MirrorTracer(const MirrorView& view)
       principal_u_px_(principal_point(view.camera).u_px),
       principal_v_px_(principal_point(view.camera).v_px),
       normalised_per_px_(view.camera.pixel_pitch_m / view.camera.focal_length_m),
-      undistorter_(view.camera.k1 != 0.0 || view.camera.k2 != 0.0
-                       ? std::optional<RadialUndistorter>(std::in_place, view.camera.k1,
-                                                          view.camera.k2)
-                       : std::nullopt) {
+      undistorter_(
+          view.camera.k1 != 0.0 || view.camera.k2 != 0.0
+              ? std::optional<RadialUndistorter>(std::in_place, view.camera.k1, view.camera.k2)
+              : std::nullopt) {
   // The geometry checks of validate(view) (the camera's ran first, above); the reflectance
   // is not needed to trace.
   if (!(std::isfinite(view.mirror.focal_parameter_m) && view.mirror.focal_parameter_m > 0.0)) {
@@ -137,8 +144,7 @@ TraceResult MirrorTracer::trace(double u_px, double v_px) const {
   // unit vector), so that its square root runs beside them rather than before them.
   const NormalizedPoint distorted{(u_px - principal_u_px_) * normalised_per_px_,
                                   (v_px - principal_v_px_) * normalised_per_px_};
-  const NormalizedPoint undistorted =
-      undistorter_ ? (*undistorter_)(distorted) : distorted;
+  const NormalizedPoint undistorted = undistorter_ ? (*undistorter_)(distorted) : distorted;
   const Vec3 direction_camera{undistorted.x, undistorted.y, 1.0};
   const double inverse_length = 1.0 / norm(direction_camera);
 
@@ -149,9 +155,8 @@ TraceResult MirrorTracer::trace(double u_px, double v_px) const {
   const Vec3 d = camera_to_mirror_.apply(direction_camera);
   const std::optional<ParaboloidHit> hit =
       intersect_paraboloid(focal_parameter_m_, camera_in_mirror_m_, d);
-  const double hit_radius2 = hit ? hit->point_m.x * hit->point_m.x +
-                                       hit->point_m.y * hit->point_m.y
-                                 : 0.0;
+  const double hit_radius2 =
+      hit ? hit->point_m.x * hit->point_m.x + hit->point_m.y * hit->point_m.y : 0.0;
   const bool on_mirror = hit && hit_radius2 <= rim_radius2_m2_;
 
   // The arm seen directly, between the camera and the mirror (or anywhere, past the rim).
@@ -230,7 +235,8 @@ MirrorView make_mirror_view(const MirrorAssemblySpec& spec) {
   const Rotation nominal = nominal_mirror_to_rig(spec.facing_up);
   MirrorView view;
   view.camera = spec.camera;
-  view.camera.position_m = spec.apex_position_m + nominal.apply({0.0, 0.0, -spec.camera_distance_m});
+  view.camera.position_m =
+      spec.apex_position_m + nominal.apply({0.0, 0.0, -spec.camera_distance_m});
   view.camera.orientation = nominal;
   view.mirror.focal_parameter_m = spec.focal_parameter_m;
   view.mirror.rim_radius_m = spec.rim_radius_m;
@@ -251,10 +257,9 @@ MirrorView make_mirror_view(const MirrorAssemblySpec& spec) {
 
 double focal_length_to_fit_rim_m(double rim_radius_m, double focal_parameter_m,
                                  double camera_distance_m, double pixel_pitch_m,
-                                 std::size_t width_px, std::size_t height_px,
-                                 double rim_fraction) {
-  for (const double value : {rim_radius_m, focal_parameter_m, camera_distance_m, pixel_pitch_m,
-                             rim_fraction}) {
+                                 std::size_t width_px, std::size_t height_px, double rim_fraction) {
+  for (const double value :
+       {rim_radius_m, focal_parameter_m, camera_distance_m, pixel_pitch_m, rim_fraction}) {
     if (!(std::isfinite(value) && value > 0.0)) {
       bad_field("focal_length_to_fit_rim_m", "finite values > 0", value, "invalid argument");
     }

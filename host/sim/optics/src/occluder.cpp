@@ -9,7 +9,9 @@
 namespace rv::sim {
 namespace {
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace
 
@@ -43,8 +45,7 @@ PreparedCylinder::PreparedCylinder(const CylinderOccluder& cylinder) {
   bounding_radius2_m2_ = radius2_m2_ + 0.25 * length_m_ * length_m_;
 }
 
-std::optional<double> PreparedCylinder::entry_distance(const Vec3& origin_m,
-                                                       const Vec3& direction,
+std::optional<double> PreparedCylinder::entry_distance(const Vec3& origin_m, const Vec3& direction,
                                                        double max_distance) const {
   // Quick rejection by the bounding sphere (centre at mid-axis, radius √(R² + (L/2)²)): a
   // line whose distance from the centre, |(c − o) × d| / |d|, exceeds it misses the
@@ -53,7 +54,8 @@ std::optional<double> PreparedCylinder::entry_distance(const Vec3& origin_m,
   const Vec3 to_centre = centre_m_ - origin_m;
   const double d2 = dot(direction, direction);
   const Vec3 moment = cross(to_centre, direction);
-  if (dot(moment, moment) > bounding_radius2_m2_ * d2) return std::nullopt;
+  if (dot(moment, moment) > bounding_radius2_m2_ * d2)
+    return std::nullopt;
   if (dot(to_centre, direction) < 0.0 && dot(to_centre, to_centre) > bounding_radius2_m2_) {
     return std::nullopt;
   }
@@ -66,14 +68,17 @@ std::optional<double> PreparedCylinder::entry_distance(const Vec3& origin_m,
 
   // Slab between the caps.
   if (direction_axial == 0.0) {
-    if (offset_axial < 0.0 || offset_axial > length_m_) return std::nullopt;
+    if (offset_axial < 0.0 || offset_axial > length_m_)
+      return std::nullopt;
   } else {
     double t0 = -offset_axial / direction_axial;
     double t1 = (length_m_ - offset_axial) / direction_axial;
-    if (t0 > t1) std::swap(t0, t1);
+    if (t0 > t1)
+      std::swap(t0, t1);
     lo = std::max(lo, t0);
     hi = std::min(hi, t1);
-    if (lo > hi) return std::nullopt;
+    if (lo > hi)
+      return std::nullopt;
   }
 
   // Infinite cylinder: |p + t q|² ≤ R² with p, q the parts perpendicular to the axis.
@@ -83,20 +88,24 @@ std::optional<double> PreparedCylinder::entry_distance(const Vec3& origin_m,
   const double b = dot(p, q);
   const double c = dot(p, p) - radius2_m2_;
   if (a == 0.0) {
-    if (c > 0.0) return std::nullopt;  // parallel to the axis, outside the radius
+    if (c > 0.0)
+      return std::nullopt;  // parallel to the axis, outside the radius
   } else {
     const double discriminant = b * b - a * c;
-    if (discriminant < 0.0) return std::nullopt;
+    if (discriminant < 0.0)
+      return std::nullopt;
     // Cancellation-free roots (Numerical Recipes 3rd ed. §5.6): q' = −(b + sign(b)√D),
     // t = q'/a and c/q'.
     const double q_root = -(b + std::copysign(std::sqrt(discriminant), b));
     double t0 = q_root / a;
     double t1 = q_root != 0.0 ? c / q_root : t0;
-    if (t0 > t1) std::swap(t0, t1);
+    if (t0 > t1)
+      std::swap(t0, t1);
     lo = std::max(lo, t0);
     hi = std::min(hi, t1);
   }
-  if (lo > hi) return std::nullopt;
+  if (lo > hi)
+    return std::nullopt;
   return lo;
 }
 

@@ -8,10 +8,9 @@ namespace rv::sim {
 namespace {
 
 [[noreturn]] void bad_field(const char* field, const char* expected, const std::string& got) {
-  throw Error(ErrorContext{.field = std::string("mirror.") + field,
-                           .expected = expected,
-                           .got = got},
-              "invalid parabolic mirror");
+  throw Error(
+      ErrorContext{.field = std::string("mirror.") + field, .expected = expected, .got = got},
+      "invalid parabolic mirror");
 }
 
 }  // namespace
@@ -35,7 +34,8 @@ void validate(const ParabolicMirror& mirror) {
 }
 
 Rotation nominal_mirror_to_rig(bool facing_up) {
-  if (!facing_up) return Rotation{};
+  if (!facing_up)
+    return Rotation{};
   return Rotation::from_columns({1.0, 0.0, 0.0}, {0.0, -1.0, 0.0}, {0.0, 0.0, -1.0},
                                 "nominal sky-mirror frame");
 }

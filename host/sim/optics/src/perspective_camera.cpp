@@ -9,7 +9,9 @@
 namespace rv::sim {
 namespace {
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 [[noreturn]] void bad_field(const char* field, const char* expected, double got) {
   throw Error(ErrorContext{.field = std::string("camera.") + field,
@@ -27,16 +29,20 @@ void validate(const PerspectiveCamera& camera) {
   if (!(std::isfinite(camera.pixel_pitch_m) && camera.pixel_pitch_m > 0.0)) {
     bad_field("pixel_pitch_m", "a finite value > 0", camera.pixel_pitch_m);
   }
-  if (camera.width_px == 0) bad_field("width_px", "at least 1", 0.0);
-  if (camera.height_px == 0) bad_field("height_px", "at least 1", 0.0);
+  if (camera.width_px == 0)
+    bad_field("width_px", "at least 1", 0.0);
+  if (camera.height_px == 0)
+    bad_field("height_px", "at least 1", 0.0);
   if (!std::isfinite(camera.principal_point_offset_x_px)) {
     bad_field("principal_point_offset_x_px", "a finite value", camera.principal_point_offset_x_px);
   }
   if (!std::isfinite(camera.principal_point_offset_y_px)) {
     bad_field("principal_point_offset_y_px", "a finite value", camera.principal_point_offset_y_px);
   }
-  if (!std::isfinite(camera.k1)) bad_field("k1", "a finite value", camera.k1);
-  if (!std::isfinite(camera.k2)) bad_field("k2", "a finite value", camera.k2);
+  if (!std::isfinite(camera.k1))
+    bad_field("k1", "a finite value", camera.k1);
+  if (!std::isfinite(camera.k2))
+    bad_field("k2", "a finite value", camera.k2);
   if (!finite(camera.position_m)) {
     throw Error(ErrorContext{.field = "camera.position_m", .expected = "finite coordinates"},
                 "invalid perspective camera");
@@ -56,7 +62,8 @@ Vec3 camera_frame_direction(const PerspectiveCamera& camera, double u_px, double
   const Pixel centre = principal_point(camera);
   const double scale = camera.pixel_pitch_m / camera.focal_length_m;
   const NormalizedPoint distorted{(u_px - centre.u_px) * scale, (v_px - centre.v_px) * scale};
-  if (camera.k1 == 0.0 && camera.k2 == 0.0) return {distorted.x, distorted.y, 1.0};
+  if (camera.k1 == 0.0 && camera.k2 == 0.0)
+    return {distorted.x, distorted.y, 1.0};
   const NormalizedPoint p = undistort_normalized(camera.k1, camera.k2, distorted);
   return {p.x, p.y, 1.0};
 }
@@ -78,16 +85,19 @@ std::optional<Pixel> project(const PerspectiveCamera& camera, Vec3 point_rig_m) 
                 "projection of a non-finite point");
   }
   const Vec3 p = camera.orientation.apply_inverse(point_rig_m - camera.position_m);
-  if (!(p.z > 0.0)) return std::nullopt;
+  if (!(p.z > 0.0))
+    return std::nullopt;
   const NormalizedPoint undistorted{p.x / p.z, p.y / p.z};
   if (const std::optional<double> fold = distortion_fold_radius(camera.k1, camera.k2)) {
-    if (std::hypot(undistorted.x, undistorted.y) >= *fold) return std::nullopt;
+    if (std::hypot(undistorted.x, undistorted.y) >= *fold)
+      return std::nullopt;
   }
   const NormalizedPoint d = distort_normalized(camera.k1, camera.k2, undistorted);
   const Pixel centre = principal_point(camera);
   const double f_px = focal_length_px(camera);
   const Pixel result{centre.u_px + f_px * d.x, centre.v_px + f_px * d.y};
-  if (!std::isfinite(result.u_px) || !std::isfinite(result.v_px)) return std::nullopt;
+  if (!std::isfinite(result.u_px) || !std::isfinite(result.v_px))
+    return std::nullopt;
   return result;
 }
 

@@ -44,20 +44,22 @@ Pixel StratifiedPixelSampler::sample(std::size_t column, std::size_t row,
   const double row_px = static_cast<double>(row);
   double u = column_px + su / n;
   double v = row_px + sv / n;
-  if (u >= column_px + 1.0) u = std::nextafter(column_px + 1.0, column_px);
-  if (v >= row_px + 1.0) v = std::nextafter(row_px + 1.0, row_px);
+  if (u >= column_px + 1.0)
+    u = std::nextafter(column_px + 1.0, column_px);
+  if (v >= row_px + 1.0)
+    v = std::nextafter(row_px + 1.0, row_px);
   return {u, v};
 }
 
-void StratifiedPixelSampler::fill(std::size_t column, std::size_t row,
-                                  std::span<Pixel> out) const {
+void StratifiedPixelSampler::fill(std::size_t column, std::size_t row, std::span<Pixel> out) const {
   if (out.size() != n_ * n_) {
     throw Error(ErrorContext{.field = "out",
                              .expected = std::to_string(n_ * n_) + " samples",
                              .got = std::to_string(out.size())},
                 "supersampling buffer has the wrong size");
   }
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = sample(column, row, k);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = sample(column, row, k);
 }
 
 }  // namespace rv::sim

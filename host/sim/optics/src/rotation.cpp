@@ -8,7 +8,9 @@
 namespace rv::sim {
 namespace {
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace
 
@@ -27,9 +29,9 @@ Rotation Rotation::from_axis_angle(const Vec3& axis, double angle_rad) {
   const double c1 = 1.0 - std::cos(angle_rad);
   // R = I + s K + (1 − cos) K², written out (Murray, Li & Sastry 1994, eq. 2.14).
   Rotation r;
-  r.m_ = {1.0 + c1 * (k.x * k.x - 1.0), -s * k.z + c1 * k.x * k.y, s * k.y + c1 * k.x * k.z,
-          s * k.z + c1 * k.x * k.y, 1.0 + c1 * (k.y * k.y - 1.0), -s * k.x + c1 * k.y * k.z,
-          -s * k.y + c1 * k.x * k.z, s * k.x + c1 * k.y * k.z, 1.0 + c1 * (k.z * k.z - 1.0)};
+  r.m_ = {1.0 + c1 * (k.x * k.x - 1.0), -s * k.z + c1 * k.x * k.y,    s * k.y + c1 * k.x * k.z,
+          s * k.z + c1 * k.x * k.y,     1.0 + c1 * (k.y * k.y - 1.0), -s * k.x + c1 * k.y * k.z,
+          -s * k.y + c1 * k.x * k.z,    s * k.x + c1 * k.y * k.z,     1.0 + c1 * (k.z * k.z - 1.0)};
   return r;
 }
 

@@ -6,7 +6,8 @@ namespace rv::sim {
 
 std::string to_string(CfaLayout layout) {
   std::string name(raw::cfa_pattern_name(layout));
-  for (char& c : name) c = static_cast<char>(c - 'A' + 'a');  // "rggb", as the truth records
+  for (char& c : name)
+    c = static_cast<char>(c - 'A' + 'a');  // "rggb", as the truth records
   return name;
 }
 
@@ -14,7 +15,8 @@ CfaLayout parse_cfa_layout(std::string_view text, std::string_view field) {
   try {
     return raw::parse_cfa_pattern(text);  // accepts either case
   } catch (const Error& error) {
-    throw Error({.field = std::string(field), .expected = "one of RGGB, BGGR, GRBG, GBRG",
+    throw Error({.field = std::string(field),
+                 .expected = "one of RGGB, BGGR, GRBG, GBRG",
                  .got = "'" + std::string(text) + "'"},
                 "unknown CFA layout");
   }

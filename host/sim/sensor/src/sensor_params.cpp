@@ -58,9 +58,11 @@ double white_level_dn(const SensorParams& params) {
   // calibrations, treat DN ≥ white as saturated; cameras record such a level, e.g. DNG
   // WhiteLevel below 2^bits − 1).
   const double adc_top = std::ldexp(1.0, params.adc_bits) - 1.0;
-  if (!(params.gain_e_per_dn > 0.0) || !std::isfinite(params.full_well_e)) return adc_top;
+  if (!(params.gain_e_per_dn > 0.0) || !std::isfinite(params.full_well_e))
+    return adc_top;
   const double full_well_dn =
-      std::floor(params.black_level_dn + (params.full_well_e - 3.0 * params.read_noise_e) / params.gain_e_per_dn);
+      std::floor(params.black_level_dn +
+                 (params.full_well_e - 3.0 * params.read_noise_e) / params.gain_e_per_dn);
   return std::min(adc_top, full_well_dn);
 }
 

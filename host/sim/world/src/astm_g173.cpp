@@ -17,7 +17,8 @@ std::vector<std::string> split_cells(std::string_view line) {
   while (true) {
     const auto comma = line.find(',', start);
     cells.emplace_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) break;
+    if (comma == std::string_view::npos)
+      break;
     start = comma + 1;
   }
   return cells;
@@ -41,9 +42,11 @@ SolarReferenceSpectra read_astm_g173_csv(const std::filesystem::path& path) {
   bool header_seen = false;
   while (std::getline(in, line)) {
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
     const auto body = trim(line);
-    if (body.empty()) continue;
+    if (body.empty())
+      continue;
     if (!title_seen) {
       if (body.rfind("ASTM G173", 0) != 0) {
         throw Error({.file = file,
@@ -58,7 +61,8 @@ SolarReferenceSpectra read_astm_g173_csv(const std::filesystem::path& path) {
     const auto cells = split_cells(body);
     if (!header_seen) {
       std::string joined;
-      for (std::size_t c = 0; c < cells.size(); ++c) joined += (c ? "," : "") + cells[c];
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        joined += (c ? "," : "") + cells[c];
       if (joined != kHeader) {
         throw Error({.file = file,
                      .line = line_number,

@@ -19,7 +19,8 @@ constexpr double kKoschmiederContrast = 3.912;  // −ln(0.02)
 
 const spectral::Spectrum& ground_material(const std::string& name) {
   for (const auto& material : builtin_ground_materials()) {
-    if (material.name() == name) return material;
+    if (material.name() == name)
+      return material;
   }
   throw Error("the built-in ground materials have no '" + name + "'");
 }
@@ -33,11 +34,18 @@ const spectral::Spectrum& ground_material(const std::string& name) {
 // quarter-sphere), so the texture's ±3 % leaves the two boards' irradiances equal to ~0.1 %.
 VerticalTarget feature_board(const std::string& name, double east_m, double north_m,
                              double column_width_m, double height_m) {
-  return {.name = name, .east_m = east_m, .north_m = north_m, .bottom_above_ground_m = 0.0,
-          .width_m = 3.0 * column_width_m, .height_m = height_m, .columns = 3, .rows = 1,
+  return {.name = name,
+          .east_m = east_m,
+          .north_m = north_m,
+          .bottom_above_ground_m = 0.0,
+          .width_m = 3.0 * column_width_m,
+          .height_m = height_m,
+          .columns = 3,
+          .rows = 1,
           .reflectances = {ground_material("grass"), ground_material("dry_soil"),
                            ground_material("gravel")},
-          .pad_radius_m = 25.0, .pad_material = "grass"};
+          .pad_radius_m = 25.0,
+          .pad_material = "grass"};
 }
 
 void check(const VerticalTarget& t, std::size_t index) {
@@ -71,13 +79,18 @@ AtRangeConfig default_at_range_layout() {
   // neither.
   constexpr double kBearing = -0.0104;  // east / north
   AtRangeConfig config;
-  config.targets.push_back(
-      feature_board("feature-board-near", kBearing * 123.5, 123.5, 0.5, 1.0));
-  config.targets.push_back(
-      feature_board("feature-board-far", kBearing * 1195.0, 1195.0, 2.0, 1.5));
-  VerticalTarget chart{.name = "colorchecker", .east_m = 0.6, .north_m = 60.0,
-                       .bottom_above_ground_m = 1.0, .width_m = 0.28, .height_m = 0.20,
-                       .columns = 6, .rows = 4, .reflectances = {}, .pad_radius_m = 0.0,
+  config.targets.push_back(feature_board("feature-board-near", kBearing * 123.5, 123.5, 0.5, 1.0));
+  config.targets.push_back(feature_board("feature-board-far", kBearing * 1195.0, 1195.0, 2.0, 1.5));
+  VerticalTarget chart{.name = "colorchecker",
+                       .east_m = 0.6,
+                       .north_m = 60.0,
+                       .bottom_above_ground_m = 1.0,
+                       .width_m = 0.28,
+                       .height_m = 0.20,
+                       .columns = 6,
+                       .rows = 4,
+                       .reflectances = {},
+                       .pad_radius_m = 0.0,
                        .pad_material = {}};
   chart.reflectances = spectral::load_spectra("colorchecker-ohta");
   config.targets.push_back(std::move(chart));
@@ -109,7 +122,8 @@ AtRangeScene::AtRangeScene(const World& world, AtRangeConfig config)
       const auto& names = world_.component_names();
       const auto found = std::find(names.begin(), names.end(), "ground_" + t.pad_material);
       // A world with a uniform ground has no texture to replace: the pad changes nothing.
-      if (found != names.end()) p.pad_component = static_cast<std::size_t>(found - names.begin());
+      if (found != names.end())
+        p.pad_component = static_cast<std::size_t>(found - names.begin());
     }
     prepared_.push_back(p);
   }
@@ -148,16 +162,17 @@ spectral::Spectrum AtRangeScene::compute_face_irradiance(const PreparedTarget& t
     const double mu = rule.nodes[q];
     const double sin_theta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
     for (std::size_t a = 0; a < azimuths; ++a) {
-      const double phi = 2.0 * std::numbers::pi * (static_cast<double>(a) + 0.5) /
-                         static_cast<double>(azimuths);
-      const Vec3 d = mu * target.normal +
-                     sin_theta * (std::cos(phi) * target.tangent + std::sin(phi) * up);
+      const double phi =
+          2.0 * std::numbers::pi * (static_cast<double>(a) + 0.5) / static_cast<double>(azimuths);
+      const Vec3 d =
+          mu * target.normal + sin_theta * (std::cos(phi) * target.tangent + std::sin(phi) * up);
       world_weights(centre, d, std::span<float>(w.data(), n));
       // dω = dμ dφ; ∫ μ dω with weights summing to 1 on μ ∈ (0, 1) and 2π in azimuth.
-      const double factor = mu * rule.weights[q] * 2.0 * std::numbers::pi /
-                            static_cast<double>(azimuths);
+      const double factor =
+          mu * rule.weights[q] * 2.0 * std::numbers::pi / static_cast<double>(azimuths);
       for (std::size_t i = 0; i < n; ++i) {
-        if (world_.component_names()[i].rfind("sun_mu", 0) == 0) continue;
+        if (world_.component_names()[i].rfind("sun_mu", 0) == 0)
+          continue;
         accumulated[i] += factor * static_cast<double>(w[i]);
       }
     }
@@ -181,8 +196,7 @@ void AtRangeScene::horizon_weights(const Vec3& origin_m, const Vec3& unit_direct
   // The sky just above the horizon in the ray's azimuth: the radiance the haze scatters
   // towards the rig along a horizontal path (Koschmieder's L_h).
   const Vec3& d = unit_direction;
-  const Vec3 horizontal =
-      normalized(Vec3{d.x, d.y, 1e-4 * std::max(1e-9, std::hypot(d.x, d.y))});
+  const Vec3 horizontal = normalized(Vec3{d.x, d.y, 1e-4 * std::max(1e-9, std::hypot(d.x, d.y))});
   world_.weights(origin_m, horizontal, out);
 }
 
@@ -195,7 +209,8 @@ spectral::Spectrum AtRangeScene::horizon_radiance(const Vec3& origin_m,
   std::vector<double> values(grid.size(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& phi = world_.component_spectra()[i].values();
-    for (std::size_t k = 0; k < grid.size(); ++k) values[k] += static_cast<double>(w[i]) * phi[k];
+    for (std::size_t k = 0; k < grid.size(); ++k)
+      values[k] += static_cast<double>(w[i]) * phi[k];
   }
   return spectral::Spectrum("horizon_radiance", grid, std::move(values), "W m-2 sr-1 nm-1",
                             "at-range scene");
@@ -244,13 +259,16 @@ void AtRangeScene::weights(const Vec3& origin_m, const Vec3& view_direction,
     const auto& p = prepared_[i];
     const auto& t = config_.targets[i];
     const double facing = dot(d, p.normal);
-    if (facing >= 0.0) continue;  // seen from behind or edge-on
+    if (facing >= 0.0)
+      continue;  // seen from behind or edge-on
     const double s = dot(p.bottom_centre_m - origin_m, p.normal) / facing;
-    if (!(s > 0.0) || s >= nearest) continue;
+    if (!(s > 0.0) || s >= nearest)
+      continue;
     const Vec3 local = origin_m + s * d - p.bottom_centre_m;
     const double across = dot(local, p.tangent) + 0.5 * t.width_m;
     const double up = local.z;
-    if (across < 0.0 || across >= t.width_m || up < 0.0 || up >= t.height_m) continue;
+    if (across < 0.0 || across >= t.width_m || up < 0.0 || up >= t.height_m)
+      continue;
     const auto column = static_cast<std::size_t>(across / t.width_m * t.columns);
     const auto row = static_cast<std::size_t>((t.height_m - up) / t.height_m * t.rows);
     nearest = s;
@@ -259,9 +277,8 @@ void AtRangeScene::weights(const Vec3& origin_m, const Vec3& view_direction,
                         static_cast<std::size_t>(t.columns) +
                     std::min<std::size_t>(column, static_cast<std::size_t>(t.columns - 1));
   }
-  const double ground_distance =
-      d.z < 0.0 ? (origin_m.z + world_.config().rig_height_m) / -d.z
-                : std::numeric_limits<double>::infinity();
+  const double ground_distance = d.z < 0.0 ? (origin_m.z + world_.config().rig_height_m) / -d.z
+                                           : std::numeric_limits<double>::infinity();
   if (!std::isfinite(nearest) && !std::isfinite(ground_distance)) {
     world_.weights(origin_m, d, out.first(n));  // sky: already seen through the atmosphere
     return;
@@ -277,7 +294,8 @@ void AtRangeScene::weights(const Vec3& origin_m, const Vec3& view_direction,
     world_weights(origin_m, d, out.first(n));
   }
   const double tau = transmittance(distance);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(tau * static_cast<double>(out[i]));
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = static_cast<float>(tau * static_cast<double>(out[i]));
   for (std::size_t i = 0; i < n; ++i) {
     out[i] += static_cast<float>((1.0 - tau) * static_cast<double>(horizon[i]));
   }
@@ -301,26 +319,27 @@ nlohmann::json AtRangeScene::truth_json() const {
       patches.push_back({{"name", t.reflectances[k].name()},
                          {"radiance_w_m2_sr_nm", spectra_[p.first_component + k].values()}});
     }
-    targets.push_back({{"name", t.name},
-                       {"bottom_centre_enu_m", {p.bottom_centre_m.x, p.bottom_centre_m.y,
-                                                p.bottom_centre_m.z}},
-                       {"width_m", t.width_m},
-                       {"height_m", t.height_m},
-                       {"columns", t.columns},
-                       {"rows", t.rows},
-                       {"range_m", range},
-                       {"transmittance", transmittance(range)},
-                       {"face_centre_enu_m", {centre.x, centre.y, centre.z}},
-                       {"slant_range_m", slant_range},
-                       {"transmittance_at_slant_range", transmittance(slant_range)},
-                       {"horizon_radiance_w_m2_sr_nm", horizon.values()},
-                       {"face_irradiance_w_m2_nm", irradiance_[i].values()},
-                       {"patches", patches}});
+    targets.push_back(
+        {{"name", t.name},
+         {"bottom_centre_enu_m", {p.bottom_centre_m.x, p.bottom_centre_m.y, p.bottom_centre_m.z}},
+         {"width_m", t.width_m},
+         {"height_m", t.height_m},
+         {"columns", t.columns},
+         {"rows", t.rows},
+         {"range_m", range},
+         {"transmittance", transmittance(range)},
+         {"face_centre_enu_m", {centre.x, centre.y, centre.z}},
+         {"slant_range_m", slant_range},
+         {"transmittance_at_slant_range", transmittance(slant_range)},
+         {"horizon_radiance_w_m2_sr_nm", horizon.values()},
+         {"face_irradiance_w_m2_nm", irradiance_[i].values()},
+         {"patches", patches}});
   }
   return {{"schema", "rv.sim.at-range/1"},
-          {"atmosphere", {{"model", "Koschmieder, spectrally flat extinction"},
-                          {"visibility_m", config_.visibility_m},
-                          {"extinction_per_m", kKoschmiederContrast / config_.visibility_m}}},
+          {"atmosphere",
+           {{"model", "Koschmieder, spectrally flat extinction"},
+            {"visibility_m", config_.visibility_m},
+            {"extinction_per_m", kKoschmiederContrast / config_.visibility_m}}},
           {"wavelength_nm", world_.wavelengths_nm()},
           {"targets", targets}};
 }

@@ -70,9 +70,12 @@ double aerosol_optical_depth(double wavelength_nm, double beta, double alpha) {
 double ozone_cross_section_m2(double wavelength_nm) {
   require_wavelength(wavelength_nm, "ozone cross-section undefined");
   const double last_centre_nm =
-      kOzoneFirstBinCentreNm + kOzoneBinWidthNm * static_cast<double>(kOzoneCrossSectionM2.size() - 1);
-  if (wavelength_nm <= kOzoneFirstBinCentreNm) return kOzoneCrossSectionM2.front();
-  if (wavelength_nm >= kOzoneTaperEndNm) return 0.0;
+      kOzoneFirstBinCentreNm +
+      kOzoneBinWidthNm * static_cast<double>(kOzoneCrossSectionM2.size() - 1);
+  if (wavelength_nm <= kOzoneFirstBinCentreNm)
+    return kOzoneCrossSectionM2.front();
+  if (wavelength_nm >= kOzoneTaperEndNm)
+    return 0.0;
   if (wavelength_nm >= last_centre_nm) {
     return kOzoneCrossSectionM2.back() * (kOzoneTaperEndNm - wavelength_nm) /
            (kOzoneTaperEndNm - last_centre_nm);
@@ -89,10 +92,10 @@ double ozone_optical_depth(double wavelength_nm, double ozone_column_du) {
 
 double direct_transmittance(double wavelength_nm, double air_mass,
                             const AtmosphereParameters& atmosphere) {
-  const double tau = rayleigh_optical_depth(wavelength_nm, atmosphere.pressure_hpa) +
-                     aerosol_optical_depth(wavelength_nm, atmosphere.angstrom_beta,
-                                           atmosphere.angstrom_alpha) +
-                     ozone_optical_depth(wavelength_nm, atmosphere.ozone_column_du);
+  const double tau =
+      rayleigh_optical_depth(wavelength_nm, atmosphere.pressure_hpa) +
+      aerosol_optical_depth(wavelength_nm, atmosphere.angstrom_beta, atmosphere.angstrom_alpha) +
+      ozone_optical_depth(wavelength_nm, atmosphere.ozone_column_du);
   const double transmittance = std::exp(-air_mass * tau);
   if (!std::isfinite(transmittance)) {
     throw Error({.field = "air_mass", .got = std::to_string(air_mass)},

@@ -50,7 +50,8 @@ constexpr std::array<StandardType, 15> kTypes{{
 
 const StandardType& standard_type(int type) {
   if (type < 1 || type > 15) {
-    throw Error({.field = "cie_sky_type", .expected = "a CIE standard sky type 1 to 15",
+    throw Error({.field = "cie_sky_type",
+                 .expected = "a CIE standard sky type 1 to 15",
                  .got = std::to_string(type)},
                 "unknown sky type");
   }
@@ -66,10 +67,13 @@ CieSkyParameters cie_standard_sky(int type) {
   return {g.a, g.b, i.c, i.d, i.e};
 }
 
-const char* cie_standard_sky_description(int type) { return standard_type(type).description; }
+const char* cie_standard_sky_description(int type) {
+  return standard_type(type).description;
+}
 
 double cie_gradation(const CieSkyParameters& p, double cos_zenith) {
-  if (!(cos_zenith > 0.0)) return 1.0;  // lim_{Z→π/2} exp(b / cos Z) = 0 for b < 0
+  if (!(cos_zenith > 0.0))
+    return 1.0;  // lim_{Z→π/2} exp(b / cos Z) = 0 for b < 0
   return 1.0 + p.a * std::exp(p.b / cos_zenith);
 }
 
@@ -87,7 +91,8 @@ double cie_relative_luminance(const CieSkyParameters& p, double zenith_rad, doub
                               double sun_zenith_rad) {
   if (!std::isfinite(zenith_rad) || !std::isfinite(chi_rad) || !std::isfinite(sun_zenith_rad) ||
       sun_zenith_rad < 0.0 || sun_zenith_rad > std::numbers::pi / 2) {
-    throw Error({.field = "sun_zenith_rad", .expected = "finite angles, sun zenith in [0, π/2]",
+    throw Error({.field = "sun_zenith_rad",
+                 .expected = "finite angles, sun zenith in [0, π/2]",
                  .got = std::to_string(sun_zenith_rad)},
                 "CIE relative luminance undefined");
   }

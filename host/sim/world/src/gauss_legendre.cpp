@@ -36,7 +36,8 @@ QuadratureRule gauss_legendre_unit_interval(std::size_t n) {
       derivative = count * (x * p - p_previous) / (x * x - 1.0);  // P_n'(x)
       const double step = p / derivative;
       x -= step;
-      if (std::abs(step) < 1e-16) break;
+      if (std::abs(step) < 1e-16)
+        break;
     }
     const double weight = 2.0 / ((1.0 - x * x) * derivative * derivative);
     // Map [−1, 1] to [0, 1]: node (1 ± x)/2, weight w/2; store ascending.

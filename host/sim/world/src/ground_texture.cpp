@@ -22,7 +22,9 @@ double lattice_value(std::uint64_t key, std::int64_t i, std::int64_t j) {
   return rv::unit_interval(splitmix64(key ^ point));  // [0, 1)
 }
 
-double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+double fade(double t) {
+  return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
+}
 
 double smoothstep(double lo, double hi, double x) {
   const double t = std::clamp((x - lo) / (hi - lo), 0.0, 1.0);
@@ -38,7 +40,8 @@ GroundTexture::GroundTexture(std::uint64_t seed, double scale_m) {
     }
   }
   if (!std::isfinite(scale_m) || scale_m <= 0.0) {
-    throw Error({.field = "ground_texture_scale_m", .expected = "a finite length > 0 m",
+    throw Error({.field = "ground_texture_scale_m",
+                 .expected = "a finite length > 0 m",
                  .got = std::to_string(scale_m)},
                 "bad ground texture");
   }
@@ -83,8 +86,8 @@ double GroundTexture::fractal_noise(std::uint64_t field, double x_m, double y_m)
   return fractal_noise_pair(x_m, y_m)[field == 0 ? 0 : 1];
 }
 
-std::array<double, kGroundMaterialCount> GroundTexture::material_weights(double x_m,
-                                                                         double y_m) const noexcept {
+std::array<double, kGroundMaterialCount> GroundTexture::material_weights(
+    double x_m, double y_m) const noexcept {
   const auto noise = fractal_noise_pair(x_m, y_m);
   const double grass = smoothstep(0.40, 0.60, noise[0]);
   const double gravel = smoothstep(0.58, 0.68, noise[1]);

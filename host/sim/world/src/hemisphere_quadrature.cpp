@@ -12,9 +12,9 @@ namespace rv::sim {
 HemisphereQuadrature::HemisphereQuadrature(std::size_t polar_nodes, std::size_t azimuth_nodes)
     : polar_nodes_(polar_nodes), azimuth_nodes_(azimuth_nodes) {
   if (azimuth_nodes == 0 || azimuth_nodes > 100000) {
-    throw Error({.field = "azimuth_nodes", .expected = "1 to 100000",
-                 .got = std::to_string(azimuth_nodes)},
-                "hemisphere quadrature undefined");
+    throw Error(
+        {.field = "azimuth_nodes", .expected = "1 to 100000", .got = std::to_string(azimuth_nodes)},
+        "hemisphere quadrature undefined");
   }
   const QuadratureRule polar = gauss_legendre_unit_interval(polar_nodes);
   const double azimuth_step = 2.0 * std::numbers::pi / static_cast<double>(azimuth_nodes);

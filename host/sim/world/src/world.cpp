@@ -51,13 +51,15 @@ double ies_diffuse_illuminance_lx(int cie_type, double elevation_deg) {
   } else if (cie_type <= 10) {
     a = 0.3, b = 45.0, c = 1.0;
   }
-  if (elevation_deg < 0.0) return 1000.0 * a * std::pow(10.0, 0.4 * elevation_deg);
+  if (elevation_deg < 0.0)
+    return 1000.0 * a * std::pow(10.0, 0.4 * elevation_deg);
   return 1000.0 * (a + b * std::pow(std::sin(elevation_deg / kDegreesPerRadian), c));
 }
 
 void require_finite(const std::vector<double>& values, const char* what) {
   for (const double v : values) {
-    if (!std::isfinite(v)) throw Error(std::string("world: ") + what + " is not finite");
+    if (!std::isfinite(v))
+      throw Error(std::string("world: ") + what + " is not finite");
   }
 }
 
@@ -99,7 +101,8 @@ World::World(const WorldConfig& config)
     // ∫_disk I dΩ = I(1) Σ A_k M_k = E_dn  ⇒  I(1) = E_dn / Σ A_k M_k.
     const auto a = neckel_limb_darkening(lambda);
     double disk_integral_sr = 0.0;
-    for (std::size_t j = 0; j < kLimbDarkeningTerms; ++j) disk_integral_sr += a[j] * moments[j];
+    for (std::size_t j = 0; j < kLimbDarkeningTerms; ++j)
+      disk_integral_sr += a[j] * moments[j];
     sun_centre_radiance_[k] = direct_normal_[k] / disk_integral_sr;
   }
 
@@ -125,8 +128,7 @@ World::World(const WorldConfig& config)
       sky_sun_direction_ = norm(horizontal) > 1e-12 ? normalized(horizontal) : Vec3{0, 1, 0};
     }
     const double sun_zenith_rad = std::acos(std::clamp(sky_sun_direction_.z, -1.0, 1.0));
-    sky_normalisation_ =
-        1.0 / (cie_indicatrix(cie_, sun_zenith_rad) * cie_gradation(cie_, 1.0));
+    sky_normalisation_ = 1.0 / (cie_indicatrix(cie_, sun_zenith_rad) * cie_gradation(cie_, 1.0));
     const auto integrate_parts = [&](const HemisphereQuadrature& q, double& background,
                                      double& circumsolar) {
       background = 0.0;
@@ -142,8 +144,7 @@ World::World(const WorldConfig& config)
     integrate_parts(HemisphereQuadrature(kPolarNodes / 2, kAzimuthNodes / 2), coarse_background,
                     coarse_circumsolar);
     const double total = background_integral_sr_ + circumsolar_integral_sr_;
-    quadrature_relative_change_ =
-        std::abs(coarse_background + coarse_circumsolar - total) / total;
+    quadrature_relative_change_ = std::abs(coarse_background + coarse_circumsolar - total) / total;
 
     // Colours, each normalised to unit luminance: the aureole has the direct sun's colour,
     // the background the direct sun's × (λ / 550 nm)^−exponent (Rayleigh-like). Below the
@@ -174,7 +175,8 @@ World::World(const WorldConfig& config)
     switch (config.sky_scale) {
       case SkyScale::two_stream:
       case SkyScale::ies_daylight:
-        diffuse_illuminance_lx_ = ies_diffuse_illuminance_lx(config.cie_sky_type, sun_elevation_deg_);
+        diffuse_illuminance_lx_ =
+            ies_diffuse_illuminance_lx(config.cie_sky_type, sun_elevation_deg_);
         break;
       case SkyScale::diffuse_illuminance:
         diffuse_illuminance_lx_ = config.diffuse_horizontal_illuminance_lx;
@@ -213,8 +215,9 @@ World::World(const WorldConfig& config)
                                      zenith[1] * luminance(grid_nm_, sky_circumsolar_));
     }
     for (std::size_t k = 0; k < n; ++k) {
-      diffuse_horizontal_[k] = zenith_luminance_cd_m2_ * (background_integral_sr_ * sky_background_[k] +
-                                                          circumsolar_integral_sr_ * sky_circumsolar_[k]);
+      diffuse_horizontal_[k] =
+          zenith_luminance_cd_m2_ * (background_integral_sr_ * sky_background_[k] +
+                                     circumsolar_integral_sr_ * sky_circumsolar_[k]);
     }
   } else {
     const double hemisphere_sr = quadrature.integrate([](const Vec3&) { return 1.0; });  // π
@@ -305,10 +308,12 @@ void World::build_components() {
   if (config_.sky_kind == SkyKind::cie_general) {
     sun_first_ = names_.size();
     std::vector<LimbDarkeningCoefficients> a(n);
-    for (std::size_t k = 0; k < n; ++k) a[k] = neckel_limb_darkening(grid_nm_[k]);
+    for (std::size_t k = 0; k < n; ++k)
+      a[k] = neckel_limb_darkening(grid_nm_[k]);
     for (std::size_t j = 0; j < kLimbDarkeningTerms; ++j) {
       std::vector<double> values(n);
-      for (std::size_t k = 0; k < n; ++k) values[k] = sun_centre_radiance_[k] * a[k][j];
+      for (std::size_t k = 0; k < n; ++k)
+        values[k] = sun_centre_radiance_[k] * a[k][j];
       add("sun_mu" + std::to_string(j), std::move(values));
     }
     sky_index_ = names_.size();
@@ -336,7 +341,8 @@ void World::build_components() {
 
 std::optional<std::size_t> World::component_index(std::string_view name) const {
   for (std::size_t i = 0; i < names_.size(); ++i) {
-    if (names_[i] == name) return i;
+    if (names_[i] == name)
+      return i;
   }
   return std::nullopt;
 }

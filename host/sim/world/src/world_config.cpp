@@ -36,10 +36,9 @@ void require_spectrum(const char* field, const spectral::Spectrum& s, const Worl
   }
   for (const double v : s.values()) {
     if (v < 0.0 || v > max_value) {
-      throw Error({.field = field,
-                   .expected = "values in [0, " + text(max_value) + "]",
-                   .got = text(v)},
-                  "bad world configuration");
+      throw Error(
+          {.field = field, .expected = "values in [0, " + text(max_value) + "]", .got = text(v)},
+          "bad world configuration");
     }
   }
 }
@@ -65,7 +64,8 @@ void validate(const WorldConfig& c) {
                 "bad world configuration");
   }
   if ((c.wavelength_max_nm - c.wavelength_min_nm) / c.wavelength_step_nm > 1e5) {
-    throw Error({.field = "wavelength_step_nm", .expected = "at most 1e5 grid intervals",
+    throw Error({.field = "wavelength_step_nm",
+                 .expected = "at most 1e5 grid intervals",
                  .got = text(c.wavelength_step_nm)},
                 "bad world configuration");
   }
@@ -77,12 +77,12 @@ void validate(const WorldConfig& c) {
                 c.atmosphere.aerosol_single_scattering_albedo, 0.0, 1.0);
   require_range("atmosphere.aerosol_asymmetry", c.atmosphere.aerosol_asymmetry, 0.0, 0.95);
   if (c.cie_sky_type < 1 || c.cie_sky_type > 15) {
-    throw Error({.field = "cie_sky_type", .expected = "a CIE standard sky type 1 to 15",
+    throw Error({.field = "cie_sky_type",
+                 .expected = "a CIE standard sky type 1 to 15",
                  .got = std::to_string(c.cie_sky_type)},
                 "bad world configuration");
   }
-  require_range("diffuse_horizontal_illuminance_lx", c.diffuse_horizontal_illuminance_lx, 0.0,
-                2e5);
+  require_range("diffuse_horizontal_illuminance_lx", c.diffuse_horizontal_illuminance_lx, 0.0, 2e5);
   require_range("diffuse_fraction", c.diffuse_fraction, 0.0, 0.95);
   require_range("sky_colour_exponent", c.sky_colour_exponent, 0.0, 8.0);
   if (c.sky_kind == SkyKind::uniform) {
@@ -103,18 +103,24 @@ void validate(const WorldConfig& c) {
 
 const char* to_string(SkyKind kind) {
   switch (kind) {
-    case SkyKind::cie_general: return "cie_general";
-    case SkyKind::uniform: return "uniform";
+    case SkyKind::cie_general:
+      return "cie_general";
+    case SkyKind::uniform:
+      return "uniform";
   }
   return "?";
 }
 
 const char* to_string(SkyScale scale) {
   switch (scale) {
-    case SkyScale::ies_daylight: return "ies_daylight";
-    case SkyScale::diffuse_illuminance: return "diffuse_illuminance";
-    case SkyScale::diffuse_fraction: return "diffuse_fraction";
-    case SkyScale::two_stream: return "two_stream";
+    case SkyScale::ies_daylight:
+      return "ies_daylight";
+    case SkyScale::diffuse_illuminance:
+      return "diffuse_illuminance";
+    case SkyScale::diffuse_fraction:
+      return "diffuse_fraction";
+    case SkyScale::two_stream:
+      return "two_stream";
   }
   return "?";
 }

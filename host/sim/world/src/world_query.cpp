@@ -24,14 +24,16 @@ std::string vector_text(const Vec3& v) {
 World::Geometry World::trace(const Vec3& origin_m, const Vec3& view_direction) const {
   const double length = norm(view_direction);
   if (!std::isfinite(length) || !(length > 0.0)) {
-    throw Error({.field = "view_direction", .expected = "a finite, non-zero direction",
+    throw Error({.field = "view_direction",
+                 .expected = "a finite, non-zero direction",
                  .got = vector_text(view_direction)},
                 "cannot look up the world");
   }
   const double height_m = origin_m.z + config_.rig_height_m;
   if (!std::isfinite(origin_m.x) || !std::isfinite(origin_m.y) || !std::isfinite(origin_m.z) ||
       !(height_m > 0.0)) {
-    throw Error({.field = "origin_m", .expected = "a finite point above the ground plane",
+    throw Error({.field = "origin_m",
+                 .expected = "a finite point above the ground plane",
                  .got = vector_text(origin_m)},
                 "cannot look up the world");
   }
@@ -48,11 +50,13 @@ World::Geometry World::trace(const Vec3& origin_m, const Vec3& view_direction) c
 }
 
 double World::sun_mu(const Vec3& d) const noexcept {
-  if (!sun_has_beam_ || dot(d, sun_direction_) <= 0.0) return -1.0;
+  if (!sun_has_beam_ || dot(d, sun_direction_) <= 0.0)
+    return -1.0;
   // sin θ from the cross product keeps full precision at θ ~ 5e-3 rad, where acos(cos θ)
   // would lose half the digits.
   const double ratio = norm(cross(d, sun_direction_)) / sin_sun_radius_;
-  if (ratio >= 1.0) return -1.0;
+  if (ratio >= 1.0)
+    return -1.0;
   return std::sqrt((1.0 - ratio) * (1.0 + ratio));
 }
 
@@ -68,7 +72,8 @@ std::array<double, 2> World::sky_parts(const Vec3& d) const noexcept {
 
 void World::weights(const Vec3& origin_m, const Vec3& view_direction, std::span<float> out) const {
   if (out.size() != names_.size()) {
-    throw Error({.field = "out", .expected = std::to_string(names_.size()) + " weights",
+    throw Error({.field = "out",
+                 .expected = std::to_string(names_.size()) + " weights",
                  .got = std::to_string(out.size())},
                 "wrong weight buffer size");
   }
@@ -79,7 +84,8 @@ void World::weights(const Vec3& origin_m, const Vec3& view_direction, std::span<
       out[ground_first_] = 1.0f;
     } else {
       const auto w = texture_.material_weights(g.ground_x_m, g.ground_y_m);
-      for (std::size_t m = 0; m < w.size(); ++m) out[ground_first_ + m] = static_cast<float>(w[m]);
+      for (std::size_t m = 0; m < w.size(); ++m)
+        out[ground_first_ + m] = static_cast<float>(w[m]);
     }
     return;
   }
@@ -115,7 +121,8 @@ double World::radiance_at_knot(const Geometry& g, std::size_t k) const {
     }
     return reflectance * global_horizontal_[k] / std::numbers::pi;
   }
-  if (config_.sky_kind == SkyKind::uniform) return uniform_sky_[k];
+  if (config_.sky_kind == SkyKind::uniform)
+    return uniform_sky_[k];
   // CIE relative luminance from the standard's formula, split into its circumsolar part.
   const Vec3& s = sky_sun_direction_;
   const double chi = std::atan2(norm(cross(g.direction, s)), dot(g.direction, s));
@@ -127,7 +134,8 @@ double World::radiance_at_knot(const Geometry& g, std::size_t k) const {
   double radiance = zenith_luminance_cd_m2_ * ((relative - circumsolar) * sky_background_[k] +
                                                circumsolar * sky_circumsolar_[k]);
   const double mu = sun_mu(g.direction);
-  if (mu >= 0.0) radiance += sun_centre_radiance_[k] * limb_darkening_profile(lambda, mu);
+  if (mu >= 0.0)
+    radiance += sun_centre_radiance_[k] * limb_darkening_profile(lambda, mu);
   return radiance;
 }
 
@@ -135,11 +143,12 @@ double World::spectral_radiance(const Vec3& origin_m, const Vec3& view_direction
                                 double wavelength_nm) const {
   if (!std::isfinite(wavelength_nm) || wavelength_nm < grid_nm_.front() ||
       wavelength_nm > grid_nm_.back()) {
-    throw Error({.field = "wavelength_nm",
-                 .expected = "a wavelength on the world's grid " + std::to_string(grid_nm_.front()) +
-                             "–" + std::to_string(grid_nm_.back()) + " nm",
-                 .got = std::to_string(wavelength_nm)},
-                "wavelength outside the world's grid");
+    throw Error(
+        {.field = "wavelength_nm",
+         .expected = "a wavelength on the world's grid " + std::to_string(grid_nm_.front()) + "–" +
+                     std::to_string(grid_nm_.back()) + " nm",
+         .got = std::to_string(wavelength_nm)},
+        "wavelength outside the world's grid");
   }
   const Geometry g = trace(origin_m, view_direction);
   const auto upper = std::upper_bound(grid_nm_.begin(), grid_nm_.end(), wavelength_nm);

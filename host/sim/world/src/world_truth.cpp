@@ -8,7 +8,9 @@
 namespace rv::sim {
 namespace {
 
-nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::json vec(const Vec3& v) {
+  return nlohmann::json::array({v.x, v.y, v.z});
+}
 
 double integral_w_m2(const std::vector<double>& grid, const std::vector<double>& values) {
   return spectral::Spectrum("s", grid, values).integral();
@@ -20,7 +22,8 @@ void require_finite_json(const nlohmann::json& j, const std::string& path) {
     throw Error({.field = path}, "world truth: value is not finite");
   }
   if (j.is_object()) {
-    for (const auto& [key, value] : j.items()) require_finite_json(value, path + "." + key);
+    for (const auto& [key, value] : j.items())
+      require_finite_json(value, path + "." + key);
   } else if (j.is_array()) {
     for (std::size_t i = 0; i < j.size(); ++i) {
       require_finite_json(j[i], path + "[" + std::to_string(i) + "]");
@@ -57,9 +60,8 @@ nlohmann::json World::truth_json() const {
       {"ground_texture_scale_m", c.ground_texture_scale_m},
       {"uniform_ground", c.uniform_ground_reflectance.has_value()}};
 
-  const double azimuth_deg =
-      std::fmod(std::atan2(sun_direction_.x, sun_direction_.y) * 180.0 / std::numbers::pi + 360.0,
-                360.0);
+  const double azimuth_deg = std::fmod(
+      std::atan2(sun_direction_.x, sun_direction_.y) * 180.0 / std::numbers::pi + 360.0, 360.0);
   json sun = {{"direction_enu", vec(sun_direction_)},
               {"elevation_deg", sun_elevation_deg_},
               {"azimuth_deg_from_north", azimuth_deg},
@@ -88,7 +90,8 @@ nlohmann::json World::truth_json() const {
     components.push_back({{"name", s.name()}, {"unit", s.unit()}, {"values", s.values()}});
   }
   json materials = json::array();
-  for (const auto& m : ground_materials_) materials.push_back(m.name());
+  for (const auto& m : ground_materials_)
+    materials.push_back(m.name());
 
   json truth = {
       {"schema", "rv.sim.world/1"},

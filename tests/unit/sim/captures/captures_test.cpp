@@ -29,7 +29,9 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-VirtualRig sim_rig() { return make_virtual_rig(fw::load_rig_config(RV_RIGS_DIR "/sim.toml")); }
+VirtualRig sim_rig() {
+  return make_virtual_rig(fw::load_rig_config(RV_RIGS_DIR "/sim.toml"));
+}
 
 nlohmann::json read_json(const fs::path& path) {
   std::ifstream in(path);
@@ -67,8 +69,11 @@ TEST_CASE("a capture writes three raws that LibRaw reads back to the simulated D
   const RawFrame frame = sensor.expose(input);
   const auto dir = fresh_dir("roundtrip");
   fs::create_directories(dir);
-  const auto entry = write_frame(dir, {.stem = "sky", .kind = "sky-mirror", .camera = &rig.up,
-                                       .frame = &frame, .time = settings.time});
+  const auto entry = write_frame(dir, {.stem = "sky",
+                                       .kind = "sky-mirror",
+                                       .camera = &rig.up,
+                                       .frame = &frame,
+                                       .time = settings.time});
   const auto back = rv::raw::test::read_with_libraw(dir / entry["raw"].get<std::string>());
   REQUIRE(back.open_result == 0);
   REQUIRE(back.unpack_result == 0);
@@ -109,7 +114,8 @@ TEST_CASE("simulate capture is deterministic for a seed and writes a manifest") 
     // scale the telephoto's huge photosites fill past the white level), which reads white.
     const auto truth = read_json(a / frame["truth"].get<std::string>());
     const auto& f = truth["frame"];
-    if (f["saturated_pixel_count"].get<double>() < f["width"].get<double>() * f["height"].get<double>())
+    if (f["saturated_pixel_count"].get<double>() <
+        f["width"].get<double>() * f["height"].get<double>())
       CHECK(slurp(a / raw) != slurp(c / raw));
     CHECK(fs::exists(a / frame["truth"].get<std::string>()));
   }
@@ -141,7 +147,8 @@ TEST_CASE("the sun in the mirror's blind spot is hidden, elsewhere it saturates"
   const World world(world_for_instant(small, settings.time, settings));
   REQUIRE(world.sun_direction_enu().z > std::cos(1.5 * 3.14159265 / 180.0));
   const auto rates = render_mirror_view(small.up_view, world, small.up.sensor, {});
-  const double hidden_peak = *std::max_element(rates.rate_e_per_s.begin(), rates.rate_e_per_s.end());
+  const double hidden_peak =
+      *std::max_element(rates.rate_e_per_s.begin(), rates.rate_e_per_s.end());
 
   settings.time = rv::sun::parse_iso8601("2026-06-21T09:00:00+00:00");  // sun 45° up
   const World morning(world_for_instant(small, settings.time, settings));
@@ -153,31 +160,32 @@ TEST_CASE("the sun in the mirror's blind spot is hidden, elsewhere it saturates"
 
 TEST_CASE("sphere series: 1/8000 s to 30 s, a saturated frame and dark frames") {
   const VirtualRig rig = sim_rig();
-  const SphereSettings sphere{.levels_w_m2_sr_nm = {0.01},
-                              .exposures_s = {1.0 / 8000, 30.0},
-                              .frames_per_step = 1};
+  const SphereSettings sphere{
+      .levels_w_m2_sr_nm = {0.01}, .exposures_s = {1.0 / 8000, 30.0}, .frames_per_step = 1};
   const auto dir = fresh_dir("sphere");
   const auto manifest = simulate_sphere(rig, quick(0.02), sphere, dir);
   REQUIRE(manifest["frames"].size() == 4);  // 2 lit + 2 dark
   const auto saturated_frame = manifest["frames"][1];
-  const auto back = rv::raw::test::read_with_libraw(dir / saturated_frame["raw"].get<std::string>());
+  const auto back =
+      rv::raw::test::read_with_libraw(dir / saturated_frame["raw"].get<std::string>());
   REQUIRE(back.unpack_result == 0);
   // 30 s of a bright source: every photosite at the white level.
   CHECK(std::all_of(back.raw.begin(), back.raw.end(),
                     [&](std::uint16_t dn) { return dn == back.maximum; }));
   CHECK(saturated_frame["saturated_pixels"].get<std::size_t>() == back.raw.size());
   // A 1/8000 s dark frame: the black level within read noise, no clipping at zero.
-  const auto dark = rv::raw::test::read_with_libraw(dir / manifest["frames"][2]["raw"].get<std::string>());
+  const auto dark =
+      rv::raw::test::read_with_libraw(dir / manifest["frames"][2]["raw"].get<std::string>());
   double mean = 0.0;
-  for (const auto dn : dark.raw) mean += dn;
+  for (const auto dn : dark.raw)
+    mean += dn;
   mean /= static_cast<double>(dark.raw.size());
   CHECK(mean == doctest::Approx(rig.up.sensor.black_level_dn).epsilon(0.02));
   CHECK(std::none_of(dark.raw.begin(), dark.raw.end(), [](std::uint16_t dn) { return dn == 0; }));
 }
 
 TEST_CASE("target captures record the board's corners for each pose") {
-  const auto manifest =
-      simulate_target(sim_rig(), quick(0.03), {.poses = 2}, fresh_dir("target"));
+  const auto manifest = simulate_target(sim_rig(), quick(0.03), {.poses = 2}, fresh_dir("target"));
   REQUIRE(manifest["frames"].size() == 4);  // 2 poses × 2 mirrors
 }
 
@@ -203,8 +211,8 @@ TEST_CASE("a mirror view of a uniform world is uniform but for the mirror's refl
   const VirtualRig rig = scaled_rig(sim_rig(), 0.05);
   WorldConfig config;
   config.sky_kind = SkyKind::uniform;
-  config.uniform_sky_radiance = rv::spectral::Spectrum("B", {380, 780}, {0.05, 0.05},
-                                                       "W m-2 sr-1 nm-1", "test");
+  config.uniform_sky_radiance =
+      rv::spectral::Spectrum("B", {380, 780}, {0.05, 0.05}, "W m-2 sr-1 nm-1", "test");
   config.uniform_ground_reflectance = rv::spectral::Spectrum("white", {380, 780}, {1.0, 1.0});
   const World world(config);
   RenderOptions options;
@@ -216,7 +224,8 @@ TEST_CASE("a mirror view of a uniform world is uniform but for the mirror's refl
   for (std::size_t y = 0; y < rates.height; y += 2) {  // one CFA colour: even rows and columns
     for (std::size_t x = 0; x < w; x += 2) {
       const double r = rates.rate_e_per_s[y * w + x];
-      if (r <= 0.0) continue;  // blind spot, outside the rim
+      if (r <= 0.0)
+        continue;  // blind spot, outside the rim
       // Pixels that straddle the rim or the blind spot average in black: skip partial ones by
       // requiring the 3 × 3 neighbourhood of the same colour to be lit.
       bool inside = x >= 2 && y >= 2 && x + 2 < w && y + 2 < rates.height;
@@ -226,7 +235,8 @@ TEST_CASE("a mirror view of a uniform world is uniform but for the mirror's refl
                                       static_cast<std::size_t>(dx)] > 0.0f;
         }
       }
-      if (!inside) continue;
+      if (!inside)
+        continue;
       lo = std::min(lo, r);
       hi = std::max(hi, r);
     }

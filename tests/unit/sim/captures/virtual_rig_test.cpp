@@ -36,14 +36,15 @@ TEST_CASE("scaling keeps the field of view and the sensor's pixel pitch consiste
   CHECK(static_cast<double>(small.up_view.camera.width_px) * small.up_view.camera.pixel_pitch_m ==
         doctest::Approx(width_m).epsilon(1e-12));
   CHECK(small.up.sensor.pixel_pitch_m == small.up_view.camera.pixel_pitch_m);
-  CHECK_THROWS_WITH_AS(scaled_rig(rig, 0.0), doctest::Contains("--scale"), rv::Error);
+  CHECK_THROWS_WITH_AS(scaled_rig(rig, 0.0), doctest::Contains("field 'scale'"), rv::Error);
   CHECK_THROWS_AS(scaled_rig(rig, 1.5), rv::Error);
 }
 
 TEST_CASE("a sim camera without its simulation table is one clear error") {
   fw::RigConfig config = fw::load_rig_config(RV_RIGS_DIR "/sim.toml");
   for (auto& camera : config.cameras) {
-    if (camera.role == fw::CameraRole::down) camera.simulation.reset();
+    if (camera.role == fw::CameraRole::down)
+      camera.simulation.reset();
   }
   CHECK_THROWS_WITH_AS(make_virtual_rig(config),
                        doctest::Contains("field 'cameras.ground.simulation'"), rv::Error);
@@ -81,8 +82,8 @@ TEST_CASE("the at-range targets stand inside the at-range camera's frame") {
       Box box;
       for (const double across : {-0.5, 0.5}) {
         for (const double up : {0.0, 1.0}) {
-          const rv::Vec3 corner = bottom + across * target.width_m * tangent +
-                                  rv::Vec3{0.0, 0.0, up * target.height_m};
+          const rv::Vec3 corner =
+              bottom + across * target.width_m * tangent + rv::Vec3{0.0, 0.0, up * target.height_m};
           const auto pixel = project(rig.range_camera, corner);
           REQUIRE(pixel.has_value());
           CHECK(inside_sensor(rig.range_camera, *pixel));

@@ -78,8 +78,7 @@ TEST_CASE("the tabulated spectrum covers the camera range and stays in [0, 1]") 
 }
 
 TEST_CASE("wavelengths and angles outside the model are errors") {
-  CHECK_THROWS_WITH_AS(aluminium_reflectance(200.0), doctest::Contains("wavelength_nm"),
-                       rv::Error);
+  CHECK_THROWS_WITH_AS(aluminium_reflectance(200.0), doctest::Contains("wavelength_nm"), rv::Error);
   CHECK_THROWS_AS(aluminium_reflectance(3000.0), rv::Error);
   CHECK_THROWS_WITH_AS(aluminium_reflectance(550.0, 1.6), doctest::Contains("incidence_rad"),
                        rv::Error);

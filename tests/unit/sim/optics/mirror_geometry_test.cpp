@@ -33,8 +33,12 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kP = kFocalParameterM;
 constexpr double kD = kCameraDistanceM;
 
-double sag(double r) { return r * r / (2.0 * kP); }
-double closed_form_theta(double r) { return 2.0 * std::atan(r / kP) + std::atan(r / (kD + sag(r))); }
+double sag(double r) {
+  return r * r / (2.0 * kP);
+}
+double closed_form_theta(double r) {
+  return 2.0 * std::atan(r / kP) + std::atan(r / (kD + sag(r)));
+}
 
 // The same angle by reflecting vectors (no library code).
 double vector_theta(double r) {
@@ -101,7 +105,8 @@ TEST_CASE("a distant point source appears at the closed-form pixel within 0.05 p
         CAPTURE(polar_deg);
         CAPTURE(azimuth_deg);
         Vec3 d = direction_from(polar_deg, azimuth_deg);
-        if (!facing_up) d.z = -d.z;  // measured from the nadir
+        if (!facing_up)
+          d.z = -d.z;  // measured from the nadir
         const Pixel expected = closed_form_pixel(view, d, facing_up);
         const std::optional<Pixel> found = find_pixel_for_direction(view, d);
         REQUIRE(found.has_value());
@@ -186,10 +191,12 @@ TEST_CASE("the blind spot is the camera body's size seen in the mirror") {
     });
     CHECK(fraction * span_px == doctest::Approx(rho_blind_px).epsilon(1e-9));
     // Pixels well inside see the camera, pixels just outside see the sky.
-    CHECK(tracer.trace(centre.u_px + 0.5 * rho_blind_px * cu, centre.v_px + 0.5 * rho_blind_px * cv).status ==
-          TraceStatus::occluded_by_camera);
-    CHECK(tracer.trace(centre.u_px + (rho_blind_px + 1.0) * cu, centre.v_px + (rho_blind_px + 1.0) * cv)
-              .status == TraceStatus::sky_or_ground_ray);
+    CHECK(tracer.trace(centre.u_px + 0.5 * rho_blind_px * cu, centre.v_px + 0.5 * rho_blind_px * cv)
+              .status == TraceStatus::occluded_by_camera);
+    CHECK(
+        tracer
+            .trace(centre.u_px + (rho_blind_px + 1.0) * cu, centre.v_px + (rho_blind_px + 1.0) * cv)
+            .status == TraceStatus::sky_or_ground_ray);
   }
 }
 
@@ -208,8 +215,8 @@ TEST_CASE("outside the rim image circle the pixels see past the mirror") {
              TraceStatus::outside_rim;
     });
     CHECK(fraction * span_px == doctest::Approx(rho_rim_px).epsilon(1e-9));
-    const TraceResult beyond = tracer.trace(300.0 + (rho_rim_px + 0.5) * cu,
-                                            200.0 + (rho_rim_px + 0.5) * cv);
+    const TraceResult beyond =
+        tracer.trace(300.0 + (rho_rim_px + 0.5) * cu, 200.0 + (rho_rim_px + 0.5) * cv);
     CHECK(beyond.status == TraceStatus::outside_rim);
     CHECK(beyond.outgoing.direction == beyond.camera_ray.direction);  // not reflected
     CHECK(beyond.hit_radius_m > kRimRadiusM);

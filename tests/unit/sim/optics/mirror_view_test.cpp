@@ -19,8 +19,7 @@ constexpr double kD = kCameraDistanceM;
 double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(norm(cross(a, b)), dot(a, b));
 }
-double rim_crossing_px(const MirrorTracer& tracer, Pixel from, double direction_u,
-                       double span_px) {
+double rim_crossing_px(const MirrorTracer& tracer, Pixel from, double direction_u, double span_px) {
   return span_px * bisect_fraction([&](double s) {
            return tracer.trace(from.u_px + s * span_px * direction_u, from.v_px).status !=
                   TraceStatus::outside_rim;
@@ -105,9 +104,8 @@ TEST_CASE("lens distortion bends the camera ray, not the mirror") {
   for (const Pixel p : {Pixel{420.0, 260.0}, Pixel{180.0, 300.0}, Pixel{333.0, 120.5}}) {
     const TraceResult t = trace_mirror_pixel(bent, p.u_px, p.v_px);
     REQUIRE(t.status == TraceStatus::sky_or_ground_ray);
-    const NormalizedPoint n =
-        undistort_normalized(spec.camera.k1, spec.camera.k2,
-                             {(p.u_px - 300.0) / f_px, (p.v_px - 200.0) / f_px});
+    const NormalizedPoint n = undistort_normalized(
+        spec.camera.k1, spec.camera.k2, {(p.u_px - 300.0) / f_px, (p.v_px - 200.0) / f_px});
     const TraceResult s = trace_mirror_pixel(straight, 300.0 + f_px * n.x, 200.0 + f_px * n.y);
     CHECK(angle_between(t.outgoing.direction, s.outgoing.direction) < 1e-12);
     // The hit point projects back to the pixel through the distorted camera.
@@ -204,7 +202,7 @@ TEST_CASE("inconsistent or non-finite geometry is an error naming the field") {
 
 TEST_CASE("directions nobody sees have no pixel") {
   const MirrorView view = sim_rig_view(0.04);
-  CHECK_FALSE(find_pixel_for_direction(view, {0.0, 0.0, 1.0}).has_value());  // blind spot
+  CHECK_FALSE(find_pixel_for_direction(view, {0.0, 0.0, 1.0}).has_value());   // blind spot
   CHECK_FALSE(find_pixel_for_direction(view, {0.0, 0.0, -1.0}).has_value());  // behind the mirror
   CHECK_FALSE(find_pixel_for_direction(view, {0.0, 0.3, -1.0}).has_value());  // past the rim angle
 }

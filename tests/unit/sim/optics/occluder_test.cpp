@@ -76,8 +76,7 @@ TEST_CASE("an unusable cylinder is an error naming it") {
                        doctest::Contains("end_b_m"), rv::Error);
   CHECK_THROWS_WITH_AS(PreparedCylinder(CylinderOccluder{{0, 0, 0}, {0, 0, 1}, 0.0}),
                        doctest::Contains("radius_m"), rv::Error);
-  CHECK_THROWS_AS(
-      PreparedCylinder(CylinderOccluder{{0, std::numeric_limits<double>::quiet_NaN(), 0},
-                                        {0, 0, 1}, 0.1}),
-      rv::Error);
+  CHECK_THROWS_AS(PreparedCylinder(CylinderOccluder{
+                      {0, std::numeric_limits<double>::quiet_NaN(), 0}, {0, 0, 1}, 0.1}),
+                  rv::Error);
 }

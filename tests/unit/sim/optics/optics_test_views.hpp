@@ -22,9 +22,8 @@ inline MirrorAssemblySpec sim_rig_spec(double occluder_radius_m, bool facing_up 
   spec.focal_parameter_m = kFocalParameterM;
   spec.rim_radius_m = kRimRadiusM;
   spec.camera_distance_m = kCameraDistanceM;
-  spec.camera.focal_length_m =
-      focal_length_to_fit_rim_m(kRimRadiusM, kFocalParameterM, kCameraDistanceM, kPixelPitchM,
-                                width_px, height_px, 0.95);
+  spec.camera.focal_length_m = focal_length_to_fit_rim_m(
+      kRimRadiusM, kFocalParameterM, kCameraDistanceM, kPixelPitchM, width_px, height_px, 0.95);
   spec.facing_up = facing_up;
   spec.occluder_radius_m = occluder_radius_m;
   spec.occluder_front_m = 0.0;

@@ -67,7 +67,8 @@ TEST_CASE("every hit lies on the surface, from the first crossing") {
     const Vec3 d{std::sin(angle) * std::cos(azimuth), std::sin(angle) * std::sin(azimuth),
                  std::cos(angle)};
     const auto hit = intersect_paraboloid(kP, origin, d);
-    if (!hit) continue;
+    if (!hit)
+      continue;
     ++hits;
     CHECK(hit->distance_m > 0.0);
     CHECK(surface_distance_m(hit->point_m) < 1e-15);

@@ -26,7 +26,8 @@ TEST_CASE("each stratum of a pixel holds exactly one sample") {
       REQUIRE(fv < 1.0);
       ++per_stratum[static_cast<std::size_t>(std::floor(fv * 4) * 4 + std::floor(fu * 4))];
     }
-    for (const int count : per_stratum) CHECK(count == 1);
+    for (const int count : per_stratum)
+      CHECK(count == 1);
   }
 }
 
@@ -35,7 +36,8 @@ TEST_CASE("samples are deterministic per seed and independent of visiting order"
   const StratifiedPixelSampler b(3, 42);
   const StratifiedPixelSampler c(3, 43);
   const Pixel late = a.sample(1000, 900, 8);
-  for (std::size_t k = 0; k < 9; ++k) (void)a.sample(5, 6, k);  // other work in between
+  for (std::size_t k = 0; k < 9; ++k)
+    (void)a.sample(5, 6, k);  // other work in between
   CHECK(b.sample(1000, 900, 8).u_px == late.u_px);
   CHECK(b.sample(1000, 900, 8).v_px == late.v_px);
   CHECK(c.sample(1000, 900, 8).u_px != late.u_px);
@@ -51,7 +53,8 @@ TEST_CASE("the jitter is uniform: its mean and variance match U(0, 1)") {
   double sum2 = 0.0;
   constexpr int kCount = 40000;
   for (int i = 0; i < kCount; ++i) {
-    const Pixel p = sampler.sample(static_cast<std::size_t>(i % 200), static_cast<std::size_t>(i / 200), 0);
+    const Pixel p =
+        sampler.sample(static_cast<std::size_t>(i % 200), static_cast<std::size_t>(i / 200), 0);
     const double f = p.u_px - std::floor(p.u_px);
     sum += f;
     sum2 += f * f;

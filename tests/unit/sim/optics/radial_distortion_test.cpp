@@ -30,8 +30,7 @@ TEST_CASE("the distortion inverse round-trips to 1e-9 px across the field") {
     // image (distorted).
     const auto fold = distortion_fold_radius(c.k1, c.k2);
     const double fold_r = fold ? *fold : 1e300;
-    const double fold_image_r = fold ? distort_normalized(c.k1, c.k2, {*fold, 0.0}).x
-                                     : 1e300;
+    const double fold_image_r = fold ? distort_normalized(c.k1, c.k2, {*fold, 0.0}).x : 1e300;
     double worst_px = 0.0;
     int tested = 0;
     for (int i = -10; i <= 10; ++i) {

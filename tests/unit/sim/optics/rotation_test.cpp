@@ -24,8 +24,7 @@ TEST_CASE("axis-angle rotations turn vectors right-handedly") {
   check_vec(Rotation::from_axis_angle({0, 0, 2}, kPi / 2).apply({1, 0, 0}), {0, 1, 0}, 4e-16);
   check_vec(Rotation::from_axis_angle({1, 0, 0}, kPi / 2).apply({0, 1, 0}), {0, 0, 1}, 4e-16);
   // A third of a turn about (1,1,1) cycles the axes.
-  check_vec(Rotation::from_axis_angle({1, 1, 1}, 2 * kPi / 3).apply({1, 0, 0}), {0, 1, 0},
-            1e-15);
+  check_vec(Rotation::from_axis_angle({1, 1, 1}, 2 * kPi / 3).apply({1, 0, 0}), {0, 1, 0}, 1e-15);
 }
 
 TEST_CASE("rotations stay orthonormal and invert by transposition") {
@@ -33,7 +32,8 @@ TEST_CASE("rotations stay orthonormal and invert by transposition") {
                      Rotation::from_roll_pitch_yaw(0.1, -0.4, 2.9);
   const Rotation identity = r * r.inverse();
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) CHECK(std::abs(identity.element(i, j) - (i == j ? 1.0 : 0.0)) <= 1e-15);
+    for (int j = 0; j < 3; ++j)
+      CHECK(std::abs(identity.element(i, j) - (i == j ? 1.0 : 0.0)) <= 1e-15);
   }
   CHECK(dot(cross(r.column(0), r.column(1)), r.column(2)) == doctest::Approx(1.0).epsilon(1e-15));
   const Vec3 v{0.2, -3.0, 7.5};
@@ -46,7 +46,8 @@ TEST_CASE("roll-pitch-yaw is Rz(yaw) Ry(pitch) Rx(roll)") {
                            Rotation::from_axis_angle({0, 1, 0}, -0.2) *
                            Rotation::from_axis_angle({1, 0, 0}, 0.3);
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) CHECK(rpy.element(i, j) == product.element(i, j));
+    for (int j = 0; j < 3; ++j)
+      CHECK(rpy.element(i, j) == product.element(i, j));
   }
   // Pure yaw of 90°: the body's x (forward) points north.
   check_vec(Rotation::from_roll_pitch_yaw(0, 0, kPi / 2).apply({1, 0, 0}), {0, 1, 0}, 4e-16);
@@ -63,8 +64,8 @@ TEST_CASE("the rotation angle is accurate at both ends") {
 }
 
 TEST_CASE("unusable rotation input is an error naming it") {
-  CHECK_THROWS_WITH_AS(Rotation::from_axis_angle({0, 0, 0}, 1.0),
-                       doctest::Contains("axis is zero"), rv::Error);
+  CHECK_THROWS_WITH_AS(Rotation::from_axis_angle({0, 0, 0}, 1.0), doctest::Contains("axis is zero"),
+                       rv::Error);
   CHECK_THROWS_AS(Rotation::from_axis_angle({0, 0, 1}, std::numeric_limits<double>::quiet_NaN()),
                   rv::Error);
   CHECK_THROWS_AS(Rotation::from_roll_pitch_yaw(0, std::numeric_limits<double>::infinity(), 0),

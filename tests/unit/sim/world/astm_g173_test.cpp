@@ -48,28 +48,24 @@ TEST_CASE("the built-in ASTM G173-03 table reads with its published totals") {
 TEST_CASE("a malformed ASTM table is refused naming the file and line") {
   CHECK_THROWS_WITH_AS(read_text("title", kHeader + "280,1,1,1\n"),
                        doctest::Contains(":1: not an ASTM G173 table"), rv::Error);
-  CHECK_THROWS_WITH_AS(
-      read_text("header", kTitle + "wavelength_nm,etr\n280,1,1,1\n"),
-      doctest::Contains(":2: bad header"), rv::Error);
-  CHECK_THROWS_WITH_AS(
-      read_text("cell", kTitle + kHeader + "280,1,1,1\n281,x,1,1\n"),
-      doctest::Contains(":4: field 'extraterrestrial'"), rv::Error);
-  CHECK_THROWS_WITH_AS(
-      read_text("count", kTitle + kHeader + "280,1,1,1\n281,1,1\n"),
-      doctest::Contains(":4: wrong number of cells"), rv::Error);
-  CHECK_THROWS_WITH_AS(
-      read_text("order", kTitle + kHeader + "280,1,1,1\n279,1,1,1\n"),
-      doctest::Contains(":4: field 'wavelength': non-monotonic"), rv::Error);
-  CHECK_THROWS_WITH_AS(
-      read_text("negative", kTitle + kHeader + "280,1,1,1\n281,1,-1,1\n"),
-      doctest::Contains("negative irradiance"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_text("header", kTitle + "wavelength_nm,etr\n280,1,1,1\n"),
+                       doctest::Contains(":2: bad header"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_text("cell", kTitle + kHeader + "280,1,1,1\n281,x,1,1\n"),
+                       doctest::Contains(":4: field 'extraterrestrial'"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_text("count", kTitle + kHeader + "280,1,1,1\n281,1,1\n"),
+                       doctest::Contains(":4: wrong number of cells"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_text("order", kTitle + kHeader + "280,1,1,1\n279,1,1,1\n"),
+                       doctest::Contains(":4: field 'wavelength': non-monotonic"), rv::Error);
+  CHECK_THROWS_WITH_AS(read_text("negative", kTitle + kHeader + "280,1,1,1\n281,1,-1,1\n"),
+                       doctest::Contains("negative irradiance"), rv::Error);
   CHECK_THROWS_WITH_AS(read_text("short", kTitle + kHeader + "280,1,1,1\n"),
                        doctest::Contains("truncated"), rv::Error);
   CHECK_THROWS_WITH_AS(rv::sim::read_astm_g173_csv("/nonexistent/astm.csv"),
                        doctest::Contains("cannot open"), rv::Error);
   // CRLF line ends are accepted.
-  const auto ok = read_text("crlf", "ASTM G173-03 x,,,\r\n"
-                                    "wavelength,extraterrestrial,global,direct\r\n"
-                                    "280,1,2,3\r\n281,4,5,6\r\n");
+  const auto ok = read_text("crlf",
+                            "ASTM G173-03 x,,,\r\n"
+                            "wavelength,extraterrestrial,global,direct\r\n"
+                            "280,1,2,3\r\n281,4,5,6\r\n");
   CHECK(ok.direct_normal.value_at(281) == 6.0);
 }

@@ -27,10 +27,17 @@ World furnace() {
 }
 
 VerticalTarget grey_board(double north_m, double reflectance) {
-  return {.name = "grey", .east_m = 0.0, .north_m = north_m, .bottom_above_ground_m = 0.0,
-          .width_m = 4.0, .height_m = 4.0, .columns = 1, .rows = 1,
+  return {.name = "grey",
+          .east_m = 0.0,
+          .north_m = north_m,
+          .bottom_above_ground_m = 0.0,
+          .width_m = 4.0,
+          .height_m = 4.0,
+          .columns = 1,
+          .rows = 1,
           .reflectances = {Spectrum("grey", {380, 780}, {reflectance, reflectance})},
-          .pad_radius_m = 0.0, .pad_material = {}};
+          .pad_radius_m = 0.0,
+          .pad_material = {}};
 }
 
 double radiance_at(const AtRangeScene& scene, const Vec3& origin, const Vec3& d, double nm) {
@@ -52,7 +59,8 @@ TEST_CASE("a vertical board in the furnace receives πB and returns ρB") {
   // (Gauss–Legendre in μ is exact for a uniform field).
   for (const double nm : {400.0, 550.0, 700.0}) {
     CAPTURE(nm);
-    CHECK(scene.face_irradiance(0).value_at(nm) == doctest::Approx(std::numbers::pi * kB).epsilon(1e-9));
+    CHECK(scene.face_irradiance(0).value_at(nm) ==
+          doctest::Approx(std::numbers::pi * kB).epsilon(1e-9));
   }
   const std::size_t patch = world.component_count();  // first target component
   CHECK(scene.component_spectra()[patch].value_at(550) == doctest::Approx(0.4 * kB).epsilon(1e-9));
@@ -62,16 +70,16 @@ TEST_CASE("Koschmieder: a board at range is seen as τ·L₀ + (1 − τ)·L_hor
   const World world = furnace();
   const double visibility_m = 5000.0;
   const double range_m = 2000.0;
-  const AtRangeScene scene(world, {.visibility_m = visibility_m,
-                                   .targets = {grey_board(range_m, 0.2)}});
+  const AtRangeScene scene(world,
+                           {.visibility_m = visibility_m, .targets = {grey_board(range_m, 0.2)}});
   const double tau = std::exp(-3.912 * range_m / visibility_m);
   CHECK(scene.transmittance(range_m) == doctest::Approx(tau).epsilon(1e-15));
   // A level ray at the board's middle height (the rig origin is 1.5 m above the ground).
   const Vec3 origin{0.0, 0.0, 0.0};
   const Vec3 d = rv::normalized(Vec3{0.0, range_m, 0.5});
   const double distance = range_m / d.y;
-  const double expected = scene.transmittance(distance) * 0.2 * kB +
-                          (1.0 - scene.transmittance(distance)) * kB;
+  const double expected =
+      scene.transmittance(distance) * 0.2 * kB + (1.0 - scene.transmittance(distance)) * kB;
   CHECK(radiance_at(scene, origin, d, 550.0) == doctest::Approx(expected).epsilon(1e-6));
   // Beside the board the ray reaches the ground far away: almost the horizon radiance.
   const Vec3 beside = rv::normalized(Vec3{100.0, range_m, -1.0});

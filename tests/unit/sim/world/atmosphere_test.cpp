@@ -26,8 +26,9 @@ TEST_CASE("Rayleigh optical depth follows Bodhaine et al. (1999) and scales with
   CHECK(rayleigh_optical_depth(550, 1013.25) == doctest::Approx(0.0970652).epsilon(1e-5));
   CHECK(rayleigh_optical_depth(700, 1013.25) == doctest::Approx(0.0364209).epsilon(1e-5));
   // Close to λ^−4.08 (the dispersion of air's refractive index adds the 0.08).
-  const double exponent = std::log(rayleigh_optical_depth(400, 1013.25) /
-                                   rayleigh_optical_depth(800, 1013.25)) / std::log(2.0);
+  const double exponent =
+      std::log(rayleigh_optical_depth(400, 1013.25) / rayleigh_optical_depth(800, 1013.25)) /
+      std::log(2.0);
   CHECK(exponent == doctest::Approx(4.08).epsilon(0.01));
   CHECK(rayleigh_optical_depth(550, 506.625) ==
         doctest::Approx(0.5 * rayleigh_optical_depth(550, 1013.25)).epsilon(1e-14));
@@ -39,7 +40,8 @@ TEST_CASE("Angstrom aerosol and ozone optical depths") {
   CHECK(aerosol_optical_depth(500, 0.1, 1.3) == doctest::Approx(0.1 * std::pow(2.0, 1.3)));
   // The Chappuis peak bin 600–610 nm: σ = 5.019e-25 m²; 300 DU = 8.061e22 molecules m⁻².
   CHECK(ozone_cross_section_m2(605) == doctest::Approx(5.019e-25).epsilon(1e-12));
-  CHECK(ozone_optical_depth(605, 300) == doctest::Approx(5.019e-25 * 300 * 2.687e20).epsilon(1e-12));
+  CHECK(ozone_optical_depth(605, 300) ==
+        doctest::Approx(5.019e-25 * 300 * 2.687e20).epsilon(1e-12));
   CHECK(ozone_optical_depth(605, 300) == doctest::Approx(0.0405).epsilon(1e-2));
   // Held below the first bin centre, tapered to zero by 900 nm.
   CHECK(ozone_cross_section_m2(360) == ozone_cross_section_m2(365));

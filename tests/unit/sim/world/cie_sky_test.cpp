@@ -61,7 +61,8 @@ TEST_CASE("CIE relative luminance: 1 at the zenith and hand values of the standa
   // within 0.3 % of Moon & Spencer's (1 + 2 cos Z) / 3 at Z = 60°.
   const auto p1 = cie_standard_sky(1);
   const double overcast = cie_relative_luminance(p1, 60 * kDeg, 0.7, 0.3);
-  CHECK(overcast == doctest::Approx((1 + 4 * std::exp(-1.4)) / (1 + 4 * std::exp(-0.7))).epsilon(1e-14));
+  CHECK(overcast ==
+        doctest::Approx((1 + 4 * std::exp(-1.4)) / (1 + 4 * std::exp(-0.7))).epsilon(1e-14));
   CHECK(overcast == doctest::Approx(2.0 / 3.0).epsilon(3e-3));
   // Type 5 is uniform.
   CHECK(cie_relative_luminance(cie_standard_sky(5), 80 * kDeg, 2.0, 0.4) ==

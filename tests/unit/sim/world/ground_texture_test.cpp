@@ -28,7 +28,8 @@ TEST_CASE("ground material weights are a partition of unity and cover all materi
     }
   }
   // Over 400 m × 400 m (10⁴ patches of 4 m) each material dominates somewhere.
-  for (const double l : largest) CHECK(l > 0.99);
+  for (const double l : largest)
+    CHECK(l > 0.99);
 }
 
 TEST_CASE("the texture is deterministic for a seed, different for another, finite far away") {
@@ -37,13 +38,15 @@ TEST_CASE("the texture is deterministic for a seed, different for another, finit
   for (int i = 0; i < 100; ++i) {
     const double x = 1.7 * i, y = -2.3 * i;
     CHECK(a.material_weights(x, y) == b.material_weights(x, y));
-    if (a.material_weights(x, y) != c.material_weights(x, y)) ++differences;
+    if (a.material_weights(x, y) != c.material_weights(x, y))
+      ++differences;
   }
   CHECK(differences > 50);
   // Continuous: a step of 1 mm changes the weights by little.
   const auto w0 = a.material_weights(10.0, 10.0);
   const auto w1 = a.material_weights(10.001, 10.0);
-  for (std::size_t m = 0; m < 3; ++m) CHECK(std::abs(w0[m] - w1[m]) < 0.01);
+  for (std::size_t m = 0; m < 3; ++m)
+    CHECK(std::abs(w0[m] - w1[m]) < 0.01);
   for (const double far : {1e9, 1e15, -1e300}) {
     const auto w = a.material_weights(far, far);
     CHECK(std::isfinite(w[0] + w[1] + w[2]));

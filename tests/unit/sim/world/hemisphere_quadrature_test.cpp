@@ -20,13 +20,15 @@ TEST_CASE("Gauss-Legendre on [0, 1] is exact to degree 2n - 1") {
       }
       CHECK(sum == doctest::Approx(1.0 / static_cast<double>(degree + 1)).epsilon(1e-13));
     }
-    for (std::size_t i = 1; i < n; ++i) CHECK(rule.nodes[i] > rule.nodes[i - 1]);
+    for (std::size_t i = 1; i < n; ++i)
+      CHECK(rule.nodes[i] > rule.nodes[i - 1]);
   }
   CHECK_THROWS_AS(gauss_legendre_unit_interval(0), rv::Error);
 }
 
 TEST_CASE("the hemisphere rule integrates a uniform sky to pi exactly") {
-  for (const auto& [polar, azimuth] : {std::pair<std::size_t, std::size_t>{1, 1}, {7, 3}, {96, 192}}) {
+  for (const auto& [polar, azimuth] :
+       {std::pair<std::size_t, std::size_t>{1, 1}, {7, 3}, {96, 192}}) {
     const HemisphereQuadrature q(polar, azimuth);
     // ∫ 1 · cos Z dω = π; the μ-integrand is linear, so any rule is exact up to rounding.
     CHECK(q.integrate([](const rv::Vec3&) { return 1.0; }) ==

@@ -12,7 +12,8 @@ using namespace rv::sim;
 namespace {
 double polynomial(const std::array<double, 6>& a, double mu) {
   double sum = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) sum += a[k] * std::pow(mu, static_cast<double>(k));
+  for (std::size_t k = 0; k < a.size(); ++k)
+    sum += a[k] * std::pow(mu, static_cast<double>(k));
   return sum;
 }
 }  // namespace
@@ -59,7 +60,8 @@ TEST_CASE("Neckel 2005 agrees with the Neckel & Labs 1994 tabulated fits") {
 TEST_CASE("the limb darkening coefficients are continuous between Neckel's ranges") {
   const auto below = neckel_limb_darkening(422.5699999);
   const auto above = neckel_limb_darkening(422.57);
-  for (std::size_t k = 0; k < below.size(); ++k) CHECK(below[k] == doctest::Approx(above[k]).epsilon(1e-3));
+  for (std::size_t k = 0; k < below.size(); ++k)
+    CHECK(below[k] == doctest::Approx(above[k]).epsilon(1e-3));
   // Across the 372.98–385 nm gap the interpolation joins both fits exactly.
   const auto gap_start = neckel_limb_darkening(372.98);
   const auto last_uv = neckel_limb_darkening(372.9799999);

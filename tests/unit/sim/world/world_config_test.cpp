@@ -20,8 +20,14 @@ TEST_CASE("non-finite or out-of-range configuration is an error naming the field
     std::function<void(WorldConfig&)> spoil;
   };
   const Case cases[] = {
-      {"sun_direction_enu", [&](WorldConfig& c) { c.sun_direction_enu = {nan, 0, 1}; }},
-      {"sun_direction_enu", [](WorldConfig& c) { c.sun_direction_enu = {0, 0, 0}; }},
+      {"sun_direction_enu",
+       [&](WorldConfig& c) {
+         c.sun_direction_enu = {nan, 0, 1};
+       }},
+      {"sun_direction_enu",
+       [](WorldConfig& c) {
+         c.sun_direction_enu = {0, 0, 0};
+       }},
       {"earth_sun_distance_au", [](WorldConfig& c) { c.earth_sun_distance_au = 1.2; }},
       {"earth_sun_distance_au", [&](WorldConfig& c) { c.earth_sun_distance_au = inf; }},
       {"wavelength_min_nm", [](WorldConfig& c) { c.wavelength_min_nm = 300; }},
@@ -53,7 +59,9 @@ TEST_CASE("non-finite or out-of-range configuration is an error naming the field
       {"rig_height_m", [&](WorldConfig& c) { c.rig_height_m = nan; }},
       {"ground_texture_scale_m", [](WorldConfig& c) { c.ground_texture_scale_m = 0; }},
       {"uniform_ground_reflectance",
-       [](WorldConfig& c) { c.uniform_ground_reflectance = Spectrum("r", {360, 1100}, {0.5, 1.5}); }},
+       [](WorldConfig& c) {
+         c.uniform_ground_reflectance = Spectrum("r", {360, 1100}, {0.5, 1.5});
+       }},
   };
   for (const auto& test : cases) {
     CAPTURE(test.field);
@@ -80,7 +88,8 @@ TEST_CASE("the truth record describes the world") {
   CHECK(truth["config"]["cie_sky_type"] == 13);
   CHECK(truth["sky"]["parameters"]["c"] == 16.0);
   CHECK(truth["sun"]["elevation_deg"].get<double>() == doctest::Approx(45.0).epsilon(1e-12));
-  CHECK(truth["sun"]["azimuth_deg_from_north"].get<double>() == doctest::Approx(180.0).epsilon(1e-12));
+  CHECK(truth["sun"]["azimuth_deg_from_north"].get<double>() ==
+        doctest::Approx(180.0).epsilon(1e-12));
   CHECK(truth["components"].size() == world.component_count());
   CHECK(truth["wavelength_nm"].size() == world.wavelengths_nm().size());
   const double dni = truth["integrated_w_m2"]["direct_normal"].get<double>();

@@ -109,8 +109,8 @@ TEST_CASE("CIE sky: an independent midpoint integration of the radiance gives th
       irradiance += radiance * std::cos(z) * std::sin(z) * dz * dphi;
     }
   }
-  CHECK(irradiance == doctest::Approx(world.diffuse_horizontal_irradiance().value_at(lambda))
-                          .epsilon(1e-3));
+  CHECK(irradiance ==
+        doctest::Approx(world.diffuse_horizontal_irradiance().value_at(lambda)).epsilon(1e-3));
 }
 
 TEST_CASE("a uniform ground under sun and sky has radiance rho (E_dn sin h + E_d) / pi") {
@@ -125,5 +125,6 @@ TEST_CASE("a uniform ground under sun and sky has radiance rho (E_dn sin h + E_d
                           std::numbers::pi;
   CHECK(world.global_horizontal_irradiance().value_at(lambda) ==
         doctest::Approx(expected * std::numbers::pi / 0.5).epsilon(1e-12));
-  CHECK(world.spectral_radiance({}, {0.2, 0.1, -0.8}, lambda) == doctest::Approx(expected).epsilon(1e-12));
+  CHECK(world.spectral_radiance({}, {0.2, 0.1, -0.8}, lambda) ==
+        doctest::Approx(expected).epsilon(1e-12));
 }

@@ -34,16 +34,18 @@ std::vector<double> disk_integral(const World& world) {
     const double u = rule.nodes[i];
     const double sin_theta = sin_alpha * std::sqrt(1.0 - u * u);
     const double cos_theta = std::sqrt(1.0 - sin_theta * sin_theta);
-    const double d_omega = 2.0 * std::numbers::pi * sin_alpha * sin_alpha * u / cos_theta *
-                           rule.weights[i] / azimuths;
+    const double d_omega =
+        2.0 * std::numbers::pi * sin_alpha * sin_alpha * u / cos_theta * rule.weights[i] / azimuths;
     for (int a = 0; a < azimuths; ++a) {
       const double phi = 2.0 * std::numbers::pi * (a + 0.25) / azimuths;
       const Vec3 d = cos_theta * s + sin_theta * (std::cos(phi) * e1 + std::sin(phi) * e2);
       world.weights({}, d, w);
       for (std::size_t c = 0; c < w.size(); ++c) {
-        if (world.component_names()[c].rfind("sun_mu", 0) != 0) continue;
+        if (world.component_names()[c].rfind("sun_mu", 0) != 0)
+          continue;
         for (std::size_t k = 0; k < grid.size(); ++k) {
-          result[k] += d_omega * static_cast<double>(w[c]) * world.component_spectra()[c].values()[k];
+          result[k] +=
+              d_omega * static_cast<double>(w[c]) * world.component_spectra()[c].values()[k];
         }
       }
     }
@@ -82,7 +84,8 @@ TEST_CASE("the direct beam scales as 1/d^2 and the disk is darker at the limb an
   const World near(c);
   c.earth_sun_distance_au = 1.02;
   const World far(c);
-  CHECK(near.direct_normal_irradiance().value_at(550) / far.direct_normal_irradiance().value_at(550) ==
+  CHECK(near.direct_normal_irradiance().value_at(550) /
+            far.direct_normal_irradiance().value_at(550) ==
         doctest::Approx(1.02 * 1.02).epsilon(1e-12));
   const Vec3 s = near.sun_direction_enu();
   const Vec3 side = rv::normalized(rv::cross(s, {0, 0, 1}));
@@ -102,7 +105,8 @@ TEST_CASE("sun exactly on the horizon: finite everywhere, a weak direct beam") {
   c.sun_direction_enu = world_test::direction_from_elevation(0.0, 270.0);
   const World world(c);
   const auto truth = world.truth_json();  // throws on any non-finite number
-  CHECK(truth["sun"]["air_mass_kasten_young"].get<double>() == doctest::Approx(37.92).epsilon(1e-3));
+  CHECK(truth["sun"]["air_mass_kasten_young"].get<double>() ==
+        doctest::Approx(37.92).epsilon(1e-3));
   const auto dni = world.direct_normal_irradiance();
   CHECK(dni.integral() > 0.0);
   CHECK(dni.integral() < 0.1 * rv::sim::astm_g173().extraterrestrial.integral(380, 780));
@@ -127,10 +131,12 @@ TEST_CASE("sun below the horizon: no direct beam, a twilight sky, nothing non-fi
     const World world(c);
     CHECK(world.truth_json()["sun"]["direct_beam"].get<bool>() == false);
     const auto dni = world.direct_normal_irradiance();  // (a named copy: a range-for over a
-    for (const double v : dni.values()) CHECK(v == 0.0);  // temporary's member would dangle)
+    for (const double v : dni.values())
+      CHECK(v == 0.0);  // temporary's member would dangle)
     for (std::size_t i = 0; i < world.component_count(); ++i) {
       if (world.component_names()[i].rfind("sun_mu", 0) == 0) {
-        for (const double v : world.component_spectra()[i].values()) CHECK(v == 0.0);
+        for (const double v : world.component_spectra()[i].values())
+          CHECK(v == 0.0);
       }
     }
     // IES twilight: type 12 counts as clear, 800 lx at the horizon, × 10^(0.4 h) below.

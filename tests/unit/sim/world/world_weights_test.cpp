@@ -16,9 +16,9 @@ using rv::sim::WorldConfig;
 
 TEST_CASE("the component layout of the CIE world") {
   const World world(WorldConfig{});
-  const std::vector<std::string> expected{"sun_mu0", "sun_mu1", "sun_mu2", "sun_mu3",
-                                          "sun_mu4", "sun_mu5", "sky",     "sky_aureole",
-                                          "ground_dry_soil", "ground_grass", "ground_gravel"};
+  const std::vector<std::string> expected{
+      "sun_mu0", "sun_mu1",     "sun_mu2",         "sun_mu3",      "sun_mu4",      "sun_mu5",
+      "sky",     "sky_aureole", "ground_dry_soil", "ground_grass", "ground_gravel"};
   CHECK(world.component_names() == expected);
   CHECK(world.component_count() == expected.size());
   CHECK(world.component_spectra().size() == expected.size());
@@ -48,12 +48,13 @@ TEST_CASE("weights() reproduces spectral_radiance() for random rays, in and out 
     Vec3 d{gauss(rng), gauss(rng), gauss(rng)};
     if (i % 4 == 0) {
       // A quarter of the rays inside (or just around) the disk.
-      d = rv::normalized(s + 1.2 * alpha * Vec3{gauss(rng), gauss(rng), gauss(rng)} / std::sqrt(3.0));
+      d = rv::normalized(s +
+                         1.2 * alpha * Vec3{gauss(rng), gauss(rng), gauss(rng)} / std::sqrt(3.0));
     }
     const Vec3 origin{uniform(rng) - 0.5, uniform(rng) - 0.5, uniform(rng) - 0.5};
     // Knots and points between them.
-    const double lambda = (i % 2 == 0) ? 380.0 + 5.0 * static_cast<double>(i % 81)
-                                       : 380.0 + 400.0 * uniform(rng);
+    const double lambda =
+        (i % 2 == 0) ? 380.0 + 5.0 * static_cast<double>(i % 81) : 380.0 + 400.0 * uniform(rng);
     const double direct = world.spectral_radiance(origin, d, lambda);
     const double fast = world_test::radiance_from_weights(world, origin, d, lambda);
     CAPTURE(i);
@@ -65,7 +66,8 @@ TEST_CASE("weights() reproduces spectral_radiance() for random rays, in and out 
     CHECK(fast == doctest::Approx(direct).epsilon(1e-6));
     std::vector<float> w(world.component_count());
     world.weights(origin, d, w);
-    if (w[0] > 0.0f) ++in_sun;
+    if (w[0] > 0.0f)
+      ++in_sun;
   }
   CHECK(in_sun > 40);
 }
@@ -74,8 +76,10 @@ TEST_CASE("weights are cheap lookups: exact values at the zenith, the horizon an
   const World world(WorldConfig{});
   std::vector<float> w(world.component_count());
   world.weights({}, {0, 0, 1}, w);
-  CHECK(static_cast<double>(w[6]) + static_cast<double>(w[7]) == doctest::Approx(1.0).epsilon(1e-7));
-  for (std::size_t i = 0; i < 6; ++i) CHECK(w[i] == 0.0f);
+  CHECK(static_cast<double>(w[6]) + static_cast<double>(w[7]) ==
+        doctest::Approx(1.0).epsilon(1e-7));
+  for (std::size_t i = 0; i < 6; ++i)
+    CHECK(w[i] == 0.0f);
   // z = 0 exactly is sky; a tiny negative z is ground, far away but finite.
   world.weights({}, {1, 0, 0}, w);
   CHECK(w[6] > 0.0f);
@@ -103,7 +107,8 @@ TEST_CASE("the ground is deterministic for a seed and different for another") {
     b.weights({}, d, wb);
     other.weights({}, d, wo);
     CHECK(wa == wb);
-    if (wa != wo) ++differences;
+    if (wa != wo)
+      ++differences;
   }
   CHECK(differences > 100);
   CHECK(a.truth_json() == b.truth_json());
@@ -116,7 +121,8 @@ TEST_CASE("bad queries are refused naming what was wrong") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH_AS(world.weights({}, {0, 0, 1}, short_buffer), doctest::Contains("field 'out'"),
                        rv::Error);
-  CHECK_THROWS_WITH_AS(world.weights({}, {0, 0, 0}, w), doctest::Contains("view_direction"), rv::Error);
+  CHECK_THROWS_WITH_AS(world.weights({}, {0, 0, 0}, w), doctest::Contains("view_direction"),
+                       rv::Error);
   CHECK_THROWS_AS(world.weights({}, {nan, 0, 1}, w), rv::Error);
   CHECK_THROWS_WITH_AS(world.weights({0, 0, -1.5}, {0, 0, 1}, w), doctest::Contains("origin_m"),
                        rv::Error);

@@ -22,8 +22,8 @@ namespace rv::calib {
 struct IlluminantEstimate {
   // E_k from the white patch alone; absent (JSON null) when the white patch is left out.
   std::optional<std::array<double, 3>> from_white{};
-  std::array<double, 3> from_ramp{};        // E_k
-  std::array<double, 3> ramp_spread_rel{};  // std/mean of the per-patch estimates
+  std::array<double, 3> from_ramp{};                         // E_k
+  std::array<double, 3> ramp_spread_rel{};                   // std/mean of the per-patch estimates
   std::optional<std::array<double, 3>> white_vs_ramp_rel{};  // absent with from_white
   double red_green_ratio_vs_assumed = 1.0;
   double blue_green_ratio_vs_assumed = 1.0;

@@ -31,7 +31,7 @@ struct PtcEstimate {
   // Standard uncertainty (1σ); absent when it is not estimated (a value read off one step,
   // such as the saturation signal, or a dark pair without its pixel count), never 0.
   std::optional<double> sigma{};
-  std::string note{};    // why `value` is absent, or how it was obtained
+  std::string note{};  // why `value` is absent, or how it was obtained
 };
 
 struct PtcOptions {
@@ -60,10 +60,10 @@ struct ChannelPtcResult {
   std::vector<std::size_t> linearity_fit_points{};  // indices into points
 
   PtcEstimate system_gain_dn_per_e{};
-  PtcEstimate temporal_dark_noise_dn{};  // σ_y.dark
-  PtcEstimate temporal_dark_noise_e{};   // σ_d
-  PtcEstimate saturation_signal_dn{};    // μ_y.sat − μ_y.dark
-  PtcEstimate saturation_capacity_e{};   // μ_e.sat
+  PtcEstimate temporal_dark_noise_dn{};       // σ_y.dark
+  PtcEstimate temporal_dark_noise_e{};        // σ_d
+  PtcEstimate saturation_signal_dn{};         // μ_y.sat − μ_y.dark
+  PtcEstimate saturation_capacity_e{};        // μ_e.sat
   PtcEstimate saturation_capacity_photons{};  // μ_p.sat
   PtcEstimate responsivity_dn_per_photon{};   // R
   PtcEstimate quantum_efficiency{};           // η, fraction (not %)

@@ -25,7 +25,7 @@ inline constexpr int kPtcSchemaVersion = 1;
 struct PtcReport {
   std::vector<ChannelPtcResult> channels{};
   nlohmann::json inputs = nlohmann::json::object();  // what was analysed (paths, counts)
-  double run_time_s = 0.0;                            // statistics + fits, wall time
+  double run_time_s = 0.0;                           // statistics + fits, wall time
 };
 
 nlohmann::json to_json(const PtcReport& report);

@@ -53,11 +53,11 @@ PairStats pair_statistics(const raw::RawMosaic& a, const raw::RawMosaic& b,
                           const std::vector<std::uint8_t>& saturated_b = {});
 
 struct SpatialChannelStats {
-  double mean_dn = 0.0;                    // μ_y of the average frame
-  double spatial_variance_dn2 = 0.0;       // s²_y.measured of the average frame
+  double mean_dn = 0.0;                      // μ_y of the average frame
+  double spatial_variance_dn2 = 0.0;         // s²_y.measured of the average frame
   double stack_temporal_variance_dn2 = 0.0;  // σ²_y.stack
-  int frame_count = 0;                     // L
-  std::size_t used_pixels = 0;             // photosites unsaturated in every frame
+  int frame_count = 0;                       // L
+  std::size_t used_pixels = 0;               // photosites unsaturated in every frame
 };
 using SpatialStats = std::array<SpatialChannelStats, kPtcChannelCount>;
 

@@ -22,18 +22,18 @@ namespace rv::calib {
 
 // One raw frame of the series.
 struct SphereFrame {
-  std::string name{};                   // for messages (the file)
+  std::string name{};  // for messages (the file)
   raw::RawMosaic mosaic{};
   std::vector<std::uint8_t> saturated{};  // one byte per photosite; empty: DN ≥ white level
-  double nominal_exposure_s = 0.0;      // as recorded by the camera
-  int setting = -1;                     // index of the source setting; -1: a dark frame
+  double nominal_exposure_s = 0.0;        // as recorded by the camera
+  int setting = -1;                       // index of the source setting; -1: a dark frame
 };
 
 struct BlockMean {
   std::size_t frame = 0;
-  int channel = 0;          // 0 r, 1 g, 2 b
-  std::size_t block = 0;    // index of the block in the frame (same in every frame)
-  double x_px = 0.0;        // mean position of the channel's photosite centres, pixels
+  int channel = 0;        // 0 r, 1 g, 2 b
+  std::size_t block = 0;  // index of the block in the frame (same in every frame)
+  double x_px = 0.0;      // mean position of the channel's photosite centres, pixels
   double y_px = 0.0;
   double mean_dn = 0.0;
   double position_variance_px2 = 0.0;  // ½ (var x + var y) of those photosite centres

@@ -28,7 +28,7 @@ struct SphereFitOptions {
   std::size_t block_px = 16;  // even; 0: the smallest even size ≥ 16 with ≤ 2000 blocks a frame
   enum class Loss { huber, cauchy, squared };
   Loss loss = Loss::huber;
-  double loss_scale = 3.0;    // in units of σ
+  double loss_scale = 3.0;  // in units of σ
   int max_iterations = 100;
   bool fit_vignetting_centre = true;
   int threads = 1;
@@ -39,8 +39,9 @@ struct SphereFitOptions {
 // band_radiance[s][c]: L of colour c for source setting s (> 0, finite). rv::Error when the
 // series has no lit frame, a frame names a setting that does not exist, no block is usable,
 // or Ceres fails.
-SphereFitResult fit_sphere(const std::vector<SphereFrame>& frames,
-                           const std::vector<std::array<double, kRadiometricChannels>>& band_radiance,
-                           const SphereFitOptions& options = {});
+SphereFitResult fit_sphere(
+    const std::vector<SphereFrame>& frames,
+    const std::vector<std::array<double, kRadiometricChannels>>& band_radiance,
+    const SphereFitOptions& options = {});
 
 }  // namespace rv::calib

@@ -51,8 +51,7 @@ class GphotoCamera final : public CameraDevice {
                                             const std::string& port, GphotoOptions options = {});
   // Opens the rig file's camera: on its port if the file gives one (then checks the serial
   // if the file gives one), else the one autodetected body of its model whose serial matches.
-  static std::unique_ptr<GphotoCamera> open(const CameraConfig& config,
-                                            GphotoOptions options = {});
+  static std::unique_ptr<GphotoCamera> open(const CameraConfig& config, GphotoOptions options = {});
 
   ~GphotoCamera() override;
 

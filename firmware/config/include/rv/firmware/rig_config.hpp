@@ -59,20 +59,20 @@ struct CameraSimulation {
   double full_well_e = 40000.0;
   double read_noise_e = 12.0;
   double dark_current_e_per_s = 0.5;
-  double prnu_sigma = 0.008;                 // relative per-pixel gain non-uniformity
-  double gain_e_per_dn = 10.0;               // conversion gain
+  double prnu_sigma = 0.008;    // relative per-pixel gain non-uniformity
+  double gain_e_per_dn = 10.0;  // conversion gain
   double black_level_dn = 128.0;
-  double exposure_error_sigma = 0.02;        // actual/nominal − 1, drawn once per shutter speed
-  double vignetting_falloff = 0.0;           // extra radial falloff beyond cos⁴, at the corner
-  double decentre_x_mm = 0.0;                // mirror axis offset from the camera axis
+  double exposure_error_sigma = 0.02;  // actual/nominal − 1, drawn once per shutter speed
+  double vignetting_falloff = 0.0;     // extra radial falloff beyond cos⁴, at the corner
+  double decentre_x_mm = 0.0;          // mirror axis offset from the camera axis
   double decentre_y_mm = 0.0;
-  double tilt_x_deg = 0.0;                   // mirror axis tilt about the camera's x and y
+  double tilt_x_deg = 0.0;  // mirror axis tilt about the camera's x and y
   double tilt_y_deg = 0.0;
-  double k1 = 0.0;                           // lens radial distortion (Brown–Conrady)
+  double k1 = 0.0;  // lens radial distortion (Brown–Conrady)
   double k2 = 0.0;
-  double occluder_radius_mm = 40.0;          // camera body and mount seen in the mirror
-  double mount_arm_radius_mm = 0.0;          // the strut from the camera to the mirror; 0: none
-  int samples_per_pixel_axis = 2;            // supersampling: n × n rays per pixel
+  double occluder_radius_mm = 40.0;  // camera body and mount seen in the mirror
+  double mount_arm_radius_mm = 0.0;  // the strut from the camera to the mirror; 0: none
+  int samples_per_pixel_axis = 2;    // supersampling: n × n rays per pixel
 };
 
 struct CameraConfig {
@@ -160,7 +160,7 @@ struct RigConfig {
   std::vector<CameraConfig> cameras;  // in the file's order; one per role
   GnssConfig gnss;
   MetConfig met;
-  std::vector<TargetPoint> targets;   // [targets.NAME], in the file's order; may be empty
+  std::vector<TargetPoint> targets;  // [targets.NAME], in the file's order; may be empty
   MirrorConfig mirror_up;
   MirrorConfig mirror_down;
   ControlConfig control;

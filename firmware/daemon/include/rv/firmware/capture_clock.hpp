@@ -24,7 +24,7 @@ namespace rv::firmware {
 struct ClockEvidence {
   std::int64_t now_monotonic_ns = 0;
   std::int64_t now_realtime_ns = 0;
-  bool kernel_synchronised = false;            // adjtimex: not TIME_ERROR
+  bool kernel_synchronised = false;  // adjtimex: not TIME_ERROR
   std::optional<std::int64_t> kernel_maxerror_ns{};
   std::optional<sensors::PpsSample> latest_pps{};  // gpsd PPS or TOFF
   std::optional<sensors::GnssFix> latest_fix{};    // the latest fix with a UTC time

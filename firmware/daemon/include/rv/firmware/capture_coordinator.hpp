@@ -57,8 +57,8 @@ nlohmann::json to_json(const CaptureRecord& record);
 
 // Whether a camera delivered its file at the last capture (readiness for the next one).
 struct CameraHealth {
-  bool answered = true;      // true until a capture shows otherwise
-  std::string problem{};     // one sentence when not answered
+  bool answered = true;   // true until a capture shows otherwise
+  std::string problem{};  // one sentence when not answered
 };
 
 class CaptureCoordinator {

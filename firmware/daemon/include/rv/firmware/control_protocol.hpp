@@ -37,7 +37,8 @@ struct ControlParseError {
 // Parses one line (without '\n'; a trailing '\r' is tolerated).
 std::variant<ControlRequest, ControlParseError> parse_control_request(std::string_view line);
 
-nlohmann::json make_ok_reply(const nlohmann::json& id, nlohmann::json fields = nlohmann::json::object());
+nlohmann::json make_ok_reply(const nlohmann::json& id,
+                             nlohmann::json fields = nlohmann::json::object());
 nlohmann::json make_error_reply(const nlohmann::json& id, std::string_view message);
 // The reply to a line longer than kMaxControlLineBytes.
 nlohmann::json make_oversize_reply();

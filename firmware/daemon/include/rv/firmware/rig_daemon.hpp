@@ -42,22 +42,22 @@ class RigWorker;
 class FileSystem;
 
 struct DaemonOptions {
-  bool simulate = false;                              // --sim: every driver simulated
-  std::optional<std::filesystem::path> sim_raws{};    // --sim-raws: a virtual-rig run
+  bool simulate = false;                                // --sim: every driver simulated
+  std::optional<std::filesystem::path> sim_raws{};      // --sim-raws: a virtual-rig run
   std::optional<std::filesystem::path> session_root{};  // --session-root: else the rig file's
-  std::optional<std::filesystem::path> socket{};      // else [control] socket (tests)
-  std::string session_name{};                         // empty: RIGID-YYYYMMDDTHHMMSSZ
-  bool new_session = false;  // --new-session: never resume an interrupted session
-  FileSystem* file_system = nullptr;                  // the store's I/O seam (tests); null: real
+  std::optional<std::filesystem::path> socket{};        // else [control] socket (tests)
+  std::string session_name{};                           // empty: RIGID-YYYYMMDDTHHMMSSZ
+  bool new_session = false;           // --new-session: never resume an interrupted session
+  FileSystem* file_system = nullptr;  // the store's I/O seam (tests); null: real
   // --sim-fault CAMERA=KIND: a simulated camera that misbehaves (training, tests).
   std::vector<std::pair<std::string, SimCameraFault>> sim_faults{};
-  double indicator_time_scale = 1.0;                  // tests shorten the LED/buzzer patterns
+  double indicator_time_scale = 1.0;  // tests shorten the LED/buzzer patterns
   // Devices of the simulated GNSS receiver and met station (--sim: rigd_main starts them on
   // pseudo-terminals); without them a "sim" sensor is reported absent.
   std::optional<std::filesystem::path> sim_gnss_device{};
   std::optional<std::filesystem::path> sim_met_device{};
-  std::int64_t sensor_flush_ns = 1'000'000'000;       // samples into the store this often
-  bool handle_signals = true;                         // SIGTERM/SIGINT stop the daemon
+  std::int64_t sensor_flush_ns = 1'000'000'000;  // samples into the store this often
+  bool handle_signals = true;                    // SIGTERM/SIGINT stop the daemon
   std::uint64_t sim_seed = 1;
   // Called at each step of the stop, in order, with the step's name (kShutdownSteps): the
   // fault campaign delivers signals and kills there (tests only; rigd leaves it empty).
@@ -100,8 +100,8 @@ class RigDaemon {
   // the free-space check of the next capture, made by the caller.
   std::vector<std::string> not_ready_reasons(const SpaceCheck& space);
   SpaceCheck next_capture_space();
-  void update_readiness();  // rig thread: LED rest state and systemd STATUS
-  std::string last_status_;  // io thread: the STATUS last sent
+  void update_readiness();              // rig thread: LED rest state and systemd STATUS
+  std::string last_status_;             // io thread: the STATUS last sent
   void signal(IndicatorSignal signal);  // from the rig thread, played on the event loop
   void watchdog_tick();                 // event loop
   void sensor_tick();                   // event loop: the hub's batch to the rig thread

@@ -20,12 +20,12 @@ class RigGpio;
 enum class FiringVerdict { in_window, out_of_window, not_measured };
 
 struct FiringResult {
-  std::vector<std::int64_t> release_ns;                // per camera: its release write
-  std::vector<std::optional<std::int64_t>> sync_ns;    // per camera: exposure start, if seen
-  std::vector<std::size_t> missing_sync;               // cameras with a sync line, no edge
-  std::optional<double> skew_ms;                       // max - min, when >= 2 reported
+  std::vector<std::int64_t> release_ns;              // per camera: its release write
+  std::vector<std::optional<std::int64_t>> sync_ns;  // per camera: exposure start, if seen
+  std::vector<std::size_t> missing_sync;             // cameras with a sync line, no edge
+  std::optional<double> skew_ms;                     // max - min, when >= 2 reported
   FiringVerdict verdict = FiringVerdict::not_measured;
-  std::size_t trigger_edges_meanwhile = 0;             // presses during the capture (ignored)
+  std::size_t trigger_edges_meanwhile = 0;  // presses during the capture (ignored)
 };
 
 class RigFiring {

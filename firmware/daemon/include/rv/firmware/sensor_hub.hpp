@@ -86,7 +86,7 @@ class SensorHub {
   // The state word of each sensor (see above).
   std::string state(HistorySensor sensor, std::int64_t now_ns) const;
 
-  std::optional<sensors::GnssFix> latest_fix() const;  // the newest fix with a position
+  std::optional<sensors::GnssFix> latest_fix() const;        // the newest fix with a position
   std::optional<sensors::GnssFix> latest_timed_fix() const;  // the newest fix with a UTC date
   std::optional<sensors::PpsSample> latest_time_offset() const;
 

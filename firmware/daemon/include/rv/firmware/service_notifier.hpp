@@ -20,9 +20,7 @@ class ServiceNotifier {
 
   bool enabled() const noexcept { return enabled_; }
   // The watchdog interval systemd asked for; nullopt when the unit has no WatchdogSec.
-  std::optional<std::chrono::microseconds> watchdog_interval() const noexcept {
-    return watchdog_;
-  }
+  std::optional<std::chrono::microseconds> watchdog_interval() const noexcept { return watchdog_; }
 
   void ready(std::string_view status) const;
   void status(std::string_view status) const;

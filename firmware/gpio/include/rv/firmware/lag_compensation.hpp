@@ -28,8 +28,7 @@ class LagEstimator {
   static constexpr std::int64_t kDefaultMaxPlausibleLagNs = 2'000'000'000;  // 2 s
 
   // One nominal lag per camera (RigConfig::cameras[i].shutter_lag_ms).
-  explicit LagEstimator(std::vector<double> nominal_lag_ms,
-                        std::size_t history = kDefaultHistory,
+  explicit LagEstimator(std::vector<double> nominal_lag_ms, std::size_t history = kDefaultHistory,
                         std::int64_t max_plausible_lag_ns = kDefaultMaxPlausibleLagNs);
   static LagEstimator from_config(const RigConfig& config, std::size_t history = kDefaultHistory);
 

@@ -31,8 +31,8 @@ ReleaseSchedule plan_release_schedule(const std::vector<std::int64_t>& delays_ns
                                       std::int64_t merge_tolerance_ns = kDefaultMergeToleranceNs);
 
 struct ReleaseResult {
-  std::vector<BulkWriteTiming> writes;    // one per step
-  std::vector<std::int64_t> release_ns;   // per camera: midpoint of the write that fired it
+  std::vector<BulkWriteTiming> writes;   // one per step
+  std::vector<std::int64_t> release_ns;  // per camera: midpoint of the write that fired it
 };
 
 // Runs the schedule on `gpio`: waits (gpio.sleep_until_ns) until each step's offset after

@@ -14,10 +14,12 @@ class SimulatedClock {
   // Moves the clock forward to `t_ns`; a time in the past leaves it where it is (the clock
   // never runs backwards).
   void advance_to(std::int64_t t_ns) noexcept {
-    if (t_ns > now_ns_) now_ns_ = t_ns;
+    if (t_ns > now_ns_)
+      now_ns_ = t_ns;
   }
   void advance_by(std::int64_t duration_ns) noexcept {
-    if (duration_ns > 0) now_ns_ += duration_ns;
+    if (duration_ns > 0)
+      now_ns_ += duration_ns;
   }
 
  private:

@@ -47,8 +47,8 @@ std::string_view to_string(OutputRole role) noexcept;
 
 // One bulk (or single-line) write call.
 struct WriteRecord {
-  std::size_t index = 0;      // 0, 1, 2, ... in call order
-  std::int64_t time_ns = 0;   // when the lines changed (the write's midpoint)
+  std::size_t index = 0;     // 0, 1, 2, ... in call order
+  std::int64_t time_ns = 0;  // when the lines changed (the write's midpoint)
   OutputRole role = OutputRole::wake;
   std::size_t lines_written = 0;
 };

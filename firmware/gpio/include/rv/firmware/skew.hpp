@@ -27,12 +27,12 @@ std::string_view to_string(SkewVerdict verdict) noexcept;
 
 struct SkewAssessment {
   SkewVerdict verdict = SkewVerdict::not_measured;
-  std::optional<std::int64_t> skew_ns;     // max - min over reporters, when >= 2 reported
-  std::optional<std::size_t> earliest;     // camera with the first exposure start
-  std::optional<std::size_t> latest;       // camera with the last exposure start
-  std::vector<std::size_t> reported;       // cameras with an exposure start
-  std::vector<std::size_t> missing;        // cameras with a sync line but no edge
-  std::vector<std::size_t> without_sync;   // cameras without a sync line (not measured)
+  std::optional<std::int64_t> skew_ns;    // max - min over reporters, when >= 2 reported
+  std::optional<std::size_t> earliest;    // camera with the first exposure start
+  std::optional<std::size_t> latest;      // camera with the last exposure start
+  std::vector<std::size_t> reported;      // cameras with an exposure start
+  std::vector<std::size_t> missing;       // cameras with a sync line but no edge
+  std::vector<std::size_t> without_sync;  // cameras without a sync line (not measured)
   std::int64_t window_ns = 0;
 
   // The capture is good as far as timing goes: every camera with a sync line reported and

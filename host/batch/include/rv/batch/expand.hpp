@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
+#include <nlohmann/json.hpp>
 
 #include "rv/batch/batch_file.hpp"
 
@@ -15,19 +15,19 @@ namespace rv::batch {
 
 // What one item sets on one axis.
 struct AxisSetting {
-  std::string key{};        // the axis key ("composite.range_m")
-  std::string label{};      // the axis label, the manifest column
-  nlohmann::json value{};   // the value as JSON (integers stay integers, arrays arrays)
-  std::string name{};       // the value's name from `names`, else its display text (value_text)
-  bool named = false;       // whether `name` came from the batch file's `names`
+  std::string key{};       // the axis key ("composite.range_m")
+  std::string label{};     // the axis label, the manifest column
+  nlohmann::json value{};  // the value as JSON (integers stay integers, arrays arrays)
+  std::string name{};      // the value's name from `names`, else its display text (value_text)
+  bool named = false;      // whether `name` came from the batch file's `names`
 };
 
 struct BatchItem {
-  std::size_t index = 0;               // 1 … N
-  std::string id{};                    // index as four digits: "0001"
-  std::string folder{};                // id, then "_NAME" for each axis that has names: "0003_1km_desert"
+  std::size_t index = 0;  // 1 … N
+  std::string id{};       // index as four digits: "0001"
+  std::string folder{};   // id, then "_NAME" for each axis that has names: "0003_1km_desert"
   std::vector<AxisSetting> settings{};  // one per axis, in axis order
-  toml::table scene{};                 // the base scene with every setting applied
+  toml::table scene{};                  // the base scene with every setting applied
 };
 
 // All items of the batch, in order. Throws rv::Error if the batch has no axis, an empty

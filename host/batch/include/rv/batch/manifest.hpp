@@ -29,8 +29,9 @@ const char* to_string(ItemStatus status) noexcept;
 
 struct ItemResult {
   ItemStatus status = ItemStatus::pending;
-  std::string message{};                       // why it failed (required for failed)
-  std::map<std::string, std::string> outputs{};  // role ("composite_png") → path relative to out_dir
+  std::string message{};  // why it failed (required for failed)
+  std::map<std::string, std::string>
+      outputs{};  // role ("composite_png") → path relative to out_dir
   // Numbers the render reports: an object whose leaves are finite numbers or booleans,
   // nested in objects or arrays ({"range_m": 500, "contrast": {"R": 0.12}}).
   nlohmann::json numbers = nlohmann::json::object();

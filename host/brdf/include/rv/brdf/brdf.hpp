@@ -41,7 +41,8 @@ class Brdf {
   virtual double pdf_sr(const Vec3& wi, const Vec3& wo) const = 0;
 
   // ρ_dh(θ) = ∫ f_r(wi, wo) cos θi dωi over the hemisphere, for wo at cos θ = cos_theta.
-  virtual double directional_hemispherical_reflectance(double cos_theta, std::size_t band) const = 0;
+  virtual double directional_hemispherical_reflectance(double cos_theta,
+                                                       std::size_t band) const = 0;
   // ε(θ) for an opaque coating: Kirchhoff's law, ε(θ) = 1 − ρ_dh(θ).
   virtual double directional_emissivity(double cos_theta, std::size_t band) const {
     return 1.0 - directional_hemispherical_reflectance(cos_theta, band);

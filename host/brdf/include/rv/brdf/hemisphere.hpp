@@ -10,9 +10,13 @@
 
 namespace rv::brdf {
 
-inline double cos_theta(const Vec3& w) { return w.z; }
+inline double cos_theta(const Vec3& w) {
+  return w.z;
+}
 // sin²θ of a unit vector, clamped at 0 against rounding.
-inline double sin2_theta(const Vec3& w) { return std::max(0.0, 1.0 - w.z * w.z); }
+inline double sin2_theta(const Vec3& w) {
+  return std::max(0.0, 1.0 - w.z * w.z);
+}
 // tan²θ = sin²θ / cos²θ; +inf at the horizon.
 inline double tan2_theta(const Vec3& w) {
   return w.z == 0.0 ? HUGE_VAL : sin2_theta(w) / (w.z * w.z);
@@ -46,7 +50,8 @@ struct HalfVector {
 inline std::optional<HalfVector> half_vector(const Vec3& wi, const Vec3& wo) {
   const Vec3 sum = wi + wo;
   const double length = norm(sum);
-  if (length == 0.0) return std::nullopt;
+  if (length == 0.0)
+    return std::nullopt;
   return HalfVector{sum / length, 0.5 * length};
 }
 

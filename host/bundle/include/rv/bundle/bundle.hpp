@@ -50,7 +50,7 @@ struct BundleResult {
 // image or calibration, a capture without a position (no GNSS fix: a bundle needs the sun),
 // or an `out_dir` that exists already.
 BundleResult build_bundle(const CaptureContext& capture, const CalibrationSet& calibrations,
-                          const std::filesystem::path& rig_file, const std::filesystem::path& out_dir,
-                          const BundleOptions& options);
+                          const std::filesystem::path& rig_file,
+                          const std::filesystem::path& out_dir, const BundleOptions& options);
 
 }  // namespace rv::bundle

@@ -16,9 +16,9 @@ namespace rv::bundle {
 
 struct CaptureSite {
   double latitude_deg = 0, longitude_deg = 0;
-  double height_m = 0;            // ellipsoidal height, else altitude above mean sea level
-  std::string height_reference;   // "ellipsoid" or "msl"
-  std::int64_t age_ns = 0;        // capture time − fix time
+  double height_m = 0;           // ellipsoidal height, else altitude above mean sea level
+  std::string height_reference;  // "ellipsoid" or "msl"
+  std::int64_t age_ns = 0;       // capture time − fix time
   bool stale = false;
 };
 
@@ -39,6 +39,7 @@ struct CaptureContext {
 
 // rv::Error naming the session file and the field when the session cannot be read, the
 // capture does not exist or is not complete, or its sensors row is missing.
-CaptureContext read_capture_context(const std::filesystem::path& session_dir, std::int64_t capture_id);
+CaptureContext read_capture_context(const std::filesystem::path& session_dir,
+                                    std::int64_t capture_id);
 
 }  // namespace rv::bundle

@@ -42,8 +42,8 @@ class AtRangeView {
  public:
   // Reads BUNDLE/at-range.exr and at-range-camera.json; rv::Error naming the file and field
   // when either is missing or malformed, or when the bundle left the at-range frame out.
-  static AtRangeView load(const std::filesystem::path& image_file, const std::filesystem::path& camera_file,
-                          const CameraPointing& pointing);
+  static AtRangeView load(const std::filesystem::path& image_file,
+                          const std::filesystem::path& camera_file, const CameraPointing& pointing);
 
   const image::RadianceImage& photo() const noexcept { return photo_; }  // bands R, G, B
   std::size_t width() const noexcept { return photo_.width(); }

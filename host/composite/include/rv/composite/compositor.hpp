@@ -19,7 +19,7 @@
 namespace rv::composite {
 
 struct AirToVehicle {
-  std::vector<double> transmittance{};   // per band; empty: no atmosphere (τ = 1, P = 0)
+  std::vector<double> transmittance{};  // per band; empty: no atmosphere (τ = 1, P = 0)
   std::vector<double> path_radiance{};
 };
 
@@ -35,11 +35,11 @@ struct CompositeLayers {
   // sun-visible fraction (the physical shape, the measured depth). Empty: physical r.
   std::vector<double> empirical_ratio{};
   AirToVehicle air{};
-  const std::vector<float>* vegetation = nullptr;    // eye grid, 0 … 1, or null
+  const std::vector<float>* vegetation = nullptr;  // eye grid, 0 … 1, or null
 };
 
 struct CompositeImage {
-  image::RadianceImage image;            // the composite; extra planes "coverage", "shadow_ratio.<band>"
+  image::RadianceImage image;  // the composite; extra planes "coverage", "shadow_ratio.<band>"
   std::vector<float> background_weight;  // w per pixel (band 0's r; the bands differ by < 1 %)
 };
 

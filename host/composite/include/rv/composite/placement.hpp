@@ -17,20 +17,22 @@
 namespace rv::composite {
 
 struct Placement {
-  Vec3 origin_m{};                // ENU from the camera, on the terrain minus the depression
-  double ground_range_m = 0;      // horizontal
-  double slant_range_m = 0;       // camera to origin
-  double azimuth_deg = 0;         // clockwise from north
+  Vec3 origin_m{};            // ENU from the camera, on the terrain minus the depression
+  double ground_range_m = 0;  // horizontal
+  double slant_range_m = 0;   // camera to origin
+  double azimuth_deg = 0;     // clockwise from north
   double depression_m = 0;
-  std::string method{};           // "pixel" or "geographic"
+  std::string method{};  // "pixel" or "geographic"
   nlohmann::json detail = nlohmann::json::object();
   nlohmann::json to_json() const;
 };
 
 // rv::Error when the pixel lies outside the photograph or the range is not positive.
-Placement place_at_pixel(const AtRangeView& view, double x, double y, double range_m, double depression_m);
+Placement place_at_pixel(const AtRangeView& view, double x, double y, double range_m,
+                         double depression_m);
 // rv::Error naming the field for coordinates out of range or a target on the rig.
-Placement place_geographic(const AtRangeView& view, double rig_latitude_deg, double rig_longitude_deg,
-                           double latitude_deg, double longitude_deg, double depression_m);
+Placement place_geographic(const AtRangeView& view, double rig_latitude_deg,
+                           double rig_longitude_deg, double latitude_deg, double longitude_deg,
+                           double depression_m);
 
 }  // namespace rv::composite

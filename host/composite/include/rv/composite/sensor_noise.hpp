@@ -26,7 +26,7 @@ namespace rv::composite {
 double blur_decimate_noise_gain(double sigma_px);
 
 struct NoiseReport {
-  double scale = 0;                 // s
+  double scale = 0;                          // s
   std::array<double, 3> mean_added_sigma{};  // per band, over the pixels that received noise
   std::size_t pixels = 0;
   nlohmann::json to_json() const;
@@ -34,8 +34,10 @@ struct NoiseReport {
 
 // Adds the missing noise to `final_image` (bands R, G, B) in place; `background` is the
 // photograph on the same grid, `weight` the background weight w on it.
-NoiseReport add_missing_noise(image::RadianceImage& final_image, const image::RadianceImage& background,
-                              const std::vector<float>& weight, const std::array<BandNoise, 3>& noise, double scale,
+NoiseReport add_missing_noise(image::RadianceImage& final_image,
+                              const image::RadianceImage& background,
+                              const std::vector<float>& weight,
+                              const std::array<BandNoise, 3>& noise, double scale,
                               std::uint64_t seed);
 
 }  // namespace rv::composite

@@ -29,7 +29,8 @@ class TerrainShadow {
  public:
   // `sky` and `occluder` must outlive this object; `sun` in the sky's bands.
   TerrainShadow(const geometry::RayScene& occluder, const render::EnvironmentLight& sky,
-                const std::optional<render::SunDisk>& sun, std::size_t sky_samples, std::size_t sun_samples);
+                const std::optional<render::SunDisk>& sun, std::size_t sky_samples,
+                std::size_t sun_samples);
   std::size_t band_count() const noexcept { return unshadowed_.size(); }
   // Irradiance on the open terrain per band (W m⁻² nm⁻¹): sky (exact) + sun.
   const std::vector<double>& unshadowed_irradiance() const noexcept { return unshadowed_; }
@@ -66,8 +67,8 @@ struct ShadowField {
   std::vector<double> minimum{}, umbra_mean{};
   std::size_t umbra_points = 0;
 };
-ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamera& camera, double terrain_z_m,
-                         std::size_t x0, std::size_t y0, std::size_t width, std::size_t height, unsigned threads,
-                         std::size_t rows_per_pixel = 1);
+ShadowField shadow_field(const TerrainShadow& shadow, const render::PinholeCamera& camera,
+                         double terrain_z_m, std::size_t x0, std::size_t y0, std::size_t width,
+                         std::size_t height, unsigned threads, std::size_t rows_per_pixel = 1);
 
 }  // namespace rv::composite

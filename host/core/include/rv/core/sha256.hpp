@@ -24,8 +24,8 @@ class Sha256 {
   Sha256();
   Sha256(const Sha256& other);
   Sha256& operator=(const Sha256& other);
-  Sha256(Sha256&&) noexcept = default;
-  Sha256& operator=(Sha256&&) noexcept = default;
+  Sha256(Sha256&&) noexcept;
+  Sha256& operator=(Sha256&&) noexcept;
   ~Sha256();
 
   void update(const void* data, std::size_t size) noexcept;

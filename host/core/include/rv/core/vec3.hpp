@@ -24,15 +24,25 @@ struct Vec3 {
   constexpr bool operator==(const Vec3&) const = default;
 };
 
-constexpr Vec3 operator*(double s, const Vec3& v) { return v * s; }
-constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr Vec3 operator*(double s, const Vec3& v) {
+  return v * s;
+}
+constexpr double dot(const Vec3& a, const Vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double norm(const Vec3& v) { return std::sqrt(dot(v, v)); }
+inline double norm(const Vec3& v) {
+  return std::sqrt(dot(v, v));
+}
 // Unit vector along v; v must be non-zero (callers check degenerate geometry first).
-inline Vec3 normalized(const Vec3& v) { return v / norm(v); }
+inline Vec3 normalized(const Vec3& v) {
+  return v / norm(v);
+}
 // Mirror reflection of direction d about unit normal n: d − 2(d·n)n.
-constexpr Vec3 reflect(const Vec3& d, const Vec3& n) { return d - 2.0 * dot(d, n) * n; }
+constexpr Vec3 reflect(const Vec3& d, const Vec3& n) {
+  return d - 2.0 * dot(d, n) * n;
+}
 
 }  // namespace rv

@@ -13,9 +13,9 @@ namespace rv::geometry {
 struct Mesh {
   std::vector<std::array<float, 3>> positions_m;
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<std::array<float, 2>> texcoords;       // empty, or one per position
-  std::vector<std::uint32_t> triangle_material;      // one per triangle, index into materials
-  std::vector<std::string> materials;                // material names (OBJ usemtl, PLY/glTF names)
+  std::vector<std::array<float, 2>> texcoords;   // empty, or one per position
+  std::vector<std::uint32_t> triangle_material;  // one per triangle, index into materials
+  std::vector<std::string> materials;            // material names (OBJ usemtl, PLY/glTF names)
 
   std::size_t triangle_count() const noexcept { return triangles.size(); }
 };

@@ -27,10 +27,10 @@ double signed_volume_m3(const Mesh& mesh);
 // vertices). A closed, consistently oriented surface has every undirected edge in exactly
 // two triangles, once in each direction.
 struct EdgeReport {
-  std::size_t edges = 0;             // distinct undirected edges
-  std::size_t boundary_edges = 0;    // in one triangle only
-  std::size_t nonmanifold_edges = 0; // in three or more triangles
-  std::size_t misoriented_edges = 0; // in two triangles, both in the same direction
+  std::size_t edges = 0;              // distinct undirected edges
+  std::size_t boundary_edges = 0;     // in one triangle only
+  std::size_t nonmanifold_edges = 0;  // in three or more triangles
+  std::size_t misoriented_edges = 0;  // in two triangles, both in the same direction
   bool closed() const noexcept {
     return boundary_edges == 0 && nonmanifold_edges == 0 && misoriented_edges == 0;
   }

@@ -22,9 +22,9 @@ namespace rv::geometry {
 
 struct RayHit {
   bool hit = false;
-  double t = 0;                 // distance along the (unit) direction, metres
-  std::uint32_t triangle = 0;   // index into Mesh::triangles
-  float u = 0, v = 0;           // Embree barycentrics: p = (1 − u − v) p0 + u p1 + v p2
+  double t = 0;                // distance along the (unit) direction, metres
+  std::uint32_t triangle = 0;  // index into Mesh::triangles
+  float u = 0, v = 0;          // Embree barycentrics: p = (1 − u − v) p0 + u p1 + v p2
   Vec3 geometric_normal{};  // unit, world frame: R normalize((p1 − p0) × (p2 − p0)) (winding side)
 };
 

@@ -17,7 +17,7 @@
 namespace rv::geometry {
 
 struct TankModelOptions {
-  std::size_t subdivisions = 1;          // >= 1
+  std::size_t subdivisions = 1;  // >= 1
 };
 Mesh make_tank_model(const TankModelOptions& options);
 // Triangles of the tank at `subdivisions` (2 Q n² for the Q coarse quads, Q = 226).

@@ -31,7 +31,7 @@ inline constexpr std::string_view kFormatVersionAttribute = "renderview.format_v
 struct ExrHeaderInfo {
   std::size_t width = 0;
   std::size_t height = 0;
-  int format_version = 0;               // 0: a plain EXR without renderview attributes
+  int format_version = 0;  // 0: a plain EXR without renderview attributes
   std::vector<BandInfo> bands{};
   std::vector<std::string> extra_planes{};  // channels that are neither bands nor masks
   bool has_masks = false;

@@ -28,6 +28,7 @@ struct ImageComparison {
 // `mask_plane`: a band or extra plane of the reference; empty: every valid pixel.
 ImageComparison compare_images(const RadianceImage& test, const RadianceImage& reference,
                                const std::vector<std::string>& bands, const std::string& mask_plane,
-                               const std::string& test_name = "test", const std::string& reference_name = "reference");
+                               const std::string& test_name = "test",
+                               const std::string& reference_name = "reference");
 
 }  // namespace rv::image

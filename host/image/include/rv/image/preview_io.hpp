@@ -32,7 +32,7 @@ struct PreviewOptions {
 // What a preview was made with, for reports and the CLI.
 struct PreviewResult {
   std::vector<std::string> bands{};  // as shown: red, green, blue (or the grey band)
-  double exposure = 1.0;           // the exposure used
+  double exposure = 1.0;             // the exposure used
   bool automatic_exposure = false;
 };
 

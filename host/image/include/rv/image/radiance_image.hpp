@@ -28,9 +28,9 @@ inline constexpr std::string_view kSpectralRadianceUnit = "W m-2 sr-1 nm-1";
 inline constexpr std::string_view kUnknownUnit = "unknown";
 
 struct BandInfo {
-  std::string name{};                                    // channel name, e.g. "R" or "b550"
+  std::string name{};  // channel name, e.g. "R" or "b550"
   std::string unit = std::string(kSpectralRadianceUnit);
-  std::optional<double> centre_nm{};                     // nominal centre wavelength, if known
+  std::optional<double> centre_nm{};  // nominal centre wavelength, if known
 
   bool operator==(const BandInfo&) const = default;
 };
@@ -72,13 +72,9 @@ class RadianceImage {
   void add_band(BandInfo band, std::vector<float> plane = {});
 
   std::vector<float>& plane(std::string_view band) { return planes_[band_index(band)]; }
-  const std::vector<float>& plane(std::string_view band) const {
-    return planes_[band_index(band)];
-  }
+  const std::vector<float>& plane(std::string_view band) const { return planes_[band_index(band)]; }
   std::vector<float>& plane(std::size_t band_index) { return planes_.at(band_index); }
-  const std::vector<float>& plane(std::size_t band_index) const {
-    return planes_.at(band_index);
-  }
+  const std::vector<float>& plane(std::size_t band_index) const { return planes_.at(band_index); }
 
   // Pixel (x, y) of `band`; rv::Error when out of range or the band is unknown.
   float at(std::size_t x, std::size_t y, std::string_view band) const;

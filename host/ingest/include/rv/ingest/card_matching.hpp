@@ -28,18 +28,18 @@ struct CardFile {
 
 struct CardMatch {
   std::int64_t capture_id = 0;
-  std::size_t file = 0;      // index into the files given
-  double residual_s = 0;     // camera clock − (UTC + offset)
+  std::size_t file = 0;        // index into the files given
+  double residual_s = 0;       // camera clock − (UTC + offset)
   bool order_by_name = false;  // another file had the same second and no frame counter
 };
 
 struct CardMatching {
   std::optional<double> clock_offset_s{};  // camera clock − UTC; none without any pair
   std::size_t pairs_supporting_offset = 0;
-  std::vector<CardMatch> matches{};          // by capture time
+  std::vector<CardMatch> matches{};  // by capture time
   std::vector<std::int64_t> unmatched_captures{};
   std::vector<std::size_t> unmatched_files{};
-  std::vector<std::string> warnings{};       // frame counter going backwards, ...
+  std::vector<std::string> warnings{};  // frame counter going backwards, ...
 };
 
 // `tolerance_s` must be finite and > 0 (rv::Error otherwise). Captures and files in any order;

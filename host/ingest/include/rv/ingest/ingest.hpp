@@ -21,7 +21,7 @@ struct IngestOptions {
 };
 
 struct IngestSummary {
-  std::size_t stored_ok = 0, stored_bad = 0;        // tethered downloads verified / failing
+  std::size_t stored_ok = 0, stored_bad = 0;  // tethered downloads verified / failing
   std::size_t on_card_matched = 0, on_card_missing = 0;
   std::size_t card_files_unmatched = 0, card_files_unreadable = 0;
   bool clean() const noexcept { return stored_bad == 0 && on_card_missing == 0; }

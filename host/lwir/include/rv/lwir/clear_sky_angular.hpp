@@ -14,7 +14,7 @@ namespace rv::lwir {
 struct ClearSkySample {
   double zenith_rad = 0;  // < π/2
   double radiance = 0;
-  double weight = 1;      // solid angle, or 1
+  double weight = 1;  // solid angle, or 1
 };
 
 struct ClearSkyFit {

@@ -25,11 +25,11 @@ struct Pointing {
 };
 
 struct LwirFrame {
-  std::string name{};              // for messages and provenance
+  std::string name{};  // for messages and provenance
   ImagerGeometry geometry{};
   Pointing pointing{};
-  std::vector<float> radiance{};   // row-major, width × height, band radiance
-  double noise_sigma = 0;          // per-pixel standard uncertainty, same unit
+  std::vector<float> radiance{};  // row-major, width × height, band radiance
+  double noise_sigma = 0;         // per-pixel standard uncertainty, same unit
 };
 
 // A frame's projection: the pixel a world direction lands on, if in front of the imager.

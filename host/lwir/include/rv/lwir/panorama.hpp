@@ -20,9 +20,9 @@
 namespace rv::lwir {
 
 struct PanoramaOptions {
-  std::size_t height = 180;          // map rows (width 2 × height)
-  std::size_t supersampling = 2;     // s × s samples per map pixel, >= 1
-  double feather_fraction = 0.15;    // of the frame's half-size over which weights ramp
+  std::size_t height = 180;        // map rows (width 2 × height)
+  std::size_t supersampling = 2;   // s × s samples per map pixel, >= 1
+  double feather_fraction = 0.15;  // of the frame's half-size over which weights ramp
   bool fill_zenith = true;
   image::BandInfo band{.name = "LWIR", .unit = "W m-2 sr-1", .centre_nm = std::nullopt};
 };
@@ -37,6 +37,7 @@ struct PanoramaResult {
 // rv::Error when there is no frame, a frame is unusable (FrameProjection), or the options
 // are invalid; the zenith fill's own errors (too little sky) are reported as rv::Error too,
 // unless fill_zenith is false.
-PanoramaResult stitch_panorama(const std::vector<LwirFrame>& frames, const PanoramaOptions& options);
+PanoramaResult stitch_panorama(const std::vector<LwirFrame>& frames,
+                               const PanoramaOptions& options);
 
 }  // namespace rv::lwir

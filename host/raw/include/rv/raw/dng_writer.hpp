@@ -14,10 +14,9 @@ namespace rv::raw {
 
 // XYZ (D65, Y = 1 for the white) to linear sRGB, IEC 61966-2-1: the default ColorMatrix1,
 // i.e. a camera whose native primaries are sRGB's. A camera model should supply its own.
-inline constexpr std::array<double, 9> kXyzToLinearSrgb = {
-    3.2404542, -1.5371385, -0.4985314,  //
-    -0.9692660, 1.8760108, 0.0415560,   //
-    0.0556434, -0.2040259, 1.0572252};
+inline constexpr std::array<double, 9> kXyzToLinearSrgb = {3.2404542,  -1.5371385, -0.4985314,  //
+                                                           -0.9692660, 1.8760108,  0.0415560,   //
+                                                           0.0556434,  -0.2040259, 1.0572252};
 
 struct DngMetadata {
   std::string make{};                 // IFD0 Make, e.g. "NIKON CORPORATION"; required

@@ -26,7 +26,8 @@ DecodedRaw decode_raw_file_isolated(const std::filesystem::path& path,
 // in the order of `paths`. If any file fails, no further child starts, the running ones
 // finish, and the error of the first failing file in `paths` order is thrown.
 std::vector<DecodedRaw> decode_raw_files_isolated(const std::vector<std::filesystem::path>& paths,
-                                                  unsigned processes, const DecodeLimits& limits = {},
+                                                  unsigned processes,
+                                                  const DecodeLimits& limits = {},
                                                   double timeout_s = kDefaultDecodeTimeout_s);
 
 // The mechanism, for any decode: runs `work` in a child and returns its result. `file` is

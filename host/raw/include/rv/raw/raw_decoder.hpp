@@ -25,11 +25,11 @@ namespace rv::raw {
 // Resource caps, checked before LibRaw allocates anything large.
 struct DecodeLimits {
   std::uintmax_t max_file_bytes = std::uintmax_t{1} << 30;  // 1 GiB
-  std::size_t max_pixels = 250'000'000;                      // raw photosites, margins included
+  std::size_t max_pixels = 250'000'000;                     // raw photosites, margins included
 };
 
 struct RawMetadata {
-  std::string make{};    // LibRaw's normalised make ("Nikon", "Canon", ...)
+  std::string make{};  // LibRaw's normalised make ("Nikon", "Canon", ...)
   std::string model{};
   std::string serial{};  // body serial number; empty when the file has none
   // Nominal settings as recorded; 0 when the file does not record them.
@@ -47,14 +47,14 @@ struct RawMetadata {
   CfaPattern cfa = CfaPattern::rggb;  // of the visible area's top-left 2x2 block
   // Significant bits: the smallest b with 2^b - 1 >= the white level and every DN.
   int bits_per_sample = 0;
-  int container_bits = 0;        // LibRaw's raw_bps (bits per stored sample)
-  std::size_t width = 0;         // visible area as LibRaw reports it (may be odd)
+  int container_bits = 0;  // LibRaw's raw_bps (bits per stored sample)
+  std::size_t width = 0;   // visible area as LibRaw reports it (may be odd)
   std::size_t height = 0;
-  std::size_t left_margin = 0;   // visible area's offset inside the raw frame
+  std::size_t left_margin = 0;  // visible area's offset inside the raw frame
   std::size_t top_margin = 0;
-  std::size_t raw_width = 0;     // whole raw frame, masked margins included
+  std::size_t raw_width = 0;  // whole raw frame, masked margins included
   std::size_t raw_height = 0;
-  std::string decoder{};         // LibRaw's unpack function, e.g. "lossless_dng_load_raw()"
+  std::string decoder{};  // LibRaw's unpack function, e.g. "lossless_dng_load_raw()"
 };
 
 struct DecodedRaw {
@@ -67,7 +67,9 @@ struct DecodedRaw {
   // A photosite is saturated where its DN reaches the file's true white level. No mask is
   // stored: it would be a second 12 MB buffer per 12-MP frame, derived from the DNs alone
   // (tools/bench/decode_bench.sh), and every consumer tests DN >= white_level_dn itself.
-  bool saturated(std::size_t index) const noexcept { return mosaic.dn[index] >= metadata.white_level_dn; }
+  bool saturated(std::size_t index) const noexcept {
+    return mosaic.dn[index] >= metadata.white_level_dn;
+  }
 };
 
 // Decodes a file. rv::Error naming the file when it is missing, too large, not a raw file,

@@ -9,7 +9,7 @@
 namespace rv::raw {
 
 struct RawIdentity {
-  std::string make{};    // LibRaw's normalised make
+  std::string make{};  // LibRaw's normalised make
   std::string model{};
   std::string serial{};  // body serial number; empty when the file has none
   // EXIF DateTimeOriginal on the camera clock, "YYYY-MM-DDTHH:MM:SS" (no UTC offset).

@@ -23,7 +23,7 @@ struct SunDisk {
   std::vector<double> radiance{};  // per band, the disk's mean band-averaged spectral radiance
 
   double one_minus_cos_radius() const noexcept;  // 1 − cos r, exact for tiny r
-  double solid_angle_sr() const noexcept;       // 2π (1 − cos r)
+  double solid_angle_sr() const noexcept;        // 2π (1 − cos r)
   bool contains(const Vec3& direction) const noexcept;
 };
 
@@ -67,9 +67,9 @@ class EnvironmentLight {
 
   sphere::LatLongGrid grid_;
   std::size_t band_count_ = 0;
-  std::vector<float> radiance_;       // pixel-major: radiance_[pixel * bands + band]
-  std::vector<double> row_cdf_;       // H + 1 entries
-  std::vector<double> column_cdf_;    // H (W + 1) entries
+  std::vector<float> radiance_;     // pixel-major: radiance_[pixel * bands + band]
+  std::vector<double> row_cdf_;     // H + 1 entries
+  std::vector<double> column_cdf_;  // H (W + 1) entries
   std::vector<double> pixel_probability_;
   // Guide tables (Chen & Asau 1974, "On generating random variates from an empirical
   // distribution", AIIE Trans. 6(2)): the first row (column) whose CDF interval holds

@@ -6,8 +6,9 @@
 // M_b = Σ_{p in b} L_p ∫∫_p d cos e de da (Π is linear in n there), and only the blocks the
 // horizon crosses are summed pixel by pixel (the pixels it cuts with an 8-point rule in
 // elevation: E to ~3e-7 relative on a 64-row map, the error falling as the cube of the pixel
-// size, ~1e-10 on a bundle's 1024 rows; tests/unit/render/control_variate_test.cpp). Used as the control variate of Lambertian
-// coatings (direct_lighting.hpp) and by the tests as an independent irradiance.
+// size, ~1e-10 on a bundle's 1024 rows; tests/unit/render/control_variate_test.cpp). Used as the
+// control variate of Lambertian coatings (direct_lighting.hpp) and by the tests as an independent
+// irradiance.
 #include <cstddef>
 #include <span>
 #include <vector>

@@ -30,19 +30,19 @@ inline constexpr std::size_t kLiftedSampleCap = std::size_t{1} << 16;
 
 struct RenderSettings {
   RenderMode mode = RenderMode::sampled;
-  std::size_t max_spp = 64;                    // samples per pixel at most
-  std::optional<double> time_limit_s{};        // stop after the pass that crosses it
-  std::optional<double> target_error{};        // stop when every band's estimate is at most this
-                                               // (from 4 spp: two in each stratified half)
-  std::size_t reference_map_height = 64;       // rows of the reference quadrature's map
-  std::size_t reference_sun_rings = 32;        // polar grid on the disk: rings × 4 rings sectors
-  std::size_t reference_pixel_grid = 1;        // reference mode: g × g camera rays per pixel
-  unsigned threads = 0;                        // 0: the machine's
-  std::uint64_t seed = 0;                      // independent images for different seeds
+  std::size_t max_spp = 64;               // samples per pixel at most
+  std::optional<double> time_limit_s{};   // stop after the pass that crosses it
+  std::optional<double> target_error{};   // stop when every band's estimate is at most this
+                                          // (from 4 spp: two in each stratified half)
+  std::size_t reference_map_height = 64;  // rows of the reference quadrature's map
+  std::size_t reference_sun_rings = 32;   // polar grid on the disk: rings × 4 rings sectors
+  std::size_t reference_pixel_grid = 1;   // reference mode: g × g camera rays per pixel
+  unsigned threads = 0;                   // 0: the machine's
+  std::uint64_t seed = 0;                 // independent images for different seeds
   // Lambertian coatings: the exact unoccluded map term plus an estimate of the blocked light
   // only (a control variate; off gives the plain MIS estimator, for comparison).
   bool control_variate = true;
-  bool progress = false;                       // a progress line on a terminal
+  bool progress = false;  // a progress line on a terminal
 };
 
 // One point of the error-against-time record: after `spp` samples per pixel.
@@ -89,7 +89,8 @@ struct RenderResult {
   std::size_t negative_means_clamped = 0;
 };
 
-RenderResult render(const RenderScene& scene, const PinholeCamera& camera, const RenderSettings& settings);
+RenderResult render(const RenderScene& scene, const PinholeCamera& camera,
+                    const RenderSettings& settings);
 
 // The reference quadrature on its own, for single rays (validations): built once per scene
 // (it coarsens each group's map), then radiance() per ray, empty on a miss.
@@ -99,7 +100,8 @@ class ReferenceQuadrature {
   ~ReferenceQuadrature();
   ReferenceQuadrature(ReferenceQuadrature&&) noexcept;
   std::optional<std::vector<double>> radiance(const Vec3& origin, const Vec3& direction) const;
-  std::optional<std::vector<double>> radiance(const Vec3& origin, const Vec3& direction, std::size_t& rays) const;
+  std::optional<std::vector<double>> radiance(const Vec3& origin, const Vec3& direction,
+                                              std::size_t& rays) const;
 
  private:
   struct State;
@@ -112,7 +114,8 @@ struct RayEstimate {
   std::vector<double> mean{};
   std::vector<double> standard_error{};
 };
-std::optional<RayEstimate> sampled_radiance(const RenderScene& scene, const Vec3& origin, const Vec3& direction,
-                                            std::size_t samples, std::uint64_t seed, bool control_variate = true);
+std::optional<RayEstimate> sampled_radiance(const RenderScene& scene, const Vec3& origin,
+                                            const Vec3& direction, std::size_t samples,
+                                            std::uint64_t seed, bool control_variate = true);
 
 }  // namespace rv::render

@@ -18,16 +18,16 @@ class PinholeCamera {
  public:
   // rv::Error for a zero-size image, a field of view outside (0°, 179°), or a view direction
   // parallel to `up`.
-  PinholeCamera(const Vec3& position_m, const Vec3& look_at_m, const Vec3& up, double horizontal_fov_deg,
-                std::size_t width_px, std::size_t height_px);
+  PinholeCamera(const Vec3& position_m, const Vec3& look_at_m, const Vec3& up,
+                double horizontal_fov_deg, std::size_t width_px, std::size_t height_px);
   // A camera of given intrinsics (issue 11: a window of the at-range camera on the eye's
   // grid): focal lengths in pixels along x and y, the principal point in this image's pixel
   // coordinates ((0, 0) the top-left corner), looking along `forward` with `up` upwards.
   struct Intrinsics {
     double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
   };
-  PinholeCamera(const Vec3& position_m, const Vec3& forward, const Vec3& up, const Intrinsics& intrinsics,
-                std::size_t width_px, std::size_t height_px);
+  PinholeCamera(const Vec3& position_m, const Vec3& forward, const Vec3& up,
+                const Intrinsics& intrinsics, std::size_t width_px, std::size_t height_px);
 
   std::size_t width() const noexcept { return width_; }
   std::size_t height() const noexcept { return height_; }

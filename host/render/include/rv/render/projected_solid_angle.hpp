@@ -43,8 +43,8 @@ class ProjectedSolidAngles {
   // Per row: the sine of the largest angle from a pixel's centre to its corners (slightly
   // enlarged), so the straddle test needs no asin.
   std::vector<double> sin_circumradius_;
-  std::vector<double> cos2_integral_;     // per row: ∫ cos² e de over the row
-  std::vector<double> half_sin2_step_;    // per row: (sin² e_top − sin² e_bottom) / 2
+  std::vector<double> cos2_integral_;   // per row: ∫ cos² e de over the row
+  std::vector<double> half_sin2_step_;  // per row: (sin² e_top − sin² e_bottom) / 2
 };
 
 // ∫_{a0}^{a1} max(0, P sin a + Q cos a + C) da, exactly (a1 − a0 ≤ 2π).

@@ -32,11 +32,13 @@ OutputFiles write_render_outputs(const std::filesystem::path& dir, const LoadedS
 // any error the staging folder is removed and DIR is untouched.
 // `extra` (if set) writes more files into the staging folder before the rename and may add
 // to render.json's summary (which is then rewritten): the compositor's outputs.
-using ExtraOutputs = std::function<void(const std::filesystem::path& staging, nlohmann::json& summary)>;
+using ExtraOutputs =
+    std::function<void(const std::filesystem::path& staging, nlohmann::json& summary)>;
 OutputFiles write_render_outputs_staged(const std::filesystem::path& dir, const LoadedScene& scene,
                                         const RenderResult& result, const ExtraOutputs& extra = {});
 // Linear sRGB of R, G, B band radiance through a colour calibration (XYZ, then sRGB).
-image::RadianceImage calibrated_srgb(const image::RadianceImage& render, const calib::ColourModel& model);
+image::RadianceImage calibrated_srgb(const image::RadianceImage& render,
+                                     const calib::ColourModel& model);
 
 // Apparent (brightness) temperature of each covered pixel of an LWIR radiance plane:
 // T = B⁻¹(L / coverage); 0 K where the pixel misses the vehicle (and marked invalid).

@@ -19,18 +19,18 @@
 namespace rv::render {
 
 struct CamouflageSpec {
-  std::vector<std::string> materials{};   // mesh materials the map paints
-  std::filesystem::path map{};            // PNG of indices; empty: the built-in pattern
+  std::vector<std::string> materials{};  // mesh materials the map paints
+  std::filesystem::path map{};           // PNG of indices; empty: the built-in pattern
   std::size_t builtin_size_px = 512;
   std::uint64_t builtin_seed = 1;
-  std::vector<std::string> coatings{};    // coating of texel value 0, 1, …
+  std::vector<std::string> coatings{};  // coating of texel value 0, 1, …
 };
 
 struct VehicleSpec {
   std::filesystem::path mesh{};           // empty: the built-in tank
   std::size_t builtin_triangles = 20000;  // the built-in tank has at least this many
-  Vec3 position_m{};                      // its origin (ground under the hull centre), ENU from the rig
-  double heading_deg = 0;                 // azimuth of its forward axis, clockwise from north
+  Vec3 position_m{};       // its origin (ground under the hull centre), ENU from the rig
+  double heading_deg = 0;  // azimuth of its forward axis, clockwise from north
   std::map<std::string, std::string> coatings{};  // mesh material → coating
   std::optional<CamouflageSpec> camouflage{};
   std::map<std::string, double> material_temperature_k{};

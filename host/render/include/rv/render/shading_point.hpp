@@ -25,8 +25,8 @@ struct ShadingPoint {
 };
 
 // Empty when the ray misses (or hits edge-on, where no frame exists).
-std::optional<ShadingPoint> shade_hit(const RenderScene& scene, const Vec3& origin, const Vec3& direction,
-                                      const geometry::RayHit& hit);
+std::optional<ShadingPoint> shade_hit(const RenderScene& scene, const Vec3& origin,
+                                      const Vec3& direction, const geometry::RayHit& hit);
 
 // Adds ε(θo) B_band(T) to out[band] for the group's emission band (no-op without emission).
 void add_emission(const RenderScene& scene, const BandGroup& group, const ShadingPoint& point,

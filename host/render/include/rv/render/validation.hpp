@@ -50,8 +50,8 @@ struct FurnaceValidation {
   std::size_t image_pixels_checked = 0;
   double image_max_relative_error = 0;
   double reference_tolerance = 1e-6;
-  double sampled_sigma_tolerance = 4.0;     // |sampled − R·B| ≤ 4 σ
-  double sampled_precision_target = 1e-3;   // σ / (R·B) ≤ 1e-3: three figures, as the seed
+  double sampled_sigma_tolerance = 4.0;    // |sampled − R·B| ≤ 4 σ
+  double sampled_precision_target = 1e-3;  // σ / (R·B) ≤ 1e-3: three figures, as the seed
   bool passed = false;
   nlohmann::json to_json() const;
   std::string to_table() const;
@@ -66,18 +66,18 @@ struct FurnaceOptions {
 FurnaceValidation validate_furnace(const FurnaceOptions& options = {});
 
 struct ThermalRow {
-  std::string coating{};       // "diffuse" or "specular"
-  std::string facet{};         // "isothermal", "glacis 45°", "side wall"
+  std::string coating{};  // "diffuse" or "specular"
+  std::string facet{};    // "isothermal", "glacis 45°", "side wall"
   double physical_k = 0;
   double sky_k = 0, ground_k = 0;
-  double view_angle_deg = 0;   // from the facet normal
-  double emissivity = 0;       // ε(θ) of the coating at the view angle
-  double sky_share = 0;        // share of the reflection that comes from the sky
-  double predicted_k = 0;      // from ε, the field and B⁻¹ alone
+  double view_angle_deg = 0;  // from the facet normal
+  double emissivity = 0;      // ε(θ) of the coating at the view angle
+  double sky_share = 0;       // share of the reflection that comes from the sky
+  double predicted_k = 0;     // from ε, the field and B⁻¹ alone
   double rendered_k = 0;
-  double rendered_sigma_k = 0; // sampled mode: the standard error in kelvin; 0 for the reference
-  std::string method{};        // "reference" or "sampled"
-  double error_k = 0;          // rendered − predicted
+  double rendered_sigma_k = 0;  // sampled mode: the standard error in kelvin; 0 for the reference
+  std::string method{};         // "reference" or "sampled"
+  double error_k = 0;           // rendered − predicted
   double tolerance_k = 0;
   bool passed = false;
 };

@@ -18,8 +18,8 @@ namespace rv::spectral {
 enum class SpectrumKind { reflectance, illuminant, colour_matching, camera_sensitivity };
 
 struct CatalogueEntry {
-  std::string name;         // e.g. "nikon-d70"
-  std::string file;         // relative to the data directory, e.g. "spectra/…csv"
+  std::string name;  // e.g. "nikon-d70"
+  std::string file;  // relative to the data directory, e.g. "spectra/…csv"
   SpectrumKind kind;
   std::string unit;         // "1" (reflectance factor), "relative" (SPD, sensitivity)
   std::string description;  // one line for `rview spectrum list`

@@ -24,7 +24,8 @@ struct PictureResult {
 
 // Writes a PNG atomically; rv::Error naming `name` when the map is not a sphere map and
 // naming `path` when the file cannot be written.
-PictureResult write_sphere_picture(const std::filesystem::path& path, const image::RadianceImage& map,
-                                   const std::string& name, const PictureOptions& options = {});
+PictureResult write_sphere_picture(const std::filesystem::path& path,
+                                   const image::RadianceImage& map, const std::string& name,
+                                   const PictureOptions& options = {});
 
 }  // namespace rv::sphere

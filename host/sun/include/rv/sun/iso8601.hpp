@@ -13,9 +13,9 @@ struct CivilTime {
   int year = 2000;  // four digits, or a sign and 4-6 digits for the expanded form (−2000)
   int month = 1;
   int day = 1;
-  int hour = 0;      // 0 … 24 (24 only as 24:00:00)
+  int hour = 0;  // 0 … 24 (24 only as 24:00:00)
   int minute = 0;
-  double second = 0;  // [0, 60), fractional seconds allowed
+  double second = 0;      // [0, 60), fractional seconds allowed
   double timezone_h = 0;  // local − UTC in hours (−07:00 → −7)
 };
 

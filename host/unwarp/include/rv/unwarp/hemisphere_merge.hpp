@@ -42,7 +42,8 @@ struct MergeSummary {
 // rv::Error naming the maps when they are not sphere maps of the same grid and bands, or an
 // option is out of range (0 < δ ≤ 15°, overlap ≥ 0).
 image::RadianceImage merge_hemispheres(const image::RadianceImage& sky, const std::string& sky_name,
-                                       const image::RadianceImage& ground, const std::string& ground_name,
-                                       const MergeOptions& options, MergeSummary* summary = nullptr);
+                                       const image::RadianceImage& ground,
+                                       const std::string& ground_name, const MergeOptions& options,
+                                       MergeSummary* summary = nullptr);
 
 }  // namespace rv::unwarp

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace rv::unwarp {
 
 inline constexpr double kDefaultMirrorReflectance = 0.915;
@@ -34,5 +36,8 @@ struct MirrorReflectance {
 // "0.915" or "0.915:0.005" (value:sigma, absolute); rv::Error naming `field` unless
 // 0 < R0 ≤ 1 and 0 ≤ σ < R0.
 MirrorReflectance parse_mirror_reflectance(const std::string& text, const std::string& field);
+
+// {r0, r0_rel_sigma, source}: how the unwarp and the bundle record the reflectance used.
+nlohmann::json to_json(const MirrorReflectance& reflectance);
 
 }  // namespace rv::unwarp

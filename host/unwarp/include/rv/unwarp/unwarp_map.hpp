@@ -57,9 +57,14 @@ struct UnwarpMapOptions {
   double frame_margin_px = 2.0;  // samples closer than this to the frame edge are outside
 };
 
-// rv::Error naming the option for values out of range (supersample outside 1–8, height < 2,
-// angles not in (0°, 180°), margins < 0, a frame mask of the wrong size).
+// rv::Error naming the option's field for values out of range (supersample outside 1–8,
+// height < 2, angles not in (0°, 180°), margins < 0, a frame mask of the wrong size).
 void validate(const UnwarpMapOptions& options, int frame_width_px, int frame_height_px);
+
+// The rim's zenith angle seen from the camera: the rim at radius a on the paraboloid
+// z = r²/(2p) is 2 atan(a/p) from the axis (the focal property of the paraboloid;
+// docs/reference/mirror-model.md). The rig file's mirror geometry gives a and p.
+double rim_zenith_deg(double rim_radius_mm, double focal_parameter_mm);
 
 struct UnwarpMap {
   sphere::LatLongGrid grid{4, 2};
@@ -89,19 +94,19 @@ struct UnwarpMap {
 // Builds the map (OpenMP-free; `threads` worker threads over rows). rv::Error for invalid
 // intrinsics, orientation or options.
 UnwarpMap build_unwarp_map(const calib::mirror::UnifiedIntrinsics& intrinsics,
-                           const calib::mirror::MirrorOrientation& orientation,
-                           int frame_width_px, int frame_height_px,
-                           const UnwarpMapOptions& options, unsigned threads = 2);
+                           const calib::mirror::MirrorOrientation& orientation, int frame_width_px,
+                           int frame_height_px, const UnwarpMapOptions& options,
+                           unsigned threads = 2);
 
 // A user mask image (any 8-bit format OpenCV reads; non-zero = hidden) as a frame mask of 0/1;
 // rv::Error naming the file when it cannot be read or is not frame_width × frame_height.
-std::vector<std::uint8_t> read_frame_mask(const std::string& file, int frame_width_px, int frame_height_px);
+std::vector<std::uint8_t> read_frame_mask(const std::string& file, int frame_width_px,
+                                          int frame_height_px);
 
 // A hex digest of the intrinsics, orientation, frame size and options (SHA-256 of their
 // canonical JSON), so a cached map is reused only for exactly the same inputs.
 std::string unwarp_map_key(const calib::mirror::UnifiedIntrinsics& intrinsics,
-                           const calib::mirror::MirrorOrientation& orientation,
-                           int frame_width_px, int frame_height_px,
-                           const UnwarpMapOptions& options);
+                           const calib::mirror::MirrorOrientation& orientation, int frame_width_px,
+                           int frame_height_px, const UnwarpMapOptions& options);
 
 }  // namespace rv::unwarp

@@ -17,10 +17,12 @@ namespace rv::unwarp {
 // ~/.cache/renderview/unwarp, else the system temporary folder's renderview-unwarp.
 std::filesystem::path default_unwarp_map_cache_dir();
 
-std::filesystem::path unwarp_map_cache_path(const std::filesystem::path& dir, const std::string& key);
+std::filesystem::path unwarp_map_cache_path(const std::filesystem::path& dir,
+                                            const std::string& key);
 
 // The cached map for `key`, or nullopt when there is none or it does not check out.
-std::optional<UnwarpMap> read_cached_unwarp_map(const std::filesystem::path& dir, const std::string& key);
+std::optional<UnwarpMap> read_cached_unwarp_map(const std::filesystem::path& dir,
+                                                const std::string& key);
 
 // Writes the map atomically (creating DIR); rv::Error naming the file on failure.
 void write_cached_unwarp_map(const std::filesystem::path& dir, const UnwarpMap& map);
@@ -35,6 +37,7 @@ struct CachedMap {
 CachedMap cached_unwarp_map(const std::filesystem::path& dir,
                             const calib::mirror::UnifiedIntrinsics& intrinsics,
                             const calib::mirror::MirrorOrientation& orientation, int frame_width_px,
-                            int frame_height_px, const UnwarpMapOptions& options, unsigned threads = 2);
+                            int frame_height_px, const UnwarpMapOptions& options,
+                            unsigned threads = 2);
 
 }  // namespace rv::unwarp

@@ -14,7 +14,6 @@ struct GeodesicRange {
 
 // Throws rv::Error naming the invalid field ("lat1_deg", "lon2_deg", ...). For coincident or
 // antipodal points the azimuths are one of the many valid ones.
-GeodesicRange geodesic_inverse(double lat1_deg, double lon1_deg, double lat2_deg,
-                               double lon2_deg);
+GeodesicRange geodesic_inverse(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg);
 
 }  // namespace rv::firmware::geodesy

@@ -27,7 +27,7 @@ struct NmeaReceiverSimOptions {
   double horizontal_jitter_m = 1.0;   // 1-sigma per axis (north, east)
   double vertical_jitter_m = 1.5;     // 1-sigma
   double jitter_time_constant_s = 30.0;
-  double hdop = 0.9;                  // nominal; varies by +-0.1
+  double hdop = 0.9;  // nominal; varies by +-0.1
   std::uint64_t seed = 20240601;
 
   std::string validate() const;  // empty if valid, else what is wrong

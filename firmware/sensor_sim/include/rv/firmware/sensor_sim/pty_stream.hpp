@@ -40,12 +40,12 @@ struct DropWindow {
 };
 
 struct PtyStreamOptions {
-  std::filesystem::path link{};                // the symlink to create, e.g. dir/gnss.tty
-  std::chrono::milliseconds period{1000};      // generator cadence
-  std::string line_ending = "\r\n";            // NMEA and the WXT end lines with CR LF
-  std::size_t max_backlog_bytes = 4096;        // unread bytes beyond which lines are dropped
-  bool align_to_realtime = false;  // first tick 20 ms after a multiple of `period` on
-                                   // CLOCK_REALTIME (a 1 Hz receiver reports whole seconds)
+  std::filesystem::path link{};            // the symlink to create, e.g. dir/gnss.tty
+  std::chrono::milliseconds period{1000};  // generator cadence
+  std::string line_ending = "\r\n";        // NMEA and the WXT end lines with CR LF
+  std::size_t max_backlog_bytes = 4096;    // unread bytes beyond which lines are dropped
+  bool align_to_realtime = false;          // first tick 20 ms after a multiple of `period` on
+                                           // CLOCK_REALTIME (a 1 Hz receiver reports whole seconds)
   std::optional<DropWindow> drop_for{};
 
   std::string validate() const;  // empty if valid, else what is wrong
@@ -53,14 +53,14 @@ struct PtyStreamOptions {
 
 struct PtyStreamStats {
   std::filesystem::path link;
-  std::string slave_path;      // the pty behind the link now ("" while absent)
-  bool present = false;        // the device exists (not vanished, not stopped)
-  std::uint64_t ticks = 0;     // generator calls
+  std::string slave_path;   // the pty behind the link now ("" while absent)
+  bool present = false;     // the device exists (not vanished, not stopped)
+  std::uint64_t ticks = 0;  // generator calls
   std::uint64_t lines_written = 0;
   std::uint64_t lines_dropped = 0;  // buffer full, backlog over the limit, or device absent
   std::uint64_t bytes_written = 0;
-  std::uint64_t vanishings = 0;     // times the device went away
-  std::string last_error;           // latest failure to recreate the pty, "" if none
+  std::uint64_t vanishings = 0;  // times the device went away
+  std::string last_error;        // latest failure to recreate the pty, "" if none
 };
 
 class PtyStream {

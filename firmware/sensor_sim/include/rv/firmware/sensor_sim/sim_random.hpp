@@ -11,9 +11,9 @@ class SimRandom {
  public:
   explicit SimRandom(std::uint64_t seed) : engine_(seed) {}
 
-  double uniform() noexcept;                     // [0, 1)
+  double uniform() noexcept;  // [0, 1)
   double uniform(double low, double high) noexcept;
-  double gaussian(double sigma) noexcept;        // mean 0
+  double gaussian(double sigma) noexcept;  // mean 0
 
  private:
   std::mt19937_64 engine_;

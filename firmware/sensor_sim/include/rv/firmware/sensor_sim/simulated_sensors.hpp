@@ -44,7 +44,7 @@ struct SimulatedSensorsOptions {
   NmeaReceiverSimOptions receiver{};
   // The weather model's latitude/longitude are replaced by the receiver's position when known.
   WxtStationSimOptions station{};
-  UtcClock utc_clock{};  // empty: CLOCK_REALTIME
+  UtcClock utc_clock{};                       // empty: CLOCK_REALTIME
   std::optional<DropWindow> gnss_drop_for{};  // make the devices vanish for a while
   std::optional<DropWindow> met_drop_for{};
 };

@@ -39,7 +39,8 @@ struct NmeaSentence {
 using NmeaFramingResult = std::variant<NmeaSentence, Rejection>;
 
 // Frames one line (without its CR LF; trailing CR/LF and white space are tolerated).
-NmeaFramingResult parse_nmea_sentence(std::string_view line, const NmeaFramingOptions& options = {});
+NmeaFramingResult parse_nmea_sentence(std::string_view line,
+                                      const NmeaFramingOptions& options = {});
 
 // XOR of the bytes (the NMEA checksum of the text between '$' and '*').
 unsigned nmea_checksum(std::string_view text) noexcept;

@@ -26,8 +26,8 @@ bool is_nmea_weather_type(std::string_view type) noexcept;
 
 struct NmeaWeatherResult {
   DecodeResult decode{};
-  std::optional<MetSample> sample{};     // absent when the sentence held no valid value
-  std::uint32_t ignored_transducers = 0; // XDR quadruples of types the rig does not use
+  std::optional<MetSample> sample{};      // absent when the sentence held no valid value
+  std::uint32_t ignored_transducers = 0;  // XDR quadruples of types the rig does not use
 };
 
 NmeaWeatherResult decode_nmea_weather(const NmeaSentence& sentence, std::int64_t monotonic_ns);

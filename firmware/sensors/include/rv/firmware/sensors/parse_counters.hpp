@@ -41,9 +41,9 @@ struct DecodeResult {
   std::uint32_t invalid_values = 0;
 
   static DecodeResult reject(RejectReason reason, int field, std::string detail) {
-    return DecodeResult{.rejection = Rejection{.reason = reason, .field = field,
-                                               .detail = std::move(detail)},
-                        .invalid_values = 0};
+    return DecodeResult{
+        .rejection = Rejection{.reason = reason, .field = field, .detail = std::move(detail)},
+        .invalid_values = 0};
   }
 };
 
@@ -51,11 +51,11 @@ struct DecodeResult {
 enum class LineOutcome : std::uint8_t { decoded, ignored, blank, rejected };
 
 struct ParseCounters {
-  std::uint64_t lines = 0;          // every line offered, including blank ones
-  std::uint64_t blank_lines = 0;    // empty or white space only: skipped, not rejected
-  std::uint64_t decoded = 0;        // decoded into a record (or a decoder's state)
-  std::uint64_t ignored = 0;        // well formed, type not used by the rig
-  std::uint64_t invalid_values = 0; // values marked invalid or empty inside decoded lines
+  std::uint64_t lines = 0;           // every line offered, including blank ones
+  std::uint64_t blank_lines = 0;     // empty or white space only: skipped, not rejected
+  std::uint64_t decoded = 0;         // decoded into a record (or a decoder's state)
+  std::uint64_t ignored = 0;         // well formed, type not used by the rig
+  std::uint64_t invalid_values = 0;  // values marked invalid or empty inside decoded lines
   std::array<std::uint64_t, reject_reason_count> rejected{};
   // Ignored lines per type ("HDG", "PGRME", "VERSION"), at most max_ignored_types entries;
   // further types count under "(other)".

@@ -12,15 +12,15 @@ namespace rv::firmware::sensors {
 
 // GGA field 6, "GPS quality indicator" (NMEA 0183 v4.11): the meaning of each value.
 enum class FixQuality : std::uint8_t {
-  none = 0,          // fix not available or invalid
-  gps = 1,           // autonomous GNSS (SPS)
-  dgps = 2,          // differential (SBAS, DGPS beacon)
-  pps = 3,           // precise positioning service (P(Y) code)
-  rtk = 4,           // real-time kinematic, integer ambiguities fixed
-  float_rtk = 5,     // real-time kinematic, float ambiguities
-  estimated = 6,     // dead reckoning
-  manual = 7,        // manual input / surveyed position
-  simulation = 8,    // simulator
+  none = 0,        // fix not available or invalid
+  gps = 1,         // autonomous GNSS (SPS)
+  dgps = 2,        // differential (SBAS, DGPS beacon)
+  pps = 3,         // precise positioning service (P(Y) code)
+  rtk = 4,         // real-time kinematic, integer ambiguities fixed
+  float_rtk = 5,   // real-time kinematic, float ambiguities
+  estimated = 6,   // dead reckoning
+  manual = 7,      // manual input / surveyed position
+  simulation = 8,  // simulator
 };
 
 // GSA field 2 or gpsd TPV "mode".
@@ -36,7 +36,7 @@ const char* to_string(SensorSource source) noexcept;
 struct GnssFix {
   std::int64_t monotonic_ns = 0;  // receipt of the epoch's first sentence (or the gpsd TPV)
   SensorSource source = SensorSource::nmea;
-  std::string talker{};           // NMEA talker of the position sentence ("GP", "GN"...)
+  std::string talker{};  // NMEA talker of the position sentence ("GP", "GN"...)
 
   // UTC of the epoch, milliseconds since 1970-01-01T00:00:00Z (leap seconds not counted, as
   // POSIX time). Set when a date is known (RMC, ZDA, or a date seen earlier in the stream).
@@ -44,11 +44,11 @@ struct GnssFix {
   // UTC time of day of the epoch in ms since midnight, set whenever the sentences carry one.
   std::optional<std::int32_t> utc_time_of_day_ms{};
 
-  std::optional<double> latitude_deg{};   // WGS84, north positive
-  std::optional<double> longitude_deg{};  // WGS84, east positive
-  std::optional<double> altitude_msl_m{};       // above mean sea level (geoid)
-  std::optional<double> geoid_separation_m{};   // geoid above the WGS84 ellipsoid
-  std::optional<double> ellipsoidal_height_m{}; // = altitude_msl_m + geoid_separation_m
+  std::optional<double> latitude_deg{};          // WGS84, north positive
+  std::optional<double> longitude_deg{};         // WGS84, east positive
+  std::optional<double> altitude_msl_m{};        // above mean sea level (geoid)
+  std::optional<double> geoid_separation_m{};    // geoid above the WGS84 ellipsoid
+  std::optional<double> ellipsoidal_height_m{};  // = altitude_msl_m + geoid_separation_m
 
   std::optional<FixQuality> quality{};
   std::optional<FixMode> mode{};
@@ -78,7 +78,9 @@ struct GnssFix {
   std::optional<double> speed_m_s{};   // over ground
   std::optional<double> course_deg{};  // over ground, from true north
 
-  bool has_position() const noexcept { return latitude_deg.has_value() && longitude_deg.has_value(); }
+  bool has_position() const noexcept {
+    return latitude_deg.has_value() && longitude_deg.has_value();
+  }
 };
 
 // Reference of a wind direction. NMEA MWV angles are relative to the vessel/instrument
@@ -131,9 +133,9 @@ enum class TimeOffsetKind : std::uint8_t { pps, toff };
 struct PpsSample {
   std::int64_t monotonic_ns = 0;
   TimeOffsetKind kind = TimeOffsetKind::pps;
-  std::int64_t real_unix_ns = 0;   // real_sec, real_nsec: the true UTC of the event
-  std::int64_t clock_unix_ns = 0;  // clock_sec, clock_nsec: the system clock at the event
-  std::int64_t offset_ns = 0;      // real - clock: add to the system clock to get UTC
+  std::int64_t real_unix_ns = 0;          // real_sec, real_nsec: the true UTC of the event
+  std::int64_t clock_unix_ns = 0;         // clock_sec, clock_nsec: the system clock at the event
+  std::int64_t offset_ns = 0;             // real - clock: add to the system clock to get UTC
   std::optional<int> precision_log2_s{};  // gpsd "precision", log2 seconds
 };
 

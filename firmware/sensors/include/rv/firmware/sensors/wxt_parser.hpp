@@ -35,8 +35,8 @@ struct WxtParserOptions {
 
 struct WxtDecoded {
   DecodeResult decode{};
-  bool ignored = false;            // a valid line that is not a data message
-  int message = -1;                // 0..5 for aR0..aR5
+  bool ignored = false;  // a valid line that is not a data message
+  int message = -1;      // 0..5 for aR0..aR5
   std::optional<MetSample> sample{};
   std::uint32_t unused_parameters = 0;
 };

@@ -32,21 +32,21 @@ std::string_view to_string(LinkState state) noexcept;
 
 struct LinkStatus {
   LinkState state = LinkState::stopped;
-  std::string reason;        // one sentence naming the device: why it is in this state
+  std::string reason;         // one sentence naming the device: why it is in this state
   std::int64_t since_ns = 0;  // monotonic time of the change
 };
 
 struct LineSourceStats {
   std::string source;  // what is read, e.g. "serial device '/dev/ttyACM0'"
   LinkStatus status;
-  std::uint64_t bytes = 0;           // bytes received
-  std::uint64_t lines = 0;           // lines delivered
-  std::uint64_t overlong_lines = 0;  // lines over the limit, discarded
-  std::uint64_t partial_lines = 0;   // unfinished lines dropped when the link broke
-  std::uint64_t connects = 0;        // successful opens/connects
-  std::uint64_t reconnects = 0;      // connects after the first
-  std::uint64_t failures = 0;        // failed opens/connects plus links that broke
-  std::string last_error;            // the latest failure's sentence, empty if none
+  std::uint64_t bytes = 0;                   // bytes received
+  std::uint64_t lines = 0;                   // lines delivered
+  std::uint64_t overlong_lines = 0;          // lines over the limit, discarded
+  std::uint64_t partial_lines = 0;           // unfinished lines dropped when the link broke
+  std::uint64_t connects = 0;                // successful opens/connects
+  std::uint64_t reconnects = 0;              // connects after the first
+  std::uint64_t failures = 0;                // failed opens/connects plus links that broke
+  std::string last_error;                    // the latest failure's sentence, empty if none
   std::optional<std::int64_t> last_line_ns;  // monotonic receipt time of the latest line
 };
 // For `rigctl status`: every field; state as its name; absent times as null.

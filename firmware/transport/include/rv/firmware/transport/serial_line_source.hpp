@@ -18,8 +18,8 @@
 namespace rv::firmware::transport {
 
 struct SerialLineOptions {
-  std::string device;                // e.g. "/dev/ttyACM0"
-  unsigned baud = 4800;              // NMEA 0183 default; a WXT5x0 uses 19200
+  std::string device;                 // e.g. "/dev/ttyACM0"
+  unsigned baud = 4800;               // NMEA 0183 default; a WXT5x0 uses 19200
   std::size_t max_line_bytes = 4096;  // longer lines are discarded and counted
   std::size_t read_chunk_bytes = 1024;
   BackoffPolicy backoff{};

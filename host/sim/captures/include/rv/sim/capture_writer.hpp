@@ -14,11 +14,11 @@
 namespace rv::sim {
 
 struct FrameToWrite {
-  std::string stem;          // file name without extension, e.g. "capture-sky"
-  std::string kind;          // "sky-mirror", "ground-mirror", "at-range", "sphere", "dark", …
+  std::string stem;  // file name without extension, e.g. "capture-sky"
+  std::string kind;  // "sky-mirror", "ground-mirror", "at-range", "sphere", "dark", …
   const SimulatedCamera* camera = nullptr;
   const RawFrame* frame = nullptr;
-  sun::CivilTime time;       // local time of the exposure (EXIF DateTimeOriginal)
+  sun::CivilTime time;  // local time of the exposure (EXIF DateTimeOriginal)
   nlohmann::json truth = nlohmann::json::object();  // scene truth for this frame
   bool preview = true;
 };

@@ -13,7 +13,7 @@
 namespace rv::sim {
 
 struct ChessboardPose {
-  Vec3 centre_m;        // board centre in the rig frame
+  Vec3 centre_m;         // board centre in the rig frame
   Rotation orientation;  // board frame (x along columns, y along rows, z = board normal) → rig
 };
 
@@ -21,8 +21,8 @@ struct ChessboardSpec {
   int inner_corners_x = 8;  // corners where four squares meet, along the board's x
   int inner_corners_y = 6;
   double square_m = 0.03;
-  double white_reflectance = 0.85;  // matte paper
-  double black_reflectance = 0.04;  // matte ink
+  double white_reflectance = 0.85;       // matte paper
+  double black_reflectance = 0.04;       // matte ink
   double room_radiance_fraction = 0.05;  // the room around, relative to the white squares
 };
 

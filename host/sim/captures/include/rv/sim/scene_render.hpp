@@ -22,9 +22,9 @@ namespace rv::sim {
 
 struct RenderStats {
   std::size_t rays = 0;
-  std::size_t rays_to_world = 0;       // reflected into the sky or onto the ground
-  std::size_t rays_outside_rim = 0;    // the pixel sees past the mirror (the black mount plate)
-  std::size_t rays_on_camera = 0;      // the blind spot: the camera sees itself (black body)
+  std::size_t rays_to_world = 0;     // reflected into the sky or onto the ground
+  std::size_t rays_outside_rim = 0;  // the pixel sees past the mirror (the black mount plate)
+  std::size_t rays_on_camera = 0;    // the blind spot: the camera sees itself (black body)
   std::size_t rays_on_mount = 0;
   std::size_t rays_missed_mirror = 0;
   double seconds = 0.0;

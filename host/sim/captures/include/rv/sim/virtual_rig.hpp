@@ -22,9 +22,9 @@ struct VirtualRig {
   SimulatedCamera up;
   SimulatedCamera down;
   SimulatedCamera range;
-  MirrorView up_view;                // the sky mirror seen by the up camera
-  MirrorView down_view;              // the ground mirror seen by the down camera
-  PerspectiveCamera range_camera;    // at the rig origin, looking north, 0.8° down
+  MirrorView up_view;              // the sky mirror seen by the up camera
+  MirrorView down_view;            // the ground mirror seen by the down camera
+  PerspectiveCamera range_camera;  // at the rig origin, looking north, 0.8° down
   double rig_height_m = 1.5;
 };
 
@@ -36,7 +36,6 @@ inline constexpr double kMirrorApexOffset_m = 0.05;
 // [cameras.NAME.optics] or [cameras.NAME.simulation] table.
 VirtualRig make_virtual_rig(const firmware::RigConfig& config);
 
-SensorParams sensor_params_for(const firmware::CameraConfig& camera,
-                               const std::string& rig_file);
+SensorParams sensor_params_for(const firmware::CameraConfig& camera, const std::string& rig_file);
 
 }  // namespace rv::sim

@@ -38,8 +38,7 @@ double aluminium_reflectance(double wavelength_nm, double incidence_rad = 0.0);
 
 // The reflectance tabulated on lo, lo + step, …, hi (nm) at one angle of incidence, as a
 // spectral::Spectrum named "aluminium-rakic1998" (unit "1") for the sensor chain.
-spectral::Spectrum aluminium_reflectance_spectrum(double incidence_rad = 0.0,
-                                                  double lo_nm = 300.0, double hi_nm = 1100.0,
-                                                  double step_nm = 5.0);
+spectral::Spectrum aluminium_reflectance_spectrum(double incidence_rad = 0.0, double lo_nm = 300.0,
+                                                  double hi_nm = 1100.0, double step_nm = 5.0);
 
 }  // namespace rv::sim

@@ -11,10 +11,10 @@
 namespace rv::sim {
 
 struct DirectionSearchOptions {
-  std::size_t coarse_grid = 48;          // coarse samples per sensor side for the start
-  int max_iterations = 60;               // Newton iterations
-  double tolerance_rad = 1e-12;          // stop when the outgoing ray is this close to d
-  double accept_rad = 1e-9;              // accept the answer only within this angle
+  std::size_t coarse_grid = 48;  // coarse samples per sensor side for the start
+  int max_iterations = 60;       // Newton iterations
+  double tolerance_rad = 1e-12;  // stop when the outgoing ray is this close to d
+  double accept_rad = 1e-9;      // accept the answer only within this angle
 };
 
 // The sensor position whose traced outgoing ray (status sky_or_ground_ray) has direction

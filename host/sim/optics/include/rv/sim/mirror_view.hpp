@@ -59,9 +59,9 @@ struct TraceResult {
   // On the mirror surface (outside_rim: on its continuation beyond the rim); zero for
   // missed_mirror and for a mount arm hit before the mirror. Rig frame.
   Vec3 hit_point_m{};
-  Vec3 normal{};                // unit, pointing out of the convex side
-  double hit_radius_m = 0.0;    // r of the hit point in the mirror frame
-  double cos_incidence = 0.0;   // cosine of the angle between −(camera ray) and the normal
+  Vec3 normal{};               // unit, pointing out of the convex side
+  double hit_radius_m = 0.0;   // r of the hit point in the mirror frame
+  double cos_incidence = 0.0;  // cosine of the angle between −(camera ray) and the normal
   // Angle of incidence in [0, π/2] (for aluminium_reflectance).
   double incidence_rad() const { return std::acos(std::fmin(1.0, std::fmax(0.0, cos_incidence))); }
 };
@@ -137,7 +137,6 @@ MirrorView make_mirror_view(const MirrorAssemblySpec& spec);
 // (distance + rim sag) / rim radius. rv::Error for non-positive or non-finite input.
 double focal_length_to_fit_rim_m(double rim_radius_m, double focal_parameter_m,
                                  double camera_distance_m, double pixel_pitch_m,
-                                 std::size_t width_px, std::size_t height_px,
-                                 double rim_fraction);
+                                 std::size_t width_px, std::size_t height_px, double rim_fraction);
 
 }  // namespace rv::sim

@@ -67,13 +67,15 @@ inline std::optional<ParaboloidHit> intersect_paraboloid(double focal_parameter_
                                                          const Vec3& origin_m,
                                                          const Vec3& direction) {
   const double a = direction.x * direction.x + direction.y * direction.y;
-  const double beta = origin_m.x * direction.x + origin_m.y * direction.y -
-                      focal_parameter_m * direction.z;
-  const double c = origin_m.x * origin_m.x + origin_m.y * origin_m.y -
-                   2.0 * focal_parameter_m * origin_m.z;
-  if (!(beta < 0.0)) return std::nullopt;
+  const double beta =
+      origin_m.x * direction.x + origin_m.y * direction.y - focal_parameter_m * direction.z;
+  const double c =
+      origin_m.x * origin_m.x + origin_m.y * origin_m.y - 2.0 * focal_parameter_m * origin_m.z;
+  if (!(beta < 0.0))
+    return std::nullopt;
   const double discriminant = beta * beta - a * c;
-  if (discriminant < 0.0) return std::nullopt;
+  if (discriminant < 0.0)
+    return std::nullopt;
   const double t = c / (std::sqrt(discriminant) - beta);
   return ParaboloidHit{t, origin_m + t * direction};
 }

@@ -57,7 +57,8 @@ class Rotation {
   constexpr Rotation inverse() const {
     Rotation r;
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) r.m_[index(i, j)] = m_[index(j, i)];
+      for (int j = 0; j < 3; ++j)
+        r.m_[index(i, j)] = m_[index(j, i)];
     }
     return r;
   }

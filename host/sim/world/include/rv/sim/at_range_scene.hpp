@@ -28,7 +28,7 @@ namespace rv::sim {
 // columns × rows patches (row 0 at the top, left to right as the rig sees it).
 struct VerticalTarget {
   std::string name;
-  double east_m = 0.0;   // position of the bottom edge's centre, rig frame (ENU)
+  double east_m = 0.0;  // position of the bottom edge's centre, rig frame (ENU)
   double north_m = 0.0;
   double bottom_above_ground_m = 0.0;
   double width_m = 1.0;
@@ -73,7 +73,9 @@ class AtRangeScene {
   double transmittance(double distance_m) const noexcept;
   // E on a target's face (W m⁻² nm⁻¹): sky and ground by quadrature over the face's
   // hemisphere, plus the direct beam.
-  const spectral::Spectrum& face_irradiance(std::size_t target) const { return irradiance_.at(target); }
+  const spectral::Spectrum& face_irradiance(std::size_t target) const {
+    return irradiance_.at(target);
+  }
   const AtRangeConfig& config() const noexcept { return config_; }
   // The horizon radiance L_h that weights() mixes into a ray from origin_m along
   // view_direction: the world's sky just above the horizon in the ray's azimuth.
@@ -98,8 +100,7 @@ class AtRangeScene {
                        std::span<float> out) const;
   // The world's weights, except that a ray meeting the ground inside a target's pad sees the
   // pad's material alone.
-  void world_weights(const Vec3& origin_m, const Vec3& unit_direction,
-                     std::span<float> out) const;
+  void world_weights(const Vec3& origin_m, const Vec3& unit_direction, std::span<float> out) const;
 
   const World& world_;
   AtRangeConfig config_;

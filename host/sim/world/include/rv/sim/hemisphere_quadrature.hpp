@@ -28,7 +28,8 @@ class HemisphereQuadrature {
   template <class F>
   double integrate(F&& radiance_of_direction) const {
     double sum = 0.0;
-    for (const auto& node : nodes_) sum += node.weight * radiance_of_direction(node.direction);
+    for (const auto& node : nodes_)
+      sum += node.weight * radiance_of_direction(node.direction);
     return sum;
   }
 

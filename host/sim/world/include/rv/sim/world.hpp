@@ -58,7 +58,7 @@ class World {
   double spectral_radiance(const Vec3& origin_m, const Vec3& view_direction,
                            double wavelength_nm) const;
 
-  spectral::Spectrum direct_normal_irradiance() const;      // W m⁻² nm⁻¹, 0 below the horizon
+  spectral::Spectrum direct_normal_irradiance() const;  // W m⁻² nm⁻¹, 0 below the horizon
   spectral::Spectrum diffuse_horizontal_irradiance() const;  // sky only
   spectral::Spectrum global_horizontal_irradiance() const;   // direct × sin h + diffuse
 
@@ -107,15 +107,15 @@ class World {
 
   // Sky.
   CieSkyParameters cie_{};
-  Vec3 sky_sun_direction_;            // the sun, put on the horizon when below it
-  double sky_normalisation_ = 1.0;    // 1 / (f(Z_s) φ(0))
+  Vec3 sky_sun_direction_;                // the sun, put on the horizon when below it
+  double sky_normalisation_ = 1.0;        // 1 / (f(Z_s) φ(0))
   double background_integral_sr_ = 0.0;   // ∫ g_bg cos Z dω
   double circumsolar_integral_sr_ = 0.0;  // ∫ g_aur cos Z dω
   double quadrature_relative_change_ = 0.0;
   double diffuse_illuminance_lx_ = 0.0;
   double zenith_luminance_cd_m2_ = 0.0;           // the multiplier of the unit-luminance colours
   double zenith_luminance_reported_cd_m2_ = 0.0;  // the sky's luminance at the zenith
-  std::vector<double> sky_background_;  // per unit zenith luminance (cd m⁻²)
+  std::vector<double> sky_background_;            // per unit zenith luminance (cd m⁻²)
   std::vector<double> sky_circumsolar_;
   std::vector<double> uniform_sky_;
   std::vector<double> diffuse_horizontal_;

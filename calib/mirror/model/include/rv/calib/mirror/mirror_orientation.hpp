@@ -17,6 +17,7 @@
 // File: docs/formats/mirror-orientation.md, schema "rv.calib.orient", version 1.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -62,5 +63,11 @@ void validate(const MirrorOrientation& orientation, const std::string& name);
 nlohmann::json to_json(const MirrorOrientation& orientation, const nlohmann::json& extra);
 MirrorOrientation mirror_orientation_from_json(const nlohmann::json& json, const std::string& name);
 MirrorOrientation read_mirror_orientation(const std::filesystem::path& file);
+
+// The orientation a consumer unwarps with: `file`'s, checked to be for `role` when a role is
+// given, else the nominal one of `role`. rv::Error naming the file for the other mirror's
+// orientation, and naming the field "orientation" when neither is given.
+MirrorOrientation orientation_or_nominal(const std::optional<std::filesystem::path>& file,
+                                         std::optional<MirrorRole> role);
 
 }  // namespace rv::calib::mirror
