@@ -129,10 +129,7 @@ void run_checker(const GlobalOptions& options, const CheckerArgs& args) {
       written.push_back(p);
   write_file_atomically(args.output, result.dump(2) + "\n");
   written.insert(written.begin(), args.output);
-  nlohmann::json printed = result;
-  printed["files"] = nlohmann::json::array();
-  for (const auto& p : written)
-    printed["files"].push_back(p.string());
+  const nlohmann::json printed = with_written_files(result, written);
 
   print_result(options, printed, [&] {
     fmt::print("chart: {} ({} of 24 patches usable)\n", calibration.corners.source,

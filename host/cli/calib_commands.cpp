@@ -138,10 +138,7 @@ void run_ptc(const GlobalOptions& options, const PtcArgs& args) {
   write_file_atomically(args.output, result.dump(2) + "\n");
   written.insert(written.begin(), args.output);
 
-  nlohmann::json printed = result;
-  printed["files"] = nlohmann::json::array();
-  for (const fs::path& p : written)
-    printed["files"].push_back(p.string());
+  const nlohmann::json printed = with_written_files(result, written);
   print_result(options, printed, [&] {
     for (const calib::ChannelPtcResult& c : report.channels) {
       fmt::print("channel {}: {} steps\n", c.channel, c.points.size());

@@ -140,10 +140,7 @@ void run_mirror(const GlobalOptions& options, const MirrorArgs& args) {
   write_file_atomically(args.output, file.dump(2) + "\n");
   written.insert(written.begin(), args.output);
 
-  nlohmann::json printed = file;
-  printed["files"] = nlohmann::json::array();
-  for (const fs::path& p : written)
-    printed["files"].push_back(p.string());
+  const nlohmann::json printed = with_written_files(file, written);
   print_result(options, printed, [&] {
     const UnifiedIntrinsics& in = result.intrinsics;
     const UnifiedIntrinsics& s = result.sigma;

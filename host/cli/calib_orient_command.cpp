@@ -173,10 +173,7 @@ void run_orient(const GlobalOptions& options, const OrientArgs& args) {
   write_file_atomically(args.output, file.dump(2) + "\n");
   written.insert(written.begin(), args.output);
 
-  nlohmann::json printed = file;
-  printed["files"] = nlohmann::json::array();
-  for (const fs::path& p : written)
-    printed["files"].push_back(p.string());
+  const nlohmann::json printed = with_written_files(file, written);
   print_result(options, printed, [&] {
     fmt::print("frames: {} used, {} rejected\n", result.used.size(), result.rejected.size());
     for (const RejectedView& r : result.rejected)

@@ -30,6 +30,7 @@
 #include "rv/calib/sphere_report.hpp"
 #include "rv/core/atomic_file.hpp"
 #include "rv/core/error.hpp"
+#include "rv/core/parallel_for.hpp"
 #include "rv/core/parse.hpp"
 #include "rv/image/exr_io.hpp"
 #include "rv/raw/isolated_decode.hpp"
@@ -96,7 +97,7 @@ void run_sphere(const GlobalOptions& options, const SphereArgs& args) {
   const std::vector<fs::path> files = raw::list_raw_series(dir);
   // Two decoding processes at once (this machine class has two cores): the 50-exposure
   // benchmark's decode time halves (docs/benchmarks.md).
-  const unsigned processes = std::clamp(std::thread::hardware_concurrency(), 1U, 2U);
+  const unsigned processes = std::clamp(rv::available_cpus(), 1U, 2U);  // the job's CPUs
   report::Stopwatch decode_clock;
   std::vector<raw::DecodedRaw> decoded_files = raw::decode_raw_files_isolated(files, processes);
   spdlog::info("decoded {} raw files in {:.2f} s ({} processes)", files.size(),

@@ -27,6 +27,14 @@ void require_report_dir(const std::string& dir) {
         "report directory does not exist");
 }
 
+nlohmann::json with_written_files(nlohmann::json result,
+                                  const std::vector<std::filesystem::path>& written) {
+  result["files"] = nlohmann::json::array();
+  for (const auto& p : written)
+    result["files"].push_back(p.string());
+  return result;
+}
+
 Error with_flag_names(const CLI::App& app, const Error& error) {
   const std::string& field = error.context().field;
   if (field.empty() || field.starts_with("-"))

@@ -4,8 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "rv/core/error.hpp"
 
@@ -32,6 +34,11 @@ void require_report_dir(const std::string& dir);
 // alias where the flag is spelt otherwise (rim_zenith_deg → --rim-deg). Anything else is
 // returned unchanged.
 Error with_flag_names(const CLI::App& app, const Error& error);
+
+// `result` with "files": the paths written, in order (what every command that writes files
+// prints, with and without --json).
+nlohmann::json with_written_files(nlohmann::json result,
+                                  const std::vector<std::filesystem::path>& written);
 
 // Each file of subcommands registers its commands on the top-level app.
 void add_color_commands(CLI::App& app, const GlobalOptions& options);
